@@ -1,0 +1,81 @@
+// The BSDF interface.
+//
+// Conventions (shared by Nori and Mitsuba): all directions are unit vectors in
+// the local shading frame (normal = +z) and point away from the surface.
+// `wi` is the direction the query comes from (towards the camera in a path
+// tracer), `wo` the direction that is sampled or evaluated. eval() returns
+// f(wi, wo) without the cosine foreshortening term.
+//
+// Sampling takes its random numbers as arguments: no hidden sampler inside a
+// BSDF, so the validation engine controls every variate. A BSDF that must make
+// a discrete choice only after it knows a continuous quantity (Walter et al.
+// 2007 choose reflection vs refraction with probability F(wi.m) after
+// sampling the microfacet normal m) uses `u_lobe` for that choice: it is
+// independent of `u` and may be consumed at any point during sampling.
+#pragma once
+
+#include "renderer/core/color.h"
+#include "renderer/core/frame.h"
+
+#include <memory>
+#include <string>
+
+namespace wb {
+
+enum class Measure : uint8_t { SolidAngle, Discrete };
+
+enum class Lobe : uint8_t {
+    None,
+    DiffuseReflection,
+    GlossyReflection,
+    GlossyTransmission,
+    SpecularReflection,
+    SpecularTransmission,
+};
+
+const char* to_string(Lobe lobe);
+
+struct BSDFQuery {
+    Vector3f wi{0, 0, 1};
+    Vector3f wo{0, 0, 1};
+    // Relative index of refraction along the sampled path: eta_t / eta_i for a
+    // refraction, 1 for a reflection.
+    float eta = 1.0f;
+    Measure measure = Measure::SolidAngle;
+    Lobe lobe = Lobe::None;
+
+    BSDFQuery() = default;
+    explicit BSDFQuery(const Vector3f& wi_) : wi(wi_) {}
+    BSDFQuery(const Vector3f& wi_, const Vector3f& wo_, Measure m = Measure::SolidAngle) : wi(wi_), wo(wo_), measure(m) {}
+};
+
+struct BSDFSample {
+    // eval * |cos theta_o| / pdf for solid-angle lobes; the discrete weight
+    // (e.g. F / P(reflection)) for delta lobes; zero when sampling failed.
+    Color3f weight = Color3f::Zero();
+    // Density of wo (solid angle), or the discrete probability of the chosen
+    // delta lobe. Zero when sampling failed.
+    float pdf = 0.0f;
+};
+
+class BSDF {
+public:
+    virtual ~BSDF() = default;
+
+    // f(wi, wo) for rec.measure; delta lobes answer only when rec.measure is
+    // Discrete and wo is the lobe's direction.
+    virtual Color3f eval(const BSDFQuery& rec) const = 0;
+    // Density with which sample() would produce rec.wo, in rec.measure.
+    virtual float pdf(const BSDFQuery& rec) const = 0;
+    // Samples rec.wo given rec.wi; fills wo, eta, measure and lobe.
+    virtual BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const = 0;
+
+    // True when every lobe is a Dirac delta (mirror, smooth dielectric).
+    virtual bool is_delta() const { return false; }
+    // True when some lobe transmits (wo may be on the other side of wi).
+    virtual bool has_transmission() const { return false; }
+    // Short human-readable description with its parameters.
+    virtual std::string to_string() const = 0;
+};
+
+}  // namespace wb

@@ -1,0 +1,29 @@
+// Integrators estimate the radiance arriving along a camera ray.
+#pragma once
+
+#include "renderer/core/color.h"
+#include "renderer/core/ray.h"
+#include "renderer/core/sampler.h"
+#include "renderer/scene/scene_node.h"
+
+#include <memory>
+#include <string>
+
+namespace wb {
+
+class Scene;
+
+class Integrator {
+public:
+    virtual ~Integrator() = default;
+    // Called once after the scene is built (e.g. to size light tables).
+    virtual void preprocess(const Scene&) {}
+    virtual Color3f Li(const Scene& scene, Sampler& sampler, const Ray3f& ray) const = 0;
+    virtual std::string to_string() const = 0;
+};
+
+// From a scene-file node (canonical names) or from a bare name (--integrator).
+std::unique_ptr<Integrator> create_integrator(const SceneNode& node);
+std::unique_ptr<Integrator> create_integrator(const std::string& name);
+
+}  // namespace wb

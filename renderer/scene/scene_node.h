@@ -18,6 +18,7 @@ struct SceneNode {
     std::string category;  // scene, integrator, sensor, film, rfilter, sampler, shape, bsdf, emitter, test
     std::string type;      // canonical plugin name
     std::string id;        // optional, for references
+    std::string name;      // optional role inside the parent (Mitsuba's name="...")
     Properties props;
     std::vector<std::shared_ptr<SceneNode>> children;
 

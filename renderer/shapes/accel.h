@@ -1,0 +1,29 @@
+// Ray queries on Embree 3: one device and one scene holding every shape;
+// a hit's geometry id is the shape's index.
+#pragma once
+
+#include "renderer/shapes/shape.h"
+
+#include <vector>
+
+namespace wb {
+
+class Accel {
+public:
+    explicit Accel(std::vector<const Shape*> shapes);
+    ~Accel();
+    Accel(const Accel&) = delete;
+    Accel& operator=(const Accel&) = delete;
+
+    // Nearest hit with t in (ray.tmin, ray.tmax).
+    bool intersect(const Ray3f& ray, Intersection& its) const;
+    // Any hit with t in (ray.tmin, ray.tmax).
+    bool occluded(const Ray3f& ray) const;
+
+private:
+    std::vector<const Shape*> shapes_;
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+};
+
+}  // namespace wb

@@ -1,0 +1,139 @@
+#include "renderer/shapes/mesh.h"
+
+#include <algorithm>
+
+namespace wb {
+namespace {
+
+template <typename T>
+T interpolate(const std::vector<T>& values, const std::array<uint32_t, 3>& tri, float b1, float b2) {
+    return (1.0f - b1 - b2) * values[tri[0]] + b1 * values[tri[1]] + b2 * values[tri[2]];
+}
+
+void validate(const MeshData& data, const std::string& name, const SourceLocation& where) {
+    auto fail = [&](const std::string& what) { throw InputError(where.file, where.line, fmt::format("mesh '{}': {}", name, what)); };
+    if (data.triangles.empty()) fail("has no triangles: expected at least one face");
+    for (std::size_t i = 0; i < data.positions.size(); ++i)
+        if (!data.positions[i].allFinite()) fail(fmt::format("vertex {} is not finite (NaN or infinite coordinates)", i));
+    for (const auto& tri : data.triangles)
+        for (uint32_t index : tri)
+            if (index >= data.positions.size()) fail(fmt::format("a face refers to vertex {} of {}", index, data.positions.size()));
+    if (!data.normals.empty() && data.normals.size() != data.positions.size()) fail("needs one normal per vertex");
+    if (!data.uvs.empty() && data.uvs.size() != data.positions.size()) fail("needs one uv per vertex");
+}
+
+}  // namespace
+
+TriangleMesh::TriangleMesh(MeshData data, const MeshOptions& options, std::string name, const SourceLocation& where)
+    : data_(std::move(data)), flip_normals_(options.flip_normals), name_(std::move(name)) {
+    validate(data_, name_, where);
+    if (options.face_normals) data_.normals.clear();
+    for (Point3f& p : data_.positions) {
+        p = options.to_world.apply_point(p);
+        bbox_.expand_by(p);
+    }
+    for (Normal3f& n : data_.normals) {
+        n = options.to_world.apply_normal(n);
+        const float length = n.norm();
+        // A zero normal in the file: fall back on flat shading.
+        if (!(length > 0.0f) || !n.allFinite()) {
+            warn("{}:{}: mesh '{}' has zero or invalid vertex normals; using face normals", where.file, where.line, name_);
+            data_.normals.clear();
+            break;
+        }
+        n /= length;
+    }
+
+    area_cdf_.reserve(data_.triangles.size());
+    double sum = 0.0;
+    for (std::size_t i = 0; i < data_.triangles.size(); ++i) {
+        sum += triangle_area(i);
+        area_cdf_.push_back(static_cast<float>(sum));
+    }
+    total_area_ = static_cast<float>(sum);
+    if (!(total_area_ > 0.0f) || !std::isfinite(total_area_))
+        throw InputError(where.file, where.line, fmt::format("mesh '{}' has no surface area: every triangle is degenerate", name_));
+    for (float& c : area_cdf_) c = static_cast<float>(c / sum);
+    area_cdf_.back() = 1.0f;
+}
+
+float TriangleMesh::triangle_area(std::size_t i) const {
+    const auto& tri = data_.triangles[i];
+    const auto& p = data_.positions;
+    return 0.5f * (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).norm();
+}
+
+Normal3f TriangleMesh::face_normal(uint32_t prim) const {
+    const auto& tri = data_.triangles[prim];
+    const auto& p = data_.positions;
+    const Normal3f n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
+    return flip_normals_ ? Normal3f(-n) : n;
+}
+
+Normal3f TriangleMesh::shading_normal(uint32_t prim, float b1, float b2) const {
+    if (data_.normals.empty()) return face_normal(prim);
+    const Normal3f n = interpolate(data_.normals, data_.triangles[prim], b1, b2).normalized();
+    return flip_normals_ ? Normal3f(-n) : n;
+}
+
+Point2f TriangleMesh::uv_at(uint32_t prim, float b1, float b2) const {
+    // Without texture coordinates the barycentrics serve, as in Mitsuba.
+    if (data_.uvs.empty()) return {b1, b2};
+    return interpolate(data_.uvs, data_.triangles[prim], b1, b2);
+}
+
+PositionSample TriangleMesh::sample_position(const Point2f& u) const {
+    // Pick a triangle with probability proportional to its area, then reuse
+    // the rescaled variate inside it.
+    const auto it = std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u.x());
+    const auto prim = static_cast<uint32_t>(std::min<std::ptrdiff_t>(it - area_cdf_.begin(), area_cdf_.size() - 1));
+    const float lo = prim == 0 ? 0.0f : area_cdf_[prim - 1];
+    const float width = area_cdf_[prim] - lo;
+    const float u1 = std::clamp(width > 0.0f ? (u.x() - lo) / width : 0.0f, 0.0f, OneMinusEpsilon);
+
+    // Uniform barycentrics: weights 1 - sqrt(u1) and u2 sqrt(u1) for two of
+    // the vertices (Osada et al. 2002, "Shape Distributions", eq. 1).
+    const float su = std::sqrt(u1);
+    const float b1 = 1.0f - su, b2 = u.y() * su;
+    const auto& tri = data_.triangles[prim];
+    PositionSample s;
+    s.p = interpolate(data_.positions, tri, b1, b2);
+    s.n = shading_normal(prim, b1, b2);
+    s.uv = uv_at(prim, b1, b2);
+    s.pdf = 1.0f / total_area_;
+    return s;
+}
+
+RTCGeometry TriangleMesh::create_embree_geometry(RTCDevice device) const {
+    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                 3 * sizeof(float), data_.positions.size()));
+    for (std::size_t i = 0; i < data_.positions.size(); ++i)
+        for (int k = 0; k < 3; ++k) vertices[3 * i + k] = data_.positions[i][k];
+    auto* indices = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(uint32_t), data_.triangles.size()));
+    for (std::size_t i = 0; i < data_.triangles.size(); ++i)
+        for (int k = 0; k < 3; ++k) indices[3 * i + k] = data_.triangles[i][k];
+    rtcCommitGeometry(geometry);
+    return geometry;
+}
+
+void TriangleMesh::fill_intersection(const Ray3f& ray, float t, uint32_t prim, const Point2f& barycentric,
+                                     Intersection& its) const {
+    (void)ray;
+    const float b1 = barycentric.x(), b2 = barycentric.y();
+    // Interpolating the vertices is more accurate than o + t d.
+    its.t = t;
+    its.p = interpolate(data_.positions, data_.triangles[prim], b1, b2);
+    its.uv = uv_at(prim, b1, b2);
+    its.geometric = Frame(face_normal(prim));
+    its.shading = Frame(shading_normal(prim, b1, b2));
+    its.shape = this;
+}
+
+std::string TriangleMesh::to_string() const {
+    return fmt::format("TriangleMesh['{}', {} triangles, {} vertices, area {}{}]", name_, triangle_count(),
+                       vertex_count(), total_area_, has_vertex_normals() ? ", vertex normals" : "");
+}
+
+}  // namespace wb

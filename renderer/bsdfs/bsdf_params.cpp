@@ -1,0 +1,55 @@
+#include "renderer/bsdfs/bsdf_params.h"
+
+namespace wb {
+
+Color3f read_albedo(const Properties& props, const std::string& name, const Color3f& def) {
+    const Color3f c = props.get_color(name, def);
+    if (!c.allFinite() || (c < 0.0f).any() || (c > 1.0f).any())
+        props.fail(name, fmt::format("property '{}' = ({}, {}, {}): expected finite components in [0, 1]", name,
+                                     c.x(), c.y(), c.z()));
+    return c;
+}
+
+namespace {
+
+float read_positive(const Properties& props, const std::string& name, float def) {
+    const float v = props.get_float(name, def);
+    if (!std::isfinite(v) || v <= 0.0f)
+        props.fail(name, fmt::format("property '{}' = {}: expected a finite roughness > 0", name, v));
+    return v;
+}
+
+}  // namespace
+
+float read_alpha(const Properties& props, float def) {
+    float alpha = read_positive(props, "alpha", def);
+    if (props.has("alpha_u") || props.has("alpha_v")) {
+        const float u = read_positive(props, "alpha_u", alpha);
+        const float v = read_positive(props, "alpha_v", alpha);
+        if (u != v) props.fail("alpha_u", "anisotropic roughness (alpha_u != alpha_v) is not supported");
+        alpha = u;
+    }
+    if (alpha < MinAlpha) {
+        const SourceLocation at = props.location_of("alpha");
+        warn("{}:{}: alpha = {} is below {} and was clamped", at.file, at.line, alpha, MinAlpha);
+        alpha = MinAlpha;
+    }
+    return alpha;
+}
+
+MicrofacetType read_distribution(const Properties& props, MicrofacetType def) {
+    const std::string name = props.get_string("distribution", to_string(def));
+    if (name == "beckmann") return MicrofacetType::Beckmann;
+    if (name == "ggx") return MicrofacetType::GGX;
+    props.fail("distribution", fmt::format("unknown distribution '{}': expected 'beckmann' or 'ggx'", name));
+}
+
+void require_material_none(const Properties& props) {
+    const std::string material = props.get_string("material", "none");
+    if (material != "none")
+        props.fail("material", fmt::format("conductor material '{}' is not supported: only material=\"none\" "
+                                           "(a perfect reflector) is",
+                                           material));
+}
+
+}  // namespace wb

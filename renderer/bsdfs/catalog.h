@@ -1,0 +1,52 @@
+// The catalogue of BSDF types: every type name create_bsdf() knows, with a
+// one-line description and a default parameter set, so that the validation
+// engine and the GUI can enumerate them. Zoo entries (deliberately wrong
+// variants) also say what the bug is and which check is expected to catch it.
+#pragma once
+
+#include "renderer/bsdfs/bsdf.h"
+#include "renderer/scene/scene_node.h"
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace wb {
+
+struct BSDFParam {
+    std::string name;
+    Properties::Value value;
+};
+
+struct BSDFCatalogEntry {
+    using Create = std::unique_ptr<BSDF> (*)(const SceneNode& node);
+
+    std::string type;         // "roughdielectric", "zoo/diffuse_uniform_pdf"
+    std::string description;  // one line
+    std::vector<BSDFParam> defaults;
+    std::string child_type;  // nested BSDF for wrappers (twosided), else empty
+    Create create = nullptr;
+    // Zoo entries only.
+    bool zoo = false;
+    std::string bug;        // one line: the mistake reproduced
+    std::string caught_by;  // "chi2" or "consistency"
+    float theta_deg = 30.0f;  // an incidence angle at which the bug shows
+};
+
+const std::vector<BSDFCatalogEntry>& bsdf_catalog();
+// nullptr when the type is unknown.
+const BSDFCatalogEntry* find_bsdf_entry(const std::string& type);
+// Comma-separated list of the known type names (for error messages).
+std::string known_bsdf_types();
+
+// A scene node for `type` with the catalogue defaults, overridden by
+// `overrides` given as text like on a command line: "true"/"false" are
+// booleans, numbers are floats, "r,g,b" is a colour, anything else a string.
+// Wrappers get their catalogue child. Unknown types are input errors.
+SceneNode make_bsdf_node(const std::string& type,
+                         const std::vector<std::pair<std::string, std::string>>& overrides = {});
+// Parses one value as described above.
+Properties::Value parse_param_value(const std::string& text);
+
+}  // namespace wb

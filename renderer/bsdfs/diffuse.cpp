@@ -1,0 +1,43 @@
+#include "renderer/bsdfs/diffuse.h"
+
+#include "renderer/bsdfs/bsdf_params.h"
+#include "renderer/bsdfs/shading.h"
+#include "renderer/warps/warps.h"
+
+namespace wb {
+namespace {
+
+bool both_above(const BSDFQuery& rec) { return rec.wi.z() > 0.0f && rec.wo.z() > 0.0f; }
+
+}  // namespace
+
+Diffuse::Diffuse(const SceneNode& node) : Diffuse(read_albedo(node.props, "reflectance", Color3f::Constant(0.5f))) {}
+
+Color3f Diffuse::eval(const BSDFQuery& rec) const {
+    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
+    // Lambert: f = R / pi
+    return reflectance_ * InvPi;
+}
+
+float Diffuse::pdf(const BSDFQuery& rec) const {
+    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
+    return warp::square_to_cosine_hemisphere_pdf(rec.wo);
+}
+
+BSDFSample Diffuse::sample(BSDFQuery& rec, float, const Point2f& u) const {
+    if (rec.wi.z() <= 0.0f) return no_sample(rec);
+    rec.wo = warp::square_to_cosine_hemisphere(u);
+    rec.measure = Measure::SolidAngle;
+    rec.lobe = Lobe::DiffuseReflection;
+    rec.eta = 1.0f;
+    const float pdf = warp::square_to_cosine_hemisphere_pdf(rec.wo);
+    if (pdf <= 0.0f) return no_sample(rec);
+    // (R / pi) cos / (cos / pi) = R
+    return {reflectance_, pdf};
+}
+
+std::string Diffuse::to_string() const {
+    return fmt::format("diffuse(reflectance=[{}, {}, {}])", reflectance_.x(), reflectance_.y(), reflectance_.z());
+}
+
+}  // namespace wb

@@ -1,0 +1,33 @@
+// Small geometric helpers shared by the BSDFs (local frame, normal = +z).
+#pragma once
+
+#include "renderer/bsdfs/bsdf.h"
+
+namespace wb {
+
+// Mirror direction of w about the normal m (w and the result point away).
+inline Vector3f reflect(const Vector3f& w, const Vector3f& m) { return 2.0f * w.dot(m) * m - w; }
+// Mirror direction about +z.
+inline Vector3f reflect_z(const Vector3f& w) { return {-w.x(), -w.y(), w.z()}; }
+
+// Refraction of w through the normal m, given the cosine of the refracted
+// direction with m (signed: opposite side of w) and eta_ti = eta_i / eta_t
+// (Walter et al. 2007, eq. 40, with w pointing away from the surface).
+inline Vector3f refract(const Vector3f& w, const Vector3f& m, float cos_theta_t, float eta_ti) {
+    return m * (w.dot(m) * eta_ti + cos_theta_t) - w * eta_ti;
+}
+
+// A sample that failed: zero weight and pdf, nothing chosen.
+inline BSDFSample no_sample(BSDFQuery& rec) {
+    rec.lobe = Lobe::None;
+    rec.eta = 1.0f;
+    return {};
+}
+
+// Directions a Dirac lobe answers to: the query's wo must be the lobe's
+// direction up to float round-off of the formulas that produced it.
+inline bool matches_delta(const Vector3f& wo, const Vector3f& expected) {
+    return wo.dot(expected) > 1.0f - 1e-5f;
+}
+
+}  // namespace wb

@@ -1,0 +1,173 @@
+#include "renderer/warps/microfacet.h"
+
+#include "renderer/warps/erf_inverse.h"
+
+#include <fmt/format.h>
+
+namespace wb {
+namespace {
+
+constexpr double SqrtPi = 1.77245385090551602730;
+
+float sin2_of(const Vector3f& v) { return v.x() * v.x() + v.y() * v.y(); }
+
+// Unit normal from a microfacet slope: m ∝ (-slope_x, -slope_y, 1).
+Vector3f normal_from_slope(double sx, double sy) {
+    return Vector3f(static_cast<float>(-sx), static_cast<float>(-sy), 1.0f).normalized();
+}
+
+// Heitz and d'Eon 2014, appendix: for the unit Beckmann distribution seen
+// from theta (cos c, sin s) the marginal density of the slope x is
+//   exp(-x^2)/sqrt(pi) (c - x s)  on x < c/s,
+// whose antiderivative (unnormalised CDF) is
+//   c (1 + erf x) / 2 + s exp(-x^2) / (2 sqrt(pi)).
+double beckmann_visible_slope_cdf(double x, double c, double s) {
+    return 0.5 * c * std::erfc(-x) + s * std::exp(-x * x) / (2.0 * SqrtPi);
+}
+
+// Inverts the CDF above by Newton steps safeguarded with bisection.
+double sample_beckmann_visible_slope_x(double c, double s, double u) {
+    constexpr double Bound = 8.0;  // exp(-64): beyond float resolution
+    double lo = -Bound;
+    double hi = s > 0.0 ? std::min(c / s, Bound) : Bound;
+    const double target = u * beckmann_visible_slope_cdf(hi, c, s);
+    double x = std::clamp(erf_inverse(2.0 * u - 1.0), lo, hi);
+    for (int i = 0; i < 100; ++i) {
+        const double f = beckmann_visible_slope_cdf(x, c, s) - target;
+        if (f == 0.0) break;
+        (f > 0.0 ? hi : lo) = x;
+        const double density = std::exp(-x * x) / SqrtPi * (c - x * s);
+        double next = density > 0.0 ? x - f / density : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        const bool converged = std::abs(next - x) <= 1e-9 * (1.0 + std::abs(x));
+        x = next;
+        if (converged || hi - lo <= 1e-12) break;
+    }
+    return x;
+}
+
+}  // namespace
+
+const char* to_string(MicrofacetType type) { return type == MicrofacetType::Beckmann ? "beckmann" : "ggx"; }
+
+float MicrofacetDistribution::D(const Vector3f& m) const {
+    if (m.z() <= 0.0f) return 0.0f;
+    const float a2 = alpha_ * alpha_;
+    const float cos2 = m.z() * m.z();
+    if (type_ == MicrofacetType::Beckmann) {
+        // Walter et al. 2007, eq. 25: exp(-tan^2 / a^2) / (pi a^2 cos^4)
+        const float exponent = sin2_of(m) / (cos2 * a2);
+        if (exponent > 100.0f) return 0.0f;
+        return std::exp(-exponent) / (Pi * a2 * cos2 * cos2);
+    }
+    // Walter et al. 2007, eq. 33, rewritten as a^2 / (pi (sin^2 + a^2 cos^2)^2)
+    // so that no tan is needed and tiny alpha keeps its precision.
+    const float denom = sin2_of(m) + a2 * cos2;
+    return a2 / (Pi * denom * denom);
+}
+
+float MicrofacetDistribution::Lambda(const Vector3f& v) const {
+    const float sin2 = sin2_of(v);
+    if (sin2 == 0.0f) return 0.0f;
+    if (v.z() == 0.0f) return Infinity;
+    if (type_ == MicrofacetType::GGX) {
+        // Heitz 2014, eq. 72: (-1 + sqrt(1 + a^2 tan^2)) / 2, written without cancellation.
+        const float x = alpha_ * alpha_ * sin2 / (v.z() * v.z());
+        return 0.5f * x / (1.0f + std::sqrt(1.0f + x));
+    }
+    // Heitz 2014, eq. 71 with a = 1 / (alpha tan): (erf(a) - 1)/2 + exp(-a^2)/(2 a sqrt(pi)).
+    const double a = std::abs(v.z()) / (alpha_ * std::sqrt(static_cast<double>(sin2)));
+    if (a > 25.0) return 0.0f;
+    return static_cast<float>(0.5 * (std::exp(-a * a) / (a * SqrtPi) - std::erfc(a)));
+}
+
+float MicrofacetDistribution::exact_G1(const Vector3f& v, const Vector3f& m) const {
+    if (v.dot(m) * v.z() <= 0.0f) return 0.0f;
+    return 1.0f / (1.0f + Lambda(v));
+}
+
+float MicrofacetDistribution::G1(const Vector3f& v, const Vector3f& m) const {
+    if (type_ == MicrofacetType::GGX || g1_ == SmithG1::Exact) return exact_G1(v, m);
+    if (v.dot(m) * v.z() <= 0.0f) return 0.0f;
+    const float sin2 = sin2_of(v);
+    if (sin2 == 0.0f) return 1.0f;
+    // Walter et al. 2007, eq. 27 with a = 1 / (alpha tan theta_v).
+    const float a = std::abs(v.z()) / (alpha_ * std::sqrt(sin2));
+    if (a >= 1.6f) return 1.0f;
+    const float a2 = a * a;
+    return (3.535f * a + 2.181f * a2) / (1.0f + 2.276f * a + 2.577f * a2);
+}
+
+float MicrofacetDistribution::G(const Vector3f& wi, const Vector3f& wo, const Vector3f& m) const {
+    return G1(wi, m) * G1(wo, m);
+}
+
+Vector3f MicrofacetDistribution::sample(const Point2f& u) const {
+    const float a2 = alpha_ * alpha_;
+    // Walter et al. 2007: Beckmann eq. 28, tan^2 = -a^2 log(1 - u);
+    // GGX eq. 35 in tangent form, tan^2 = a^2 u / (1 - u).
+    const float tan2 = type_ == MicrofacetType::Beckmann ? -a2 * std::log1p(-u.x()) : a2 * u.x() / (1.0f - u.x());
+    const float cos_theta = 1.0f / std::sqrt(1.0f + tan2);
+    const float sin_theta = std::sqrt(tan2) * cos_theta;
+    const float phi = 2.0f * Pi * u.y();
+    return {sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta};
+}
+
+float MicrofacetDistribution::pdf(const Vector3f& m) const { return m.z() > 0.0f ? D(m) * m.z() : 0.0f; }
+
+Point2f MicrofacetDistribution::invert(const Vector3f& m) const {
+    const float a2 = alpha_ * alpha_;
+    const float tan2 = sin2_of(m) / (m.z() * m.z());
+    const float ux = type_ == MicrofacetType::Beckmann ? -std::expm1(-tan2 / a2) : tan2 / (a2 + tan2);
+    float phi = std::atan2(m.y(), m.x());
+    if (phi < 0.0f) phi += 2.0f * Pi;
+    return {ux, phi * Inv2Pi};
+}
+
+Vector3f MicrofacetDistribution::sample_visible(const Vector3f& wi, const Point2f& u) const {
+    return type_ == MicrofacetType::GGX ? sample_visible_ggx(wi, u) : sample_visible_beckmann(wi, u);
+}
+
+float MicrofacetDistribution::pdf_visible(const Vector3f& wi, const Vector3f& m) const {
+    if (wi.z() <= 0.0f) return 0.0f;
+    // Heitz and d'Eon 2014, eq. 2: D_wi(m) = G1(wi, m) max(0, wi.m) D(m) / cos(theta_i)
+    return exact_G1(wi, m) * std::max(0.0f, wi.dot(m)) * D(m) / wi.z();
+}
+
+Vector3f MicrofacetDistribution::sample_visible_beckmann(const Vector3f& wi, const Point2f& u) const {
+    // Stretch wi to the alpha = 1 configuration (Heitz and d'Eon 2014, sec. 4.1).
+    const Vector3f ws = Vector3f(alpha_ * wi.x(), alpha_ * wi.y(), std::max(wi.z(), 0.0f)).normalized();
+    const double sin_t = std::hypot(static_cast<double>(ws.x()), static_cast<double>(ws.y()));
+    const double cos_t = ws.z();
+    const double slope_x = sample_beckmann_visible_slope_x(cos_t, sin_t, u.x());
+    // The unit Beckmann slope distribution is separable: y ~ N(0, 1/2).
+    const double slope_y = erf_inverse(2.0 * u.y() - 1.0);
+    const double cos_phi = sin_t > 0.0 ? ws.x() / sin_t : 1.0;
+    const double sin_phi = sin_t > 0.0 ? ws.y() / sin_t : 0.0;
+    // Rotate back to phi_i and unstretch (sec. 4.1, steps 3-4).
+    const double sx = alpha_ * (cos_phi * slope_x - sin_phi * slope_y);
+    const double sy = alpha_ * (sin_phi * slope_x + cos_phi * slope_y);
+    return normal_from_slope(sx, sy);
+}
+
+Vector3f MicrofacetDistribution::sample_visible_ggx(const Vector3f& wi, const Point2f& u) const {
+    // Heitz 2018, "Sampling the GGX Distribution of Visible Normals", listing 1.
+    const Vector3f vh = Vector3f(alpha_ * wi.x(), alpha_ * wi.y(), std::max(wi.z(), 0.0f)).normalized();
+    const float len2 = vh.x() * vh.x() + vh.y() * vh.y();
+    const Vector3f t1 = len2 > 0.0f ? Vector3f(-vh.y(), vh.x(), 0.0f) / std::sqrt(len2) : Vector3f(1, 0, 0);
+    const Vector3f t2 = vh.cross(t1);
+    const float r = std::sqrt(u.x());
+    const float phi = 2.0f * Pi * u.y();
+    const float p1 = r * std::cos(phi);
+    const float s = 0.5f * (1.0f + vh.z());
+    // Warp the disk so that its lower half shrinks with the projected hemisphere.
+    const float p2 = (1.0f - s) * safe_sqrt(1.0f - p1 * p1) + s * r * std::sin(phi);
+    const Vector3f nh = p1 * t1 + p2 * t2 + safe_sqrt(1.0f - p1 * p1 - p2 * p2) * vh;
+    return Vector3f(alpha_ * nh.x(), alpha_ * nh.y(), std::max(nh.z(), 0.0f)).normalized();
+}
+
+std::string MicrofacetDistribution::to_string() const {
+    return fmt::format("{}(alpha={})", wb::to_string(type_), alpha_);
+}
+
+}  // namespace wb

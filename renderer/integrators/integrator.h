@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace wb {
 
@@ -25,5 +26,7 @@ public:
 // From a scene-file node (canonical names) or from a bare name (--integrator).
 std::unique_ptr<Integrator> create_integrator(const SceneNode& node);
 std::unique_ptr<Integrator> create_integrator(const std::string& name);
+// Canonical names create_integrator accepts, for help texts.
+std::vector<std::string> integrator_names();
 
 }  // namespace wb

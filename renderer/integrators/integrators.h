@@ -1,0 +1,12 @@
+// Constructors of the individual integrators, used by create_integrator
+// (integrator.cpp). Each reads its parameters in canonical names.
+#pragma once
+
+#include "renderer/integrators/integrator.h"
+
+namespace wb {
+
+std::unique_ptr<Integrator> make_normals_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_depth_integrator(const Properties& props);
+
+}  // namespace wb

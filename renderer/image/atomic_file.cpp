@@ -1,0 +1,46 @@
+#include "renderer/image/atomic_file.h"
+
+#include "renderer/core/log.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+namespace wb {
+namespace {
+
+// Creates an empty, uniquely named file `path.tmp-XXXXXX` and returns its name.
+std::string make_temporary_beside(const std::string& path) {
+    std::string pattern = path + ".tmp-XXXXXX";
+    std::vector<char> buffer(pattern.begin(), pattern.end());
+    buffer.push_back('\0');
+    const int fd = mkstemp(buffer.data());
+    if (fd < 0) throw InputError(path, 0, fmt::format("cannot create output file: {}", std::strerror(errno)));
+    // mkstemp makes the file private (0600); outputs are ordinary files.
+    fchmod(fd, 0644);
+    close(fd);
+    return buffer.data();
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
+    const std::string temp = make_temporary_beside(path);
+    try {
+        write(temp);
+    } catch (...) {
+        std::remove(temp.c_str());
+        throw;
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+        const int error = errno;
+        std::remove(temp.c_str());
+        throw InputError(path, 0, fmt::format("cannot write output file: {}", std::strerror(error)));
+    }
+}
+
+}  // namespace wb

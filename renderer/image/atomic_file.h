@@ -1,0 +1,17 @@
+// Writing output files so that readers never see a half-written one: the
+// content goes to a temporary file beside the destination, which is renamed
+// over it only once complete. On any failure the temporary is removed and
+// the destination is left as it was.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace wb {
+
+// Calls write(temp_path) to produce the file, then renames it to `path`.
+// Throws InputError naming `path` when the directory is not writable;
+// exceptions thrown by `write` propagate after the cleanup.
+void write_file_atomically(const std::string& path, const std::function<void(const std::string& temp_path)>& write);
+
+}  // namespace wb

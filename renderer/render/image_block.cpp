@@ -1,0 +1,42 @@
+#include "renderer/render/image_block.h"
+
+#include <cmath>
+
+namespace wb {
+
+int ImageBlock::margin_for(const ReconstructionFilter& filter) {
+    // A sample in pixel [i, i + 1) reaches pixel j when |j + 1/2 - p| <= r,
+    // i.e. j >= i - (r - 1/2); floor(r + 1/2) > r - 1/2 covers the equality.
+    return static_cast<int>(std::floor(filter.radius() + 0.5f));
+}
+
+ImageBlock::ImageBlock(const Point2i& tile_offset, const Vector2i& tile_size, const ReconstructionFilter& filter)
+    : filter_(filter),
+      offset_(tile_offset - Point2i::Constant(margin_for(filter))),
+      size_(tile_size + Vector2i::Constant(2 * margin_for(filter))),
+      pixels_(static_cast<size_t>(size_.x()) * static_cast<size_t>(size_.y())) {}
+
+void ImageBlock::clear() { std::fill(pixels_.begin(), pixels_.end(), WeightedWelford{}); }
+
+void ImageBlock::put(const Point2f& film, const Color3f& value) {
+    // Block-relative position; pixel i has its centre at i + 1/2.
+    const Point2f p = film - offset_.cast<float>() - Point2f::Constant(0.5f);
+    const float r = filter_.radius();
+    const int x0 = std::max(0, static_cast<int>(std::ceil(p.x() - r)));
+    const int x1 = std::min(size_.x() - 1, static_cast<int>(std::floor(p.x() + r)));
+    const int y0 = std::max(0, static_cast<int>(std::ceil(p.y() - r)));
+    const int y1 = std::min(size_.y() - 1, static_cast<int>(std::floor(p.y() + r)));
+    if (x0 > x1 || y0 > y1) return;
+
+    weights_x_.resize(static_cast<size_t>(x1 - x0 + 1));
+    weights_y_.resize(static_cast<size_t>(y1 - y0 + 1));
+    for (int x = x0; x <= x1; ++x) weights_x_[x - x0] = filter_.eval(static_cast<float>(x) - p.x());
+    for (int y = y0; y <= y1; ++y) weights_y_[y - y0] = filter_.eval(static_cast<float>(y) - p.y());
+
+    // Separable filter: w(dx, dy) = f(dx) f(dy).
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x)
+            pixels_[index(x, y)].add(value, static_cast<double>(weights_x_[x - x0]) * weights_y_[y - y0]);
+}
+
+}  // namespace wb

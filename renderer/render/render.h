@@ -1,0 +1,61 @@
+// Tiled, progressive, parallel rendering.
+//
+// The image is cut into 32x32 tiles and rendered in passes of a few samples
+// per pixel each. In a pass every tile renders into its own ImageBlock (in
+// parallel, oneTBB); then the blocks are merged into the Film in tile-index
+// order. Sample j of pixel p is drawn from the sampler stream selected by
+// (p, j, seed) whatever the pass, tile or thread, so the image is
+// bit-identical for any thread count. The film is a valid, unbiased image
+// after every complete pass; cancelling keeps only the complete passes.
+#pragma once
+
+#include "renderer/core/sampler.h"
+#include "renderer/image/image.h"
+#include "renderer/render/filter.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace wb {
+
+class Scene;
+
+struct RenderOptions {
+    uint32_t spp = 16;
+    uint64_t seed = 0;
+    int threads = 0;            // 0: all hardware threads
+    uint32_t spp_per_pass = 0;  // 0: automatic (about 16 passes)
+    int tile_size = 32;
+    bool with_variance = true;  // add variance.R/G/B and n_eff channels
+    // Checked before each tile; once set, the pass in flight is dropped.
+    const std::atomic<bool>* cancel = nullptr;
+    // Fraction of all samples done, called (serialised) after each tile.
+    std::function<void(double)> progress;
+};
+
+struct RenderResult {
+    Image image;  // R, G, B [, variance.R, variance.G, variance.B, n_eff]
+    uint32_t spp = 0;  // samples per pixel actually in `image` (complete passes)
+    double seconds = 0;
+    double samples_per_second = 0;
+    bool partial = false;  // cancelled before all requested samples were taken
+    uint64_t invalid_samples = 0;  // NaN or infinite radiance, left out of the image
+};
+
+// What is rendered: the film size, the reconstruction filter, and an
+// estimate of the radiance through film position `film` (in pixels, (0, 0)
+// top-left) using `sampler`, already positioned at the pixel sample.
+struct RenderTask {
+    Vector2i resolution;
+    const ReconstructionFilter* filter = nullptr;
+    std::function<Color3f(const Point2f& film, Sampler& sampler)> radiance;
+};
+
+RenderResult render(const RenderTask& task, const RenderOptions& options);
+
+// The scene's camera, filter and integrator.
+RenderResult render(const Scene& scene, const RenderOptions& options);
+
+}  // namespace wb

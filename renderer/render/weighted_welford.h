@@ -1,0 +1,84 @@
+// Running weighted mean and variance of colour samples, one per pixel.
+//
+// Samples x_i with filter weights w_i are folded in one at a time with
+// West's weighted form of Welford's update (West 1979, "Updating mean and
+// variance estimates: an improved method", eq. for the weighted case):
+//   W' = W + w,  mean' = mean + (w / W') (x - mean),
+//   M2' = M2 + w (x - mean) (x - mean').
+// Two partial states (e.g. of two image blocks) combine with the pairwise
+// rule of Chan, Golub and LeVeque 1979 ("Updating formulae and a pairwise
+// algorithm for computing sample variances"):
+//   W = Wa + Wb,  d = mean_b - mean_a,  mean = mean_a + d Wb / W,
+//   M2 = M2a + M2b + d^2 Wa Wb / W.
+// Accumulation is in double: these are statistics, and a pixel may collect
+// millions of samples.
+//
+// What the variance means: the pixel value is the weighted mean
+// m = sum w_i x_i / sum w_i. If the x_i are independent with variance s^2
+// then Var[m] = s^2 sum w_i^2 / (sum w_i)^2 = s^2 / n_eff with the effective
+// sample count n_eff = (sum w_i)^2 / sum w_i^2 (Kish). s^2 is estimated
+// without bias for such reliability weights by M2 / (W - sum w^2 / W).
+// variance_of_mean() returns that estimate of Var[m]. Filters with negative
+// lobes (Mitchell) make both only approximate; negative results are
+// clamped to zero.
+#pragma once
+
+#include "renderer/core/color.h"
+
+namespace wb {
+
+class WeightedWelford {
+public:
+    void add(const Color3f& x, double w) {
+        if (w == 0.0) return;
+        const Eigen::Array3d value = x.cast<double>();
+        weight_ += w;
+        weight_sq_ += w * w;
+        const Eigen::Array3d delta = value - mean_;
+        mean_ += (w / weight_) * delta;
+        m2_ += w * delta * (value - mean_);
+    }
+
+    void merge(const WeightedWelford& other) {
+        if (other.empty()) return;
+        if (empty()) {
+            *this = other;
+            return;
+        }
+        const double total = weight_ + other.weight_;
+        const Eigen::Array3d delta = other.mean_ - mean_;
+        m2_ += other.m2_ + delta.square() * (weight_ * other.weight_ / total);
+        mean_ += delta * (other.weight_ / total);
+        weight_ = total;
+        weight_sq_ += other.weight_sq_;
+    }
+
+    // No sample with non-zero weight yet.
+    bool empty() const { return weight_sq_ == 0.0; }
+    double weight() const { return weight_; }
+    double weight_sq() const { return weight_sq_; }
+    Color3f mean() const { return mean_.cast<float>(); }
+
+    double effective_count() const { return weight_sq_ > 0.0 ? weight_ * weight_ / weight_sq_ : 0.0; }
+
+    // Unbiased estimate of the variance of one sample (0 with fewer than two).
+    Eigen::Array3d sample_variance() const {
+        const double denominator = weight_ - weight_sq_ / weight_;
+        if (!(denominator > 0.0)) return Eigen::Array3d::Zero();
+        return (m2_ / denominator).max(0.0);
+    }
+
+    // Estimated variance of mean(): sample_variance() / effective_count().
+    Color3f variance_of_mean() const {
+        const double n = effective_count();
+        if (!(n > 0.0)) return Color3f::Zero();
+        return (sample_variance() / n).cast<float>();
+    }
+
+private:
+    double weight_ = 0.0, weight_sq_ = 0.0;
+    Eigen::Array3d mean_ = Eigen::Array3d::Zero();
+    Eigen::Array3d m2_ = Eigen::Array3d::Zero();
+};
+
+}  // namespace wb

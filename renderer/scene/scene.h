@@ -3,9 +3,9 @@
 
 #include "renderer/bsdfs/bsdf.h"
 #include "renderer/core/bbox.h"
-#include "renderer/core/frame.h"
 #include "renderer/integrators/integrator.h"
 #include "renderer/render/camera.h"
+#include "renderer/shapes/intersection.h"
 
 #include <map>
 #include <memory>
@@ -14,24 +14,12 @@
 
 namespace wb {
 
+class Accel;
 class Shape;
-class Emitter;
 
-struct Intersection {
-    float t = Infinity;
-    Point3f p{0, 0, 0};
-    Point2f uv{0, 0};
-    Frame shading;   // shading frame (interpolated normal when present)
-    Frame geometric; // geometric frame (true face normal)
-    const Shape* shape = nullptr;
-
-    Vector3f to_local(const Vector3f& d) const { return shading.to_local(d); }
-    Vector3f to_world(const Vector3f& d) const { return shading.to_world(d); }
-};
-
-// Render settings read from the scene file (sampler and film).
+// Render settings read from the scene file (the sensor's sampler).
 struct RenderSettings {
-    uint32_t spp = 16;
+    uint32_t spp = 4;  // Mitsuba's independent sampler default
     uint64_t seed = 0;
 };
 
@@ -40,28 +28,39 @@ public:
     Scene();
     ~Scene();
 
+    // Nearest hit with t in (ray.tmin, ray.tmax).
     bool intersect(const Ray3f& ray, Intersection& its) const;
+    // Whether anything lies on the ray with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;
 
     const Camera& camera() const { return *camera_; }
     const Integrator& integrator() const { return *integrator_; }
+    // Replaces the integrator (e.g. --integrator) and preprocesses it.
     void set_integrator(std::unique_ptr<Integrator> integrator);
     const RenderSettings& settings() const { return settings_; }
     RenderSettings& settings() { return settings_; }
     const std::vector<std::unique_ptr<Shape>>& shapes() const { return shapes_; }
+    // Every emitter declared in the file, in file order: area emitters (also
+    // reachable through Shape::area_emitter) and top-level ones. They are
+    // parsed and validated but not built yet.
+    const std::vector<std::shared_ptr<const SceneNode>>& emitter_nodes() const { return emitter_nodes_; }
     const BoundingBox3f& bbox() const { return bbox_; }
     const std::string& source_file() const { return source_file_; }
 
-    // Builds the scene from its parsed node tree.
-    static std::unique_ptr<Scene> build(const SceneNode& root);
+    // Builds the scene from its parsed node tree. A non-empty
+    // `integrator_override` replaces the file's integrator (which is then
+    // not built at all, so a file naming an integrator that does not exist
+    // yet still renders with --integrator).
+    static std::unique_ptr<Scene> build(const SceneNode& root, const std::string& integrator_override = "");
 
 private:
-    struct Accel;
+    friend class SceneBuilder;
     std::unique_ptr<Accel> accel_;
     std::unique_ptr<Camera> camera_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Shape>> shapes_;
     std::vector<std::unique_ptr<BSDF>> bsdfs_;
+    std::vector<std::shared_ptr<const SceneNode>> emitter_nodes_;
     RenderSettings settings_;
     BoundingBox3f bbox_;
     std::string source_file_;
@@ -74,6 +73,7 @@ using SceneDefines = std::map<std::string, std::string>;
 // The dialect is detected from the root element.
 std::shared_ptr<SceneNode> parse_scene_file(const std::string& path, const SceneDefines& defines = {});
 // parse_scene_file + Scene::build.
-std::unique_ptr<Scene> load_scene(const std::string& path, const SceneDefines& defines = {});
+std::unique_ptr<Scene> load_scene(const std::string& path, const SceneDefines& defines = {},
+                                  const std::string& integrator_override = "");
 
 }  // namespace wb

@@ -1,5 +1,7 @@
 #include "renderer/shapes/mesh.h"
 
+#include "renderer/warps/warps.h"
+
 #include <algorithm>
 
 namespace wb {
@@ -91,10 +93,8 @@ PositionSample TriangleMesh::sample_position(const Point2f& u) const {
     const float width = area_cdf_[prim] - lo;
     const float u1 = std::clamp(width > 0.0f ? (u.x() - lo) / width : 0.0f, 0.0f, OneMinusEpsilon);
 
-    // Uniform barycentrics: weights 1 - sqrt(u1) and u2 sqrt(u1) for two of
-    // the vertices (Osada et al. 2002, "Shape Distributions", eq. 1).
-    const float su = std::sqrt(u1);
-    const float b1 = 1.0f - su, b2 = u.y() * su;
+    const Point2f b = warp::square_to_uniform_triangle(Point2f(u1, u.y()));
+    const float b1 = b.x(), b2 = b.y();
     const auto& tri = data_.triangles[prim];
     PositionSample s;
     s.p = interpolate(data_.positions, tri, b1, b2);

@@ -1,5 +1,7 @@
 #include "renderer/shapes/sphere.h"
 
+#include "renderer/warps/warps.h"
+
 namespace wb {
 namespace {
 
@@ -94,11 +96,7 @@ PositionSample Sphere::surface_point(const Vector3f& direction_from_center) cons
 }
 
 PositionSample Sphere::sample_position(const Point2f& u) const {
-    // Uniform direction: z = 1 - 2 u1, phi = 2 pi u2 (Archimedes' hat-box theorem).
-    const float z = 1.0f - 2.0f * u.x();
-    const float r = safe_sqrt(1.0f - z * z);
-    const float phi = 2.0f * Pi * u.y();
-    return surface_point({r * std::cos(phi), r * std::sin(phi), z});
+    return surface_point(warp::square_to_uniform_sphere(u));
 }
 
 RTCGeometry Sphere::create_embree_geometry(RTCDevice device) const {

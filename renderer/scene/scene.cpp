@@ -1,0 +1,175 @@
+// Scene::build: turns the parsed node tree into renderer objects, checking
+// what the parsers could not (counts, required children, values).
+#include "renderer/scene/scene.h"
+
+#include "renderer/bsdfs/factory.h"
+#include "renderer/shapes/accel.h"
+#include "renderer/shapes/factory.h"
+
+#include <set>
+
+namespace wb {
+
+class SceneBuilder {
+public:
+    SceneBuilder(Scene& scene, const std::string& integrator_override)
+        : scene_(scene), integrator_override_(integrator_override) {}
+
+    void build(const SceneNode& root) {
+        if (root.category != "scene")
+            root.fail(fmt::format("expected a scene, but the root is a {} (<test> files are run by the validation "
+                                  "commands, not rendered)", root.category));
+        scene_.source_file_ = root.location().file;
+        build_sensor(single_child(root, "sensor", true));
+        build_integrator(single_child(root, "integrator", false));
+        for (const auto& node : root.children) {
+            if (node->category == "shape") build_shape(*node);
+            else if (node->category == "emitter") add_emitter(node);
+        }
+        std::vector<const Shape*> shapes;
+        for (const auto& shape : scene_.shapes_) {
+            scene_.bbox_.expand_by(shape->bbox());
+            shapes.push_back(shape.get());
+        }
+        scene_.accel_ = std::make_unique<Accel>(std::move(shapes));
+        scene_.integrator_->preprocess(scene_);
+        warn_unused_properties(root);
+    }
+
+private:
+    static const SceneNode* single_child(const SceneNode& parent, const std::string& category, bool required) {
+        const auto nodes = parent.children_of(category);
+        if (nodes.size() > 1)
+            nodes[1]->fail(fmt::format("a second {}: a {} takes at most one", category, parent.category));
+        if (nodes.empty() && required)
+            parent.fail(fmt::format("the {} has no {}: expected exactly one", parent.category, category));
+        return nodes.empty() ? nullptr : nodes[0].get();
+    }
+
+    void build_sensor(const SceneNode* sensor) {
+        scene_.camera_ = create_camera(*sensor);
+        const SceneNode* sampler = single_child(*sensor, "sampler", false);
+        if (!sampler) return;
+        if (sampler->type != "independent")
+            sampler->fail(fmt::format("unknown sampler type '{}': expected independent", sampler->type));
+        const int64_t spp = sampler->props.get_int("sample_count", 4);
+        if (spp <= 0 || spp > (int64_t{1} << 31))
+            sampler->props.fail("sample_count", fmt::format("sample_count {} is invalid: expected a positive number", spp));
+        const int64_t seed = sampler->props.get_int("seed", 0);
+        if (seed < 0) sampler->props.fail("seed", fmt::format("seed {} is invalid: expected zero or more", seed));
+        scene_.settings_.spp = static_cast<uint32_t>(spp);
+        scene_.settings_.seed = static_cast<uint64_t>(seed);
+    }
+
+    void build_integrator(const SceneNode* node) {
+        if (!integrator_override_.empty()) {
+            scene_.integrator_ = create_integrator(integrator_override_);
+            if (node) skipped_.insert(node);
+        } else if (node) {
+            scene_.integrator_ = create_integrator(*node);
+        } else {
+            // Mitsuba's default integrator.
+            scene_.integrator_ = create_integrator(std::string("path"));
+        }
+    }
+
+    void build_shape(const SceneNode& node) {
+        std::unique_ptr<Shape> shape = create_shape(node);
+        const SceneNode* bsdf = single_child(node, "bsdf", false);
+        shape->set_bsdf(bsdf ? bsdf_for(*bsdf) : default_bsdf());
+        if (const SceneNode* emitter = single_child(node, "emitter", false)) {
+            const auto shared = find_child(node, emitter);
+            shape->set_area_emitter({non_negative_color(*emitter, "radiance", std::nullopt), shared});
+            scene_.emitter_nodes_.push_back(shared);
+        }
+        scene_.shapes_.push_back(std::move(shape));
+    }
+
+    static std::shared_ptr<const SceneNode> find_child(const SceneNode& parent, const SceneNode* child) {
+        for (const auto& c : parent.children)
+            if (c.get() == child) return c;
+        return nullptr;
+    }
+
+    // Emitters are built by the light-transport code; here their parameters
+    // are only checked (and thereby marked as used).
+    void add_emitter(const std::shared_ptr<SceneNode>& node) {
+        if (node->type == "point") {
+            const Point3f position = node->props.get_vector("position", Point3f(0, 0, 0));
+            if (!position.allFinite()) node->props.fail("position", "the point emitter's position must be finite");
+            node->props.get_transform("to_world", Transform());
+            non_negative_color(*node, "intensity", Color3f::Ones());
+        } else if (node->type == "constant") {
+            non_negative_color(*node, "radiance", Color3f::Ones());
+        } else {
+            node->fail(fmt::format("unknown emitter type '{}' here: expected point or constant", node->type));
+        }
+        scene_.emitter_nodes_.push_back(node);
+    }
+
+    static Color3f non_negative_color(const SceneNode& node, const std::string& name, std::optional<Color3f> def) {
+        const Color3f c = def ? node.props.get_color(name, *def) : node.props.get_color(name);
+        if (!c.allFinite() || (c < 0.0f).any())
+            node.props.fail(name, fmt::format("{} '{}' must be finite and non-negative", node.category, name));
+        return c;
+    }
+
+    // Referenced BSDFs are built once and shared.
+    const BSDF* bsdf_for(const SceneNode& node) {
+        if (const auto it = built_bsdfs_.find(&node); it != built_bsdfs_.end()) return it->second;
+        scene_.bsdfs_.push_back(create_bsdf(node));
+        return built_bsdfs_[&node] = scene_.bsdfs_.back().get();
+    }
+
+    // Shapes without a BSDF are diffuse with reflectance 0.5, as in Mitsuba and Nori.
+    const BSDF* default_bsdf() {
+        if (!default_bsdf_) {
+            SceneNode node;
+            node.category = "bsdf";
+            node.type = "diffuse";
+            node.props.set("reflectance", Color3f(Color3f::Constant(0.5f)));
+            scene_.bsdfs_.push_back(create_bsdf(node));
+            default_bsdf_ = scene_.bsdfs_.back().get();
+        }
+        return default_bsdf_;
+    }
+
+    // One warning per property nobody read. BSDF nodes are reported by
+    // create_bsdf itself; nodes the build skipped are not reported.
+    void warn_unused_properties(const SceneNode& node) {
+        if (!visited_.insert(&node).second || skipped_.count(&node)) return;
+        if (!built_bsdfs_.count(&node))
+            node.props.warn_unqueried(node.type.empty() ? node.category : fmt::format("{} '{}'", node.category, node.type));
+        for (const auto& child : node.children) warn_unused_properties(*child);
+    }
+
+    Scene& scene_;
+    const std::string& integrator_override_;
+    std::map<const SceneNode*, const BSDF*> built_bsdfs_;
+    const BSDF* default_bsdf_ = nullptr;
+    std::set<const SceneNode*> visited_, skipped_;
+};
+
+Scene::Scene() = default;
+Scene::~Scene() = default;
+
+bool Scene::intersect(const Ray3f& ray, Intersection& its) const { return accel_->intersect(ray, its); }
+bool Scene::occluded(const Ray3f& ray) const { return accel_->occluded(ray); }
+
+void Scene::set_integrator(std::unique_ptr<Integrator> integrator) {
+    integrator_ = std::move(integrator);
+    integrator_->preprocess(*this);
+}
+
+std::unique_ptr<Scene> Scene::build(const SceneNode& root, const std::string& integrator_override) {
+    auto scene = std::make_unique<Scene>();
+    SceneBuilder(*scene, integrator_override).build(root);
+    return scene;
+}
+
+std::unique_ptr<Scene> load_scene(const std::string& path, const SceneDefines& defines,
+                                  const std::string& integrator_override) {
+    return Scene::build(*parse_scene_file(path, defines), integrator_override);
+}
+
+}  // namespace wb

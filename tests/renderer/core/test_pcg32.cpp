@@ -1,0 +1,64 @@
+#include "renderer/core/pcg32.h"
+#include "renderer/core/sampler.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace wb;
+
+TEST(PCG32, MatchesTheReferenceSequence) {
+    // pcg32-demo of the reference implementation (O'Neill), seeded with
+    // initstate 42, initseq 54: its first outputs.
+    PCG32 rng(42u, 54u);
+    const uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330, 0x83d2f293, 0xbfa4784b, 0xcbed606e};
+    for (uint32_t e : expected) EXPECT_EQ(rng.next_uint(), e);
+}
+
+TEST(PCG32, AdvanceJumpsLikeRepeatedSteps) {
+    PCG32 a(7, 3), b(7, 3);
+    for (int i = 0; i < 1000; ++i) a.next_uint();
+    b.advance(1000);
+    EXPECT_EQ(a, b);
+    EXPECT_EQ(a.next_uint(), b.next_uint());
+}
+
+TEST(PCG32, FloatsAreInUnitIntervalWithTheRightMean) {
+    PCG32 rng;
+    double sum = 0;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) {
+        const float f = rng.next_float();
+        ASSERT_GE(f, 0.0f);
+        ASSERT_LT(f, 1.0f);
+        sum += f;
+    }
+    // Standard error of the mean of U(0,1) over 1e5 draws is 9.1e-4.
+    EXPECT_NEAR(sum / n, 0.5, 5e-3);
+}
+
+TEST(PCG32, BoundedIntegersStayInRangeAndCoverIt) {
+    PCG32 rng(1, 2);
+    std::set<uint32_t> seen;
+    for (int i = 0; i < 1000; ++i) {
+        const uint32_t v = rng.next_uint(7);
+        ASSERT_LT(v, 7u);
+        seen.insert(v);
+    }
+    EXPECT_EQ(seen.size(), 7u);
+}
+
+TEST(IndependentSampler, SameTripleSameNumbersDifferentTripleDifferentNumbers) {
+    IndependentSampler a(16, 5), b(16, 5), c(16, 6);
+    a.start_pixel_sample({3, 4}, 2);
+    b.start_pixel_sample({3, 4}, 2);
+    c.start_pixel_sample({3, 4}, 2);
+    const float a1 = a.next_1d(), b1 = b.next_1d(), c1 = c.next_1d();
+    EXPECT_EQ(a1, b1);
+    EXPECT_NE(a1, c1);
+    b.start_pixel_sample({4, 3}, 2);
+    EXPECT_NE(a1, b.next_1d());
+    // Restarting reproduces the stream regardless of what came before.
+    a.start_pixel_sample({3, 4}, 2);
+    EXPECT_EQ(a.next_1d(), a1);
+}

@@ -1,0 +1,214 @@
+// Ray intersection of every shape through Embree, and area sampling.
+#include "renderer/core/pcg32.h"
+#include "renderer/shapes/accel.h"
+#include "renderer/shapes/mesh.h"
+#include "renderer/shapes/obj.h"
+#include "renderer/shapes/primitives.h"
+#include "renderer/shapes/sphere.h"
+#include "../scene/scene_test_util.h"
+
+using namespace wb;
+using namespace wb::test;
+
+namespace {
+
+std::unique_ptr<TriangleMesh> mesh(MeshData data, const MeshOptions& options = {}) {
+    return std::make_unique<TriangleMesh>(std::move(data), options, "test", SourceLocation{"test.xml", 7});
+}
+
+bool hit(const Shape& shape, const Ray3f& ray, Intersection& its) { return Accel({&shape}).intersect(ray, its); }
+
+}  // namespace
+
+TEST(Sphere, IntersectionIsExact) {
+    const Sphere sphere({1, 2, 3}, 0.5f, false);
+    Intersection its;
+    ASSERT_TRUE(hit(sphere, Ray3f({1, 2, 10}, {0, 0, -1}), its));
+    EXPECT_NEAR(its.t, 6.5f, 1e-5f);
+    EXPECT_TRUE(its.p.isApprox(Vector3f(1, 2, 3.5f)));
+    EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_EQ(its.shape, &sphere);
+
+    // An oblique hit: the normal is exactly (p - c) / r, the point on the surface.
+    const Vector3f d = Vector3f(-0.2f, -0.1f, -2.5f).normalized();
+    ASSERT_TRUE(hit(sphere, Ray3f({1.2f, 2.1f, 6}, d), its));
+    EXPECT_NEAR((its.p - sphere.center()).norm(), 0.5f, 1e-6f);
+    EXPECT_LT((its.shading.n - (its.p - sphere.center()) / 0.5f).norm(), 1e-5f);
+
+    // From inside, the far side is hit; a ray pointing away misses.
+    ASSERT_TRUE(hit(sphere, Ray3f({1, 2, 3}, {1, 0, 0}), its));
+    EXPECT_NEAR(its.t, 0.5f, 1e-6f);
+    EXPECT_FALSE(hit(sphere, Ray3f({1, 2, 10}, {0, 0, 1}), its));
+    // tmax before the sphere: no hit.
+    EXPECT_FALSE(hit(sphere, Ray3f({1, 2, 10}, {0, 0, -1}, 1e-4f, 6.0f), its));
+    EXPECT_TRUE(Accel({&sphere}).occluded(Ray3f({1, 2, 10}, {0, 0, -1})));
+    EXPECT_FALSE(Accel({&sphere}).occluded(Ray3f({1, 2, 10}, {0, 0, -1}, 1e-4f, 6.0f)));
+}
+
+TEST(Sphere, FlipNormalsPointsInward) {
+    const Sphere sphere({0, 0, 0}, 1.0f, true);
+    Intersection its;
+    ASSERT_TRUE(hit(sphere, Ray3f({0, 0, 5}, {0, 0, -1}), its));
+    EXPECT_LT((its.shading.n - Vector3f(0, 0, -1)).norm(), 1e-6f);
+}
+
+TEST(Sphere, AreaSamplingIsUniformOnTheSurface) {
+    const Sphere sphere({0, 1, 0}, 2.0f, false);
+    EXPECT_NEAR(sphere.area(), 16 * Pi, 1e-4f);
+    PCG32 rng;
+    Vector3f mean = Vector3f::Zero();
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+        const PositionSample s = sphere.sample_position({rng.next_float(), rng.next_float()});
+        ASSERT_NEAR((s.p - sphere.center()).norm(), 2.0f, 1e-5f);
+        ASSERT_LT((s.n - (s.p - sphere.center()) / 2.0f).norm(), 1e-5f);
+        ASSERT_FLOAT_EQ(s.pdf, 1.0f / sphere.area());
+        mean += s.p - sphere.center();
+    }
+    // Uniform on the sphere: each coordinate has mean 0 and sd 2/sqrt(3).
+    EXPECT_LT((mean / n).cwiseAbs().maxCoeff(), 0.05f);
+}
+
+TEST(Rectangle, IsTheUnitSquareInZ0FacingPlusZ) {
+    const auto rect = mesh(make_rectangle());
+    EXPECT_FLOAT_EQ(rect->area(), 4.0f);
+    Intersection its;
+    ASSERT_TRUE(hit(*rect, Ray3f({0.5f, -0.25f, 2}, {0, 0, -1}), its));
+    EXPECT_NEAR(its.t, 2.0f, 1e-6f);
+    EXPECT_LT((its.p - Vector3f(0.5f, -0.25f, 0)).norm(), 1e-6f);
+    EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_LT((its.shading.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_LT((its.uv - Point2f(0.75f, 0.375f)).norm(), 1e-6f);
+    EXPECT_FALSE(hit(*rect, Ray3f({1.01f, 0, 2}, {0, 0, -1}), its));
+}
+
+TEST(Rectangle, ToWorldAndFlipNormals) {
+    MeshOptions options;
+    options.to_world = Transform::scale({2, 3, 1}).then(Transform::rotate({1, 0, 0}, -90)).then(Transform::translate({0, 1, 0}));
+    options.flip_normals = true;
+    const auto rect = mesh(make_rectangle(), options);
+    EXPECT_NEAR(rect->area(), 24.0f, 1e-4f);
+    Intersection its;
+    // Rotating -90 degrees about x takes +z to +y: the plane y = 1, normal flipped to -y.
+    ASSERT_TRUE(hit(*rect, Ray3f({1.5f, 5, 2.5f}, {0, -1, 0}), its));
+    EXPECT_NEAR(its.t, 4.0f, 1e-5f);
+    EXPECT_LT((its.geometric.n - Vector3f(0, -1, 0)).norm(), 1e-6f);
+    EXPECT_LT((its.shading.n - Vector3f(0, -1, 0)).norm(), 1e-6f);
+}
+
+TEST(Cube, HasOutwardNormalsOnEveryFace) {
+    const auto cube = mesh(make_cube());
+    EXPECT_FLOAT_EQ(cube->area(), 24.0f);
+    EXPECT_EQ(cube->triangle_count(), 12u);
+    for (int axis = 0; axis < 3; ++axis)
+        for (float sign : {-1.0f, 1.0f}) {
+            Vector3f outward = Vector3f::Zero();
+            outward[axis] = sign;
+            Intersection its;
+            const Point3f origin = 4.0f * outward + Vector3f(0.1f, 0.2f, 0.3f).cwiseProduct(Vector3f::Ones() - outward.cwiseAbs());
+            ASSERT_TRUE(hit(*cube, Ray3f(origin, -outward), its));
+            EXPECT_NEAR(its.t, 3.0f, 1e-5f);
+            EXPECT_LT((its.geometric.n - outward).norm(), 1e-6f) << "axis " << axis << " sign " << sign;
+            EXPECT_LT((its.shading.n - outward).norm(), 1e-6f);
+        }
+}
+
+TEST(TriangleMesh, AreaCdfAndUniformSampling) {
+    // Two triangles of area 0.5 and 1.5.
+    MeshData data;
+    data.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {2, 0, 1}, {5, 0, 1}, {2, 1, 1}};
+    data.triangles = {{0, 1, 2}, {3, 4, 5}};
+    const auto m = mesh(data);
+    EXPECT_FLOAT_EQ(m->area(), 2.0f);
+    ASSERT_EQ(m->area_cdf().size(), 2u);
+    EXPECT_FLOAT_EQ(m->area_cdf()[0], 0.25f);
+    EXPECT_FLOAT_EQ(m->area_cdf()[1], 1.0f);
+    PCG32 rng;
+    int in_second = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+        const PositionSample s = m->sample_position({rng.next_float(), rng.next_float()});
+        ASSERT_FLOAT_EQ(s.pdf, 0.5f);
+        if (s.p.z() > 0.5f) {
+            ++in_second;
+            ASSERT_GE(s.p.x(), 2.0f);
+            ASSERT_LE((s.p.x() - 2.0f) / 3.0f + s.p.y(), 1.0f + 1e-5f);
+        } else {
+            ASSERT_LE(s.p.x() + s.p.y(), 1.0f + 1e-6f);
+        }
+    }
+    // P(second) = 0.75; the standard error over 2e4 draws is 0.003.
+    EXPECT_NEAR(in_second / double(n), 0.75, 0.015);
+}
+
+TEST(TriangleMesh, RejectsDegenerateInput) {
+    MeshData nan_vertex;
+    nan_vertex.positions = {{0, 0, 0}, {1, 0, 0}, {0, std::nanf(""), 0}};
+    nan_vertex.triangles = {{0, 1, 2}};
+    expect_input_error([&] { mesh(nan_vertex); }, "vertex 2 is not finite", 7);
+    MeshData flat;
+    flat.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+    flat.triangles = {{0, 1, 2}};
+    expect_input_error([&] { mesh(flat); }, "has no surface area", 7);
+    MeshData out_of_range = flat;
+    out_of_range.triangles = {{0, 1, 3}};
+    expect_input_error([&] { mesh(out_of_range); }, "refers to vertex 3 of 3", 7);
+    expect_input_error([&] { mesh(MeshData{}); }, "has no triangles", 7);
+}
+
+TEST(Obj, ReadsPolygonsNormalsAndUvs) {
+    // A quad with per-vertex normals tilted outwards, and a triangle, fan-triangulated.
+    const std::string path = write_file("quad.obj", R"(# test
+v -1 -1 0
+v 1 -1 0
+v 1 1 0
+v -1 1 0
+vt 0 0
+vt 1 0
+vt 1 1
+vt 0 1
+vn -0.6 0 0.8
+vn 0.6 0 0.8
+vn 0.6 0 0.8
+vn -0.6 0 0.8
+f 1/1/1 2/2/2 3/3/3 4/4/4
+)");
+    const MeshData data = load_obj(path, {"scene.xml", 3});
+    EXPECT_EQ(data.positions.size(), 4u);
+    EXPECT_EQ(data.triangles.size(), 2u);
+    EXPECT_EQ(data.normals.size(), 4u);
+    EXPECT_EQ(data.uvs.size(), 4u);
+
+    const auto smooth = mesh(data);
+    Intersection its;
+    ASSERT_TRUE(hit(*smooth, Ray3f({0.5f, 0.2f, 3}, {0, 0, -1}), its));
+    // Interpolated normal at x = 0.5: (0.3, 0, 0.8) normalised; the face normal is +z.
+    EXPECT_LT((its.shading.n - Vector3f(0.3f, 0, 0.8f).normalized()).norm(), 1e-5f);
+    EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_LT((its.uv - Point2f(0.75f, 0.6f)).norm(), 1e-5f);
+
+    MeshOptions flat;
+    flat.face_normals = true;
+    const auto faceted = mesh(data, flat);
+    EXPECT_FALSE(faceted->has_vertex_normals());
+    ASSERT_TRUE(hit(*faceted, Ray3f({0.5f, 0.2f, 3}, {0, 0, -1}), its));
+    EXPECT_LT((its.shading.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+}
+
+TEST(Obj, PentagonIsFanTriangulatedAndPartialNormalsAreDropped) {
+    const std::string path = write_file("penta.obj", "v 0 0 0\nv 1 0 0\nv 1.5 1 0\nv 0.5 2 0\nv -0.5 1 0\nvn 0 0 1\n"
+                                                     "f 1//1 2//1 3//1 4 5\n");
+    const MeshData data = load_obj(path, {"scene.xml", 3});
+    EXPECT_EQ(data.triangles.size(), 3u);
+    EXPECT_TRUE(data.normals.empty());
+    for (const auto& tri : data.triangles) EXPECT_EQ(tri[0], data.triangles[0][0]);
+}
+
+TEST(Obj, RejectsMissingAndEmptyFiles) {
+    expect_input_error([] { load_obj((temp_dir() / "missing.obj").string(), {"scene.xml", 12}); },
+                       "cannot open the mesh file", 12);
+    const std::string empty = write_file("empty.obj", "# nothing\nv 0 0 0\n");
+    expect_input_error([&] { load_obj(empty, {"scene.xml", 5}); }, "holds no faces", 5);
+    const std::string bad_index = write_file("badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+    expect_input_error([&] { load_obj(bad_index, {"scene.xml", 5}); }, "refer", 5);
+}

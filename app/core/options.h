@@ -1,0 +1,40 @@
+// Command-line options of warpbench-gui.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wb::gui {
+
+// What to look at: the same selection flags as `warpbench chi2`.
+struct SelectionOptions {
+    std::string warp;                  // --warp NAME
+    std::string bsdf;                  // --bsdf TYPE (zoo/... variants included)
+    std::vector<std::string> params;   // --param key=value
+    std::optional<double> theta, phi;  // incident direction, degrees
+    std::optional<uint64_t> samples;
+    std::optional<int> resolution;
+    std::optional<uint64_t> seed;
+};
+
+struct GuiOptions {
+    std::string screenshot;  // non-empty: draw, save the PNG, exit
+    std::string regions;     // --regions FILE: JSON of named panel rectangles (for tests)
+    std::string view;        // explorer|histogram|sweep|compare|render
+    SelectionOptions selection;
+    std::vector<std::string> images;  // --images A B
+    std::string scene;
+    int frames = 3;
+    int width = 1280, height = 800;
+    bool reset_settings = false;
+};
+
+// Parses argv; throws wb::InputError on bad input, or returns nullopt
+// (after printing) for --help.
+std::optional<GuiOptions> parse_options(int argc, char** argv);
+
+extern const char* const view_names[5];
+
+}  // namespace wb::gui

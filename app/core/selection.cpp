@@ -1,0 +1,96 @@
+#include "app/core/selection.h"
+
+#include "app/core/settings.h"
+#include "renderer/core/log.h"
+
+#include <fmt/format.h>
+
+namespace wb::gui {
+
+std::map<std::string, std::string> Selection::parameters() const {
+    std::map<std::string, std::string> p = extra;
+    p.emplace("alpha", fmt::format("{:g}", alpha));
+    p.emplace("int_ior", fmt::format("{:g}", int_ior));
+    p.emplace("ext_ior", fmt::format("{:g}", ext_ior));
+    p.emplace("distribution", distribution);
+    p.emplace("sample_visible", sample_visible ? "true" : "false");
+    p.emplace("reflectance", fmt::format("{:g}", kd));
+    return p;
+}
+
+static float parse_float(const std::string& key, const std::string& value) {
+    try {
+        std::size_t used = 0;
+        const float v = std::stof(value, &used);
+        if (used == value.size()) return v;
+    } catch (const std::exception&) {
+    }
+    throw InputError(fmt::format("--param {}: expected a number, got '{}'", key, value));
+}
+
+void Selection::apply(const SelectionOptions& o) {
+    if (!o.warp.empty()) {
+        is_bsdf = false;
+        name = o.warp;
+    }
+    if (!o.bsdf.empty()) {
+        is_bsdf = true;
+        name = o.bsdf;
+    }
+    if (!o.params.empty()) extra.clear();
+    for (const auto& kv : o.params) {
+        const auto eq = kv.find('=');
+        const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
+        if (key == "alpha") alpha = parse_float(key, value);
+        else if (key == "int_ior" || key == "intIOR") int_ior = parse_float(key, value);
+        else if (key == "ext_ior" || key == "extIOR") ext_ior = parse_float(key, value);
+        else if (key == "reflectance" || key == "kd" || key == "albedo") kd = parse_float(key, value);
+        else if (key == "distribution") distribution = value;
+        else if (key == "sample_visible") sample_visible = value == "true" || value == "1";
+        else extra[key] = value;
+    }
+    if (o.theta) theta = static_cast<float>(*o.theta);
+    if (o.phi) phi = static_cast<float>(*o.phi);
+    if (o.samples) samples = *o.samples;
+    if (o.resolution) resolution = *o.resolution;
+    if (o.seed) seed = *o.seed;
+    touch();
+}
+
+std::string Selection::label() const {
+    if (!is_bsdf) return fmt::format("warp {}", name);
+    return fmt::format("{} (alpha {:g}, {}, IOR {:g}/{:g}), theta {:g}°", name, alpha, distribution, int_ior, ext_ior,
+                       theta);
+}
+
+}  // namespace wb::gui
+
+namespace wb::gui {
+
+void Selection::load(const nlohmann::json& j) {
+    is_bsdf = setting_or(j, "is_bsdf", is_bsdf);
+    name = setting_or(j, "name", name);
+    alpha = setting_or(j, "alpha", alpha);
+    int_ior = setting_or(j, "int_ior", int_ior);
+    ext_ior = setting_or(j, "ext_ior", ext_ior);
+    kd = setting_or(j, "kd", kd);
+    distribution = setting_or(j, "distribution", distribution);
+    sample_visible = setting_or(j, "sample_visible", sample_visible);
+    theta = setting_or(j, "theta", theta);
+    phi = setting_or(j, "phi", phi);
+    samples = setting_or(j, "samples", samples);
+    resolution = setting_or(j, "resolution", resolution);
+    seed = setting_or(j, "seed", seed);
+    point_set = static_cast<PointSet>(setting_or(j, "point_set", static_cast<int>(point_set)));
+    touch();
+}
+
+void Selection::save(nlohmann::json& j) const {
+    j = {{"is_bsdf", is_bsdf},   {"name", name},         {"alpha", alpha},
+         {"int_ior", int_ior},   {"ext_ior", ext_ior},   {"kd", kd},
+         {"distribution", distribution}, {"sample_visible", sample_visible},
+         {"theta", theta},       {"phi", phi},           {"samples", samples},
+         {"resolution", resolution}, {"seed", seed},     {"point_set", static_cast<int>(point_set)}};
+}
+
+}  // namespace wb::gui

@@ -1,0 +1,30 @@
+// warpbench-gui: the interactive workbench. See docs/gui.md.
+#include "app/app.h"
+
+#include "renderer/core/log.h"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+
+int main(int argc, char** argv) {
+    try {
+        const auto options = wb::gui::parse_options(argc, argv);
+        if (!options) return 0;
+        wb::gui::Application app(*options);
+        return app.run();
+    } catch (const wb::gui::NoDisplayError& e) {
+        fmt::print(stderr,
+                   "warpbench-gui: {}\n"
+                   "No display is available. To run headless (e.g. for --screenshot), use Xvfb:\n"
+                   "  xvfb-run -a -s \"-screen 0 1280x800x24\" warpbench-gui ...\n",
+                   e.what());
+        return 2;
+    } catch (const wb::InputError& e) {
+        fmt::print(stderr, "warpbench-gui: {}\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "warpbench-gui: error: {}\n", e.what());
+        return 1;
+    }
+}

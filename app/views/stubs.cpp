@@ -1,0 +1,17 @@
+#include "app/views/views.h"
+namespace wb::gui {
+namespace {
+struct Stub : View {
+    const char* t; const char* n;
+    Stub(const char* t_, const char* n_) : t(t_), n(n_) {}
+    const char* title() const override { return t; }
+    const char* name() const override { return n; }
+    void draw_content(const ImVec2&) override { ImGui::Text("%s: not yet", t); }
+};
+}
+std::unique_ptr<View> make_explorer_view(Workbench&) { return std::make_unique<Stub>("Explorer", "explorer"); }
+std::unique_ptr<View> make_histogram_view(Workbench&) { return std::make_unique<Stub>("Histogram & χ²", "histogram"); }
+std::unique_ptr<View> make_sweep_view(Workbench&) { return std::make_unique<Stub>("Sweep", "sweep"); }
+std::unique_ptr<View> make_compare_view(Workbench&) { return std::make_unique<Stub>("Compare", "compare"); }
+std::unique_ptr<View> make_render_view(Workbench&) { return std::make_unique<Stub>("Render", "render"); }
+}

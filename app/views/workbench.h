@@ -1,0 +1,34 @@
+// State shared by the views: the current selection, the GL programs and a
+// way to switch tabs.
+#pragma once
+
+#include "app/core/options.h"
+#include "app/core/selection.h"
+#include "app/gl/shader.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace wb::gui {
+
+struct Programs {
+    std::unique_ptr<ShaderProgram> colored;  // points and lines
+    std::unique_ptr<ShaderProgram> heatmap;  // scalar fields and colour bars
+    std::unique_ptr<ShaderProgram> image;    // image comparison
+    GLuint empty_vao = 0;                    // for the buffer-less quad
+    void create();
+    void destroy();
+    // Draws the full-viewport quad of quad.vert.glsl with the bound program.
+    void draw_quad() const;
+};
+
+struct Workbench {
+    GuiOptions options;
+    Selection selection;
+    Programs programs;
+    std::function<void(const std::string&)> show_view;
+    bool screenshot_mode() const { return !options.screenshot.empty(); }
+};
+
+}  // namespace wb::gui

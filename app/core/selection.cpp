@@ -15,6 +15,7 @@ std::map<std::string, std::string> Selection::parameters() const {
     p.emplace("distribution", distribution);
     p.emplace("sample_visible", sample_visible ? "true" : "false");
     p.emplace("reflectance", fmt::format("{:g}", kd));
+    p.emplace("kd", fmt::format("{:g}", kd));
     return p;
 }
 

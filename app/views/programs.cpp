@@ -5,6 +5,8 @@ namespace wb::gui {
 void Programs::create() {
     colored = std::make_unique<ShaderProgram>(std::vector<std::string>{"colored.vert.glsl"},
                                               std::vector<std::string>{"colored.frag.glsl"});
+    points = std::make_unique<ShaderProgram>(std::vector<std::string>{"colormap.glsl", "points.vert.glsl"},
+                                             std::vector<std::string>{"colored.frag.glsl"});
     heatmap = std::make_unique<ShaderProgram>(std::vector<std::string>{"quad.vert.glsl"},
                                               std::vector<std::string>{"colormap.glsl", "heatmap.frag.glsl"});
     image = std::make_unique<ShaderProgram>(std::vector<std::string>{"quad.vert.glsl"},
@@ -14,6 +16,7 @@ void Programs::create() {
 
 void Programs::destroy() {
     colored.reset();
+    points.reset();
     heatmap.reset();
     image.reset();
     if (empty_vao) glDeleteVertexArrays(1, &empty_vao);

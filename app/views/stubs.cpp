@@ -9,7 +9,6 @@ struct Stub : View {
     void draw_content(const ImVec2&) override { ImGui::Text("%s: not yet", t); }
 };
 }
-std::unique_ptr<View> make_explorer_view(Workbench&) { return std::make_unique<Stub>("Explorer", "explorer"); }
 std::unique_ptr<View> make_histogram_view(Workbench&) { return std::make_unique<Stub>("Histogram & χ²", "histogram"); }
 std::unique_ptr<View> make_sweep_view(Workbench&) { return std::make_unique<Stub>("Sweep", "sweep"); }
 std::unique_ptr<View> make_compare_view(Workbench&) { return std::make_unique<Stub>("Compare", "compare"); }

@@ -13,7 +13,8 @@
 namespace wb::gui {
 
 struct Programs {
-    std::unique_ptr<ShaderProgram> colored;  // points and lines
+    std::unique_ptr<ShaderProgram> colored;  // lines with a colour per vertex
+    std::unique_ptr<ShaderProgram> points;   // samples coloured through a colormap
     std::unique_ptr<ShaderProgram> heatmap;  // scalar fields and colour bars
     std::unique_ptr<ShaderProgram> image;    // image comparison
     GLuint empty_vao = 0;                    // for the buffer-less quad

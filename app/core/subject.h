@@ -1,0 +1,56 @@
+// The warp or BSDF the explorer draws, bound from a Selection: a map from
+// variates to points (so the explorer can feed grid and stratified point
+// sets and push a grid of lines through it) and the value shown in the
+// BSDF-value mode. Statistics are not computed here: the histogram and sweep
+// views call the validation engine.
+#pragma once
+
+#include "app/core/selection.h"
+#include "renderer/bsdfs/bsdf.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace wb::gui {
+
+// Where the samples live; planar domains use z = 0.
+enum class SubjectDomain { Square, SymmetricSquare, Disk, Triangle, Sphere };
+
+struct SubjectPoint {
+    Vector3f point = Vector3f::Zero();
+    float weight = 0;  // luminance of the sample weight (1 for warps)
+    bool valid = false;
+};
+
+class Subject {
+public:
+    virtual ~Subject() = default;
+    virtual SubjectDomain domain() const = 0;
+    virtual SubjectPoint sample(float u_lobe, const Point2f& u) const = 0;
+    // pdf for warps; luminance of eval * |cos theta_o| for BSDFs (0 for delta BSDFs).
+    virtual float value(const Vector3f& point) const = 0;
+    // Incident direction for BSDFs and visible-normal warps.
+    virtual std::optional<Vector3f> incident() const { return std::nullopt; }
+    // Relative IOR for the refracted guide (1 when nothing refracts).
+    virtual float eta() const { return 1.0f; }
+    virtual std::string description() const = 0;
+};
+
+// Throws wb::InputError for an unknown name or a bad parameter.
+std::unique_ptr<Subject> make_subject(const Selection& selection);
+
+// Names for the pickers.
+std::vector<std::string> warp_names();
+struct BSDFName {
+    std::string type, description;
+    bool zoo = false;
+    std::vector<std::string> parameters;  // those the type reads
+};
+std::vector<BSDFName> bsdf_names();
+
+// Incident direction for theta/phi in degrees.
+Vector3f incident_direction(float theta_deg, float phi_deg);
+
+}  // namespace wb::gui

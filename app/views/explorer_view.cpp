@@ -1,0 +1,404 @@
+// Explorer: the samples of a warp or BSDF as a 3D point cloud, the image of
+// a grid of lines under the warp, or the BSDF's value as a lobe, with guides.
+#include "app/core/background_job.h"
+#include "app/core/screenshot.h"
+#include "app/core/subject.h"
+#include "app/gl/render_target.h"
+#include "app/gl/vertex_buffer.h"
+#include "app/views/views.h"
+#include "app/widgets/camera.h"
+#include "app/widgets/heatmap.h"
+#include "app/widgets/selection_panel.h"
+
+#include "renderer/core/sampler.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace wb::gui {
+
+namespace {
+
+enum class ExplorerMode : int { Samples, WarpedGrid, BSDFValue };
+enum class ColorBy : int { Index, Weight };
+
+struct ExplorerSettings {
+    ExplorerMode mode = ExplorerMode::Samples;
+    ColorBy color_by = ColorBy::Index;
+    bool sphere_wireframe = true;
+    bool guides = true;
+    float point_size = 0;  // 0: automatic from the sample count
+};
+
+// Geometry produced on the worker thread, uploaded as is.
+struct ExplorerGeometry {
+    std::vector<float> points;  // x y z value
+    std::vector<float> lines;   // x y z r g b a, pairs
+    SubjectDomain domain = SubjectDomain::Sphere;
+    std::string description;
+    uint64_t attempted = 0, valid = 0;
+    float max_value = 0;  // largest weight or BSDF value shown
+    bool has_incident = false;
+};
+
+void add_line(std::vector<float>& out, const Vector3f& a, const Vector3f& b, const Eigen::Vector4f& color) {
+    for (const Vector3f* p : {&a, &b}) {
+        out.insert(out.end(), {p->x(), p->y(), p->z()});
+        out.insert(out.end(), {color[0], color[1], color[2], color[3]});
+    }
+}
+
+const Eigen::Vector4f WireColor(0.45f, 0.47f, 0.52f, 0.35f);
+const Eigen::Vector4f NormalColor(1.0f, 1.0f, 1.0f, 1.0f);
+const Eigen::Vector4f IncidentColor(1.0f, 0.85f, 0.2f, 1.0f);
+const Eigen::Vector4f ReflectedColor(0.3f, 0.9f, 1.0f, 1.0f);
+const Eigen::Vector4f RefractedColor(1.0f, 0.4f, 0.9f, 1.0f);
+const Eigen::Vector4f GridColor(0.55f, 0.85f, 0.55f, 0.9f);
+
+void add_sphere_wireframe(std::vector<float>& out) {
+    const int segments = 96;
+    auto circle = [&](auto point_at) {
+        for (int i = 0; i < segments; ++i)
+            add_line(out, point_at(2 * Pi * i / segments), point_at(2 * Pi * (i + 1) / segments), WireColor);
+    };
+    for (int lat = -60; lat <= 60; lat += 30) {
+        const float z = std::sin(deg_to_rad(static_cast<float>(lat))), r = std::cos(deg_to_rad(static_cast<float>(lat)));
+        Eigen::Vector4f c = lat == 0 ? Eigen::Vector4f(0.7f, 0.7f, 0.75f, 0.8f) : WireColor;
+        for (int i = 0; i < segments; ++i) {
+            const float a = 2 * Pi * i / segments, b = 2 * Pi * (i + 1) / segments;
+            add_line(out, {r * std::cos(a), r * std::sin(a), z}, {r * std::cos(b), r * std::sin(b), z}, c);
+        }
+    }
+    for (int lon = 0; lon < 180; lon += 30) {
+        const float phi = deg_to_rad(static_cast<float>(lon));
+        circle([&](float t) {
+            return Vector3f(std::cos(t) * std::cos(phi), std::cos(t) * std::sin(phi), std::sin(t));
+        });
+    }
+}
+
+void add_planar_outline(std::vector<float>& out, SubjectDomain domain) {
+    const Eigen::Vector4f c(0.7f, 0.7f, 0.75f, 0.9f);
+    auto polygon = [&](std::initializer_list<Vector3f> pts) {
+        std::vector<Vector3f> v(pts);
+        for (std::size_t i = 0; i < v.size(); ++i) add_line(out, v[i], v[(i + 1) % v.size()], c);
+    };
+    if (domain == SubjectDomain::Square) polygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}});
+    if (domain == SubjectDomain::SymmetricSquare) polygon({{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
+    if (domain == SubjectDomain::Triangle) polygon({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    if (domain == SubjectDomain::Disk)
+        for (int i = 0; i < 96; ++i) {
+            const float a = 2 * Pi * i / 96, b = 2 * Pi * (i + 1) / 96;
+            add_line(out, {std::cos(a), std::sin(a), 0}, {std::cos(b), std::sin(b), 0}, c);
+        }
+}
+
+// Snell's law in the local frame; nothing on total internal reflection.
+std::optional<Vector3f> refract(const Vector3f& wi, float eta) {
+    const float cos_i = wi.z();
+    const float e = cos_i >= 0 ? eta : 1.0f / eta;
+    const float cos_t2 = 1 - (1 - cos_i * cos_i) / (e * e);
+    if (cos_t2 <= 0) return std::nullopt;
+    const float cos_t = std::sqrt(cos_t2) * (cos_i >= 0 ? -1.0f : 1.0f);
+    return Vector3f(-wi.x() / e, -wi.y() / e, cos_t).normalized();
+}
+
+void add_direction_guides(std::vector<float>& out, const Subject& subject) {
+    const Vector3f o = Vector3f::Zero();
+    add_line(out, o, Vector3f(0, 0, 1.3f), NormalColor);
+    const auto wi = subject.incident();
+    if (!wi) return;
+    add_line(out, o, *wi * 1.3f, IncidentColor);
+    add_line(out, o, Vector3f(-wi->x(), -wi->y(), wi->z()) * 1.3f, ReflectedColor);
+    if (subject.eta() != 1.0f)
+        if (auto t = refract(*wi, subject.eta())) add_line(out, o, *t * 1.3f, RefractedColor);
+}
+
+// The variates of sample i of n for the chosen point set.
+Point2f variate(PointSet set, uint64_t i, uint64_t side, IndependentSampler& sampler) {
+    if (set == PointSet::Independent) return sampler.next_2d();
+    const float x = static_cast<float>(i % side), y = static_cast<float>(i / side);
+    const Point2f jitter = set == PointSet::Stratified ? sampler.next_2d() : Point2f(0.5f, 0.5f);
+    return {std::min((x + jitter.x()) / side, OneMinusEpsilon), std::min((y + jitter.y()) / side, OneMinusEpsilon)};
+}
+
+void generate_samples(const Subject& subject, const Selection& s, ColorBy color_by, ExplorerGeometry& g,
+                      JobControl& control) {
+    const uint64_t side = std::max<uint64_t>(1, static_cast<uint64_t>(std::sqrt(static_cast<double>(s.samples))));
+    const uint64_t n = s.point_set == PointSet::Independent ? s.samples : side * side;
+    IndependentSampler sampler(1, s.seed);
+    sampler.start_stream(0);
+    std::vector<float> weights;
+    g.points.reserve(n * 4);
+    for (uint64_t i = 0; i < n; ++i) {
+        if ((i & 0xffff) == 0) {
+            if (control.cancelled()) return;
+            control.set_progress(static_cast<double>(i) / n);
+        }
+        const float u_lobe = sampler.next_1d();
+        const SubjectPoint p = subject.sample(u_lobe, variate(s.point_set, i, side, sampler));
+        ++g.attempted;
+        if (!p.valid) continue;
+        ++g.valid;
+        g.points.insert(g.points.end(), {p.point.x(), p.point.y(), p.point.z(), static_cast<float>(i) / n});
+        weights.push_back(p.weight);
+    }
+    if (color_by == ColorBy::Weight) {
+        g.max_value = weights.empty() ? 0.0f : *std::max_element(weights.begin(), weights.end());
+        for (std::size_t k = 0; k < weights.size(); ++k)
+            g.points[k * 4 + 3] = g.max_value > 0 ? weights[k] / g.max_value : 0.0f;
+    }
+}
+
+// Lines of the unit square pushed through the warp, broken where sampling fails.
+void generate_warped_grid(const Subject& subject, std::vector<float>& lines) {
+    const int count = 16, steps = 96;
+    for (int axis = 0; axis < 2; ++axis)
+        for (int k = 0; k <= count; ++k) {
+            std::optional<Vector3f> previous;
+            for (int j = 0; j <= steps; ++j) {
+                const float a = std::min(static_cast<float>(k) / count, OneMinusEpsilon);
+                const float b = std::min(static_cast<float>(j) / steps, OneMinusEpsilon);
+                const SubjectPoint p = subject.sample(0.5f, axis == 0 ? Point2f(a, b) : Point2f(b, a));
+                if (p.valid && previous && (p.point - *previous).norm() < 0.5f)
+                    add_line(lines, *previous, p.point, GridColor);
+                previous = p.valid ? std::optional<Vector3f>(p.point) : std::nullopt;
+            }
+        }
+}
+
+// The BSDF value (or warp pdf) on a grid of directions, as a lobe whose
+// radius is the value relative to its maximum.
+void generate_value_lobe(const Subject& subject, ExplorerGeometry& g) {
+    const int res_theta = 180, res_phi = 360;
+    std::vector<Vector3f> dirs;
+    std::vector<float> values;
+    for (int i = 0; i < res_theta; ++i)
+        for (int j = 0; j < res_phi; ++j) {
+            const Vector3f d = spherical_direction(Pi * (i + 0.5f) / res_theta, 2 * Pi * (j + 0.5f) / res_phi);
+            const float v = subject.value(d);
+            if (!(v > 0) || !std::isfinite(v)) continue;
+            dirs.push_back(d);
+            values.push_back(v);
+        }
+    g.max_value = values.empty() ? 0.0f : *std::max_element(values.begin(), values.end());
+    for (std::size_t k = 0; k < dirs.size(); ++k) {
+        const float t = values[k] / g.max_value;
+        const Vector3f p = dirs[k] * (0.02f + 0.98f * t);
+        g.points.insert(g.points.end(), {p.x(), p.y(), p.z(), t});
+    }
+    g.attempted = static_cast<uint64_t>(res_theta) * res_phi;
+    g.valid = dirs.size();
+}
+
+ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& settings, JobControl& control) {
+    const auto subject = make_subject(s);
+    ExplorerGeometry g;
+    g.domain = subject->domain();
+    g.description = subject->description();
+    g.has_incident = subject->incident().has_value();
+    if (settings.mode == ExplorerMode::Samples) generate_samples(*subject, s, settings.color_by, g, control);
+    if (settings.mode == ExplorerMode::WarpedGrid) generate_warped_grid(*subject, g.lines);
+    if (settings.mode == ExplorerMode::BSDFValue && g.domain == SubjectDomain::Sphere) generate_value_lobe(*subject, g);
+    if (g.domain == SubjectDomain::Sphere) {
+        if (settings.sphere_wireframe) add_sphere_wireframe(g.lines);
+        if (settings.guides) add_direction_guides(g.lines, *subject);
+    } else {
+        add_planar_outline(g.lines, g.domain);
+    }
+    return g;
+}
+
+class ExplorerView final : public View {
+public:
+    explicit ExplorerView(Workbench& wb) : wb_(wb) {}
+    const char* title() const override { return "Explorer"; }
+    const char* name() const override { return "explorer"; }
+    bool busy() const override { return job_.running() || pending_; }
+
+    void draw_sidebar() override {
+        draw_selection_panel(wb_.selection, {.show_samples = true, .show_point_set = true});
+        ImGui::Separator();
+        bool changed = false;
+        int mode = static_cast<int>(settings_.mode);
+        changed |= ImGui::RadioButton("samples", &mode, 0);
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("warped grid", &mode, 1);
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("value", &mode, 2);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("BSDF value f·|cosθo| (or warp pdf) as a lobe: radius and colour");
+        settings_.mode = static_cast<ExplorerMode>(mode);
+        int color_by = static_cast<int>(settings_.color_by);
+        ImGui::Text("colour by");
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("index", &color_by, 0);
+        ImGui::SameLine();
+        changed |= ImGui::RadioButton("weight", &color_by, 1);
+        settings_.color_by = static_cast<ColorBy>(color_by);
+        changed |= ImGui::Checkbox("unit sphere", &settings_.sphere_wireframe);
+        ImGui::SameLine();
+        changed |= ImGui::Checkbox("guides", &settings_.guides);
+        ImGui::SliderFloat("point size", &settings_.point_size, 0.0f, 8.0f, settings_.point_size == 0 ? "auto" : "%.1f");
+        if (ImGui::Button("reset camera")) reset_camera_ = true;
+        if (changed) ++settings_revision_;
+    }
+
+    void draw_content(const ImVec2& size) override {
+        poll();
+        const ImVec2 origin = ImGui::GetCursorScreenPos();
+        const float legend_height = 24;
+        const ImVec2 canvas(size.x - 90, size.y - legend_height);
+        draw_canvas(canvas);
+        Regions::instance().add("explorer.canvas", origin.x, origin.y, canvas.x, canvas.y);
+        ImGui::SameLine();
+        draw_legend_bar(canvas.y);
+        draw_status();
+        draw_overlay(origin);
+    }
+
+    void load_settings(const nlohmann::json& j) override {
+        settings_.mode = static_cast<ExplorerMode>(setting_or(j, "mode", 0));
+        settings_.color_by = static_cast<ColorBy>(setting_or(j, "color_by", 0));
+        settings_.sphere_wireframe = setting_or(j, "sphere_wireframe", true);
+        settings_.guides = setting_or(j, "guides", true);
+        settings_.point_size = setting_or(j, "point_size", 0.0f);
+    }
+    void save_settings(nlohmann::json& j) const override {
+        j = {{"mode", static_cast<int>(settings_.mode)}, {"color_by", static_cast<int>(settings_.color_by)},
+             {"sphere_wireframe", settings_.sphere_wireframe}, {"guides", settings_.guides},
+             {"point_size", settings_.point_size}};
+    }
+
+private:
+    void poll() {
+        const bool stale = wb_.selection.revision != built_selection_ || settings_revision_ != built_settings_;
+        if (stale) {
+            built_selection_ = wb_.selection.revision;
+            built_settings_ = settings_revision_;
+            const Selection s = wb_.selection;
+            const ExplorerSettings settings = settings_;
+            job_.start([s, settings](JobControl& c) { return build_geometry(s, settings, c); });
+            pending_ = true;
+        }
+        if (auto g = job_.take()) {
+            pending_ = false;
+            error_.clear();
+            points_.upload(g->points, {3, 1});
+            lines_.upload(g->lines, {3, 4});
+            if (!geometry_ || geometry_->domain != g->domain || reset_camera_) camera_.reset(g->domain != SubjectDomain::Sphere);
+            geometry_ = std::move(*g);
+            geometry_->points.clear();
+            geometry_->lines.clear();
+        } else if (!job_.running() && pending_) {
+            pending_ = false;
+            error_ = job_.last_error();
+        }
+        if (reset_camera_ && geometry_) {
+            camera_.reset(geometry_->domain != SubjectDomain::Sphere);
+            reset_camera_ = false;
+        }
+    }
+
+    float point_size() const {
+        if (settings_.point_size > 0) return settings_.point_size;
+        const double n = static_cast<double>(points_.vertex_count());
+        return n > 1e6 ? 1.0f : n > 2e5 ? 1.5f : n > 3e4 ? 2.0f : 3.0f;
+    }
+
+    void draw_canvas(const ImVec2& size) {
+        const float clear[4] = {0.05f, 0.05f, 0.06f, 1.0f};
+        target_.begin(static_cast<int>(size.x), static_cast<int>(size.y), clear);
+        const Eigen::Matrix4f vp = camera_.view_projection(size.x / std::max(size.y, 1.0f));
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        wb_.programs.points->use();
+        wb_.programs.points->set("view_projection", vp);
+        wb_.programs.points->set("point_size", point_size());
+        wb_.programs.points->set("colormap", static_cast<int>(Turbo));
+        points_.draw(GL_POINTS);
+        wb_.programs.colored->use();
+        wb_.programs.colored->set("view_projection", vp);
+        wb_.programs.colored->set("point_size", 1.0f);
+        wb_.programs.colored->set("round_points", 0);
+        glDepthMask(GL_FALSE);
+        lines_.draw(GL_LINES);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
+        target_.end();
+        ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(target_.texture())), size, ImVec2(0, 1),
+                     ImVec2(1, 0));
+        if (ImGui::IsItemHovered()) {
+            const ImGuiIO& io = ImGui::GetIO();
+            if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) camera_.drag(io.MouseDelta.x, io.MouseDelta.y);
+            if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel);
+        }
+    }
+
+    void draw_legend_bar(float height) {
+        const bool by_value = settings_.mode == ExplorerMode::BSDFValue || settings_.color_by == ColorBy::Weight;
+        const float hi = by_value && geometry_ ? geometry_->max_value : 1.0f;
+        ImGui::BeginGroup();
+        ImGui::TextDisabled(settings_.mode == ExplorerMode::BSDFValue ? "value" : by_value ? "weight" : "index");
+        draw_color_bar(wb_.programs, bar_, 0.0f, hi, Turbo, height - 40, by_value ? "%.3g" : "%.2f");
+        ImGui::EndGroup();
+    }
+
+    void draw_status() {
+        if (!error_.empty()) {
+            ImGui::TextColored(ImVec4(1, 0.4f, 0.4f, 1), "%s", error_.c_str());
+            return;
+        }
+        if (job_.running()) {
+            ImGui::ProgressBar(static_cast<float>(job_.progress()), ImVec2(200, 0), "sampling…");
+            ImGui::SameLine();
+        }
+        if (!geometry_) return;
+        const auto& g = *geometry_;
+        if (settings_.mode == ExplorerMode::Samples)
+            ImGui::Text("%s — %llu of %llu samples valid", g.description.c_str(), static_cast<unsigned long long>(g.valid),
+                        static_cast<unsigned long long>(g.attempted));
+        else
+            ImGui::Text("%s", g.description.c_str());
+        ImGui::SameLine();
+        ImGui::TextDisabled("(drag: rotate, wheel: zoom)");
+    }
+
+    void draw_overlay(const ImVec2& origin) {
+        if (!geometry_ || geometry_->domain != SubjectDomain::Sphere || !settings_.guides) return;
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        float y = origin.y + 8;
+        auto entry = [&](const Eigen::Vector4f& c, const char* text) {
+            dl->AddRectFilled(ImVec2(origin.x + 10, y + 5), ImVec2(origin.x + 28, y + 8),
+                              ImGui::ColorConvertFloat4ToU32(ImVec4(c[0], c[1], c[2], 1)));
+            dl->AddText(ImVec2(origin.x + 34, y), IM_COL32(220, 220, 220, 255), text);
+            y += 18;
+        };
+        entry(NormalColor, "normal (+z)");
+        if (geometry_->has_incident) {
+            entry(IncidentColor, "wi (incident)");
+            entry(ReflectedColor, "mirror reflection of wi");
+            if (wb_.selection.is_bsdf) entry(RefractedColor, "refraction of wi");
+        }
+    }
+
+    Workbench& wb_;
+    ExplorerSettings settings_;
+    uint64_t settings_revision_ = 0, built_settings_ = ~uint64_t{0}, built_selection_ = ~uint64_t{0};
+    BackgroundJob<ExplorerGeometry> job_;
+    bool pending_ = false, reset_camera_ = false;
+    std::string error_;
+    std::optional<ExplorerGeometry> geometry_;
+    VertexBuffer points_, lines_;
+    RenderTarget target_, bar_;
+    OrbitCamera camera_;
+};
+
+}  // namespace
+
+std::unique_ptr<View> make_explorer_view(Workbench& wb) { return std::make_unique<ExplorerView>(wb); }
+
+}  // namespace wb::gui

@@ -1,0 +1,149 @@
+#include "app/widgets/selection_panel.h"
+
+#include "app/core/subject.h"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace wb::gui {
+
+namespace {
+
+bool uses(const std::vector<std::string>& params, std::initializer_list<const char*> names) {
+    return std::any_of(names.begin(), names.end(),
+                       [&](const char* n) { return std::find(params.begin(), params.end(), n) != params.end(); });
+}
+
+// Parameters the current warp reads (warps have no catalogue).
+std::vector<std::string> warp_parameters(const std::string& name) {
+    if (name == "beckmann" || name == "ggx") return {"alpha"};
+    if (name == "beckmann_visible" || name == "ggx_visible") return {"alpha", "incident"};
+    if (name == "uniform_spherical_cap") return {"cos_theta_max"};
+    return {};
+}
+
+bool draw_picker(Selection& s, std::vector<std::string>& params) {
+    bool changed = false;
+    int kind = s.is_bsdf ? 1 : 0;
+    changed |= ImGui::RadioButton("Warp", &kind, 0);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("BSDF", &kind, 1);
+    if (changed) {
+        s.is_bsdf = kind == 1;
+        s.name = s.is_bsdf ? "roughdielectric" : "cosine_hemisphere";
+    }
+    if (s.is_bsdf) {
+        const auto names = bsdf_names();
+        if (ImGui::BeginCombo("BSDF", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
+            for (const auto& n : names) {
+                if (n.zoo) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.62f, 0.45f, 1.0f));
+                if (ImGui::Selectable(n.type.c_str(), n.type == s.name)) {
+                    s.name = n.type;
+                    changed = true;
+                }
+                if (n.zoo) ImGui::PopStyleColor();
+                if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", n.description.c_str());
+            }
+            ImGui::EndCombo();
+        }
+        for (const auto& n : names)
+            if (n.type == s.name) {
+                params = n.parameters;
+                params.push_back("incident");
+                if (n.zoo) ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.45f, 1.0f), "zoo: %s", n.description.c_str());
+                else ImGui::TextDisabled("%s", n.description.c_str());
+            }
+    } else {
+        if (ImGui::BeginCombo("Warp", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
+            for (const auto& n : warp_names())
+                if (ImGui::Selectable(n.c_str(), n == s.name)) {
+                    s.name = n;
+                    changed = true;
+                }
+            ImGui::EndCombo();
+        }
+        params = warp_parameters(s.name);
+    }
+    return changed;
+}
+
+bool draw_parameters(Selection& s, const std::vector<std::string>& params) {
+    bool changed = false;
+    if (uses(params, {"alpha"})) changed |= log_slider("alpha", &s.alpha, 1e-4f, 1.0f);
+    if (uses(params, {"distribution"})) {
+        const char* items[] = {"beckmann", "ggx"};
+        int current = s.distribution == "ggx" ? 1 : 0;
+        if (ImGui::Combo("distribution", &current, items, 2)) {
+            s.distribution = items[current];
+            changed = true;
+        }
+    }
+    if (uses(params, {"sample_visible"})) changed |= ImGui::Checkbox("sample visible normals", &s.sample_visible);
+    if (uses(params, {"int_ior", "intIOR"})) changed |= ImGui::SliderFloat("int IOR", &s.int_ior, 1.0f, 3.0f, "%.4f");
+    if (uses(params, {"ext_ior", "extIOR"})) changed |= ImGui::SliderFloat("ext IOR", &s.ext_ior, 1.0f, 3.0f, "%.4f");
+    if (uses(params, {"reflectance", "kd", "albedo"})) changed |= ImGui::SliderFloat("kd", &s.kd, 0.0f, 1.0f);
+    if (uses(params, {"cos_theta_max"})) {
+        float c = s.extra.count("cos_theta_max") ? std::stof(s.extra["cos_theta_max"]) : 0.5f;
+        if (ImGui::SliderFloat("cos θmax", &c, -1.0f, 0.999f)) {
+            s.extra["cos_theta_max"] = std::to_string(c);
+            changed = true;
+        }
+    }
+    if (uses(params, {"incident"})) {
+        changed |= ImGui::SliderFloat("θi (deg)", &s.theta, 0.0f, 180.0f, "%.1f");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Incident elevation; above 90° the light arrives from inside.");
+        changed |= ImGui::SliderFloat("φi (deg)", &s.phi, 0.0f, 360.0f, "%.1f");
+    }
+    return changed;
+}
+
+}  // namespace
+
+bool log_slider(const char* label, float* value, float lo, float hi, const char* format) {
+    return ImGui::SliderFloat(label, value, lo, hi, format, ImGuiSliderFlags_Logarithmic);
+}
+
+bool draw_selection_panel(Selection& s, const SelectionPanelOptions& options) {
+    ImGui::PushItemWidth(-110);
+    std::vector<std::string> params;
+    bool changed = draw_picker(s, params);
+    changed |= draw_parameters(s, params);
+    ImGui::Separator();
+    if (options.show_samples) {
+        int exponent = static_cast<int>(std::lround(std::log2(static_cast<double>(std::max<uint64_t>(s.samples, 1)))));
+        if (ImGui::SliderInt("samples", &exponent, 5, 22, "2^%d")) {
+            s.samples = uint64_t{1} << exponent;
+            changed = true;
+        }
+        ImGui::SameLine();
+        ImGui::TextDisabled("%llu", static_cast<unsigned long long>(s.samples));
+    }
+    if (options.show_point_set) {
+        const char* items[] = {"independent", "grid", "stratified"};
+        int current = static_cast<int>(s.point_set);
+        if (ImGui::Combo("point set", &current, items, 3)) {
+            s.point_set = static_cast<PointSet>(current);
+            changed = true;
+        }
+    }
+    if (options.show_resolution) {
+        int res = s.resolution;
+        if (ImGui::SliderInt("resolution", &res, 0, 100, res == 0 ? "auto" : "%d")) {
+            s.resolution = res;
+            changed = true;
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("cosθ bins (φ gets twice as many); auto: the engine's default");
+    }
+    int seed = static_cast<int>(s.seed);
+    if (ImGui::InputInt("seed", &seed)) {
+        s.seed = static_cast<uint64_t>(std::max(seed, 0));
+        changed = true;
+    }
+    ImGui::PopItemWidth();
+    if (changed) s.touch();
+    return changed;
+}
+
+}  // namespace wb::gui

@@ -18,3 +18,24 @@ endfunction()
 
 warpbench_test_module(test_renderer renderer warpbench_renderer)
 warpbench_test_module(test_validation validation warpbench_validation)
+
+# GUI tests run warpbench-gui --screenshot under Xvfb (xvfb-run), never on a
+# real display. One Xvfb at a time: xvfb-run -a races for display numbers.
+if(TARGET warpbench-gui)
+  find_program(XVFB_RUN xvfb-run)
+  if(XVFB_RUN)
+    file(GLOB_RECURSE app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+    add_executable(test_app ${app_test_sources})
+    target_link_libraries(test_app PRIVATE GTest::gtest GTest::gtest_main PkgConfig::STB fmt::fmt
+                          nlohmann_json::nlohmann_json)
+    target_compile_definitions(test_app PRIVATE
+      WARPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      WARPBENCH_CLI="$<TARGET_FILE:warpbench>"
+      WARPBENCH_GUI="$<TARGET_FILE:warpbench-gui>"
+      XVFB_RUN="${XVFB_RUN}")
+    add_dependencies(test_app warpbench-gui warpbench)
+    gtest_discover_tests(test_app DISCOVERY_TIMEOUT 60 PROPERTIES LABELS app RESOURCE_LOCK xvfb TIMEOUT 120)
+  else()
+    message(STATUS "xvfb-run not found: the GUI tests are not built (scripts/setup installs xvfb)")
+  endif()
+endif()

@@ -2,6 +2,7 @@
 // a grid of lines under the warp, or the BSDF's value as a lobe, with guides.
 #include "app/core/background_job.h"
 #include "app/core/screenshot.h"
+#include "app/core/settings.h"
 #include "app/core/subject.h"
 #include "app/gl/render_target.h"
 #include "app/gl/vertex_buffer.h"
@@ -40,6 +41,7 @@ struct ExplorerGeometry {
     uint64_t attempted = 0, valid = 0;
     float max_value = 0;  // largest weight or BSDF value shown
     bool has_incident = false;
+    bool refracts = false;
 };
 
 void add_line(std::vector<float>& out, const Vector3f& a, const Vector3f& b, const Eigen::Vector4f& color) {
@@ -198,6 +200,7 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     g.domain = subject->domain();
     g.description = subject->description();
     g.has_incident = subject->incident().has_value();
+    g.refracts = subject->eta() != 1.0f;
     if (settings.mode == ExplorerMode::Samples) generate_samples(*subject, s, settings.color_by, g, control);
     if (settings.mode == ExplorerMode::WarpedGrid) generate_warped_grid(*subject, g.lines);
     if (settings.mode == ExplorerMode::BSDFValue && g.domain == SubjectDomain::Sphere) generate_value_lobe(*subject, g);
@@ -286,7 +289,7 @@ private:
             error_.clear();
             points_.upload(g->points, {3, 1});
             lines_.upload(g->lines, {3, 4});
-            if (!geometry_ || geometry_->domain != g->domain || reset_camera_) camera_.reset(g->domain != SubjectDomain::Sphere);
+            if (!geometry_ || geometry_->domain != g->domain) reset_camera_ = true;
             geometry_ = std::move(*g);
             geometry_->points.clear();
             geometry_->lines.clear();
@@ -295,9 +298,16 @@ private:
             error_ = job_.last_error();
         }
         if (reset_camera_ && geometry_) {
-            camera_.reset(geometry_->domain != SubjectDomain::Sphere);
+            reset_camera(geometry_->domain);
             reset_camera_ = false;
         }
+    }
+
+    void reset_camera(SubjectDomain domain) {
+        if (domain == SubjectDomain::Sphere) camera_.reset(false, Eigen::Vector3f(0, 0, 0.1f));
+        else if (domain == SubjectDomain::Square) camera_.reset(true, Eigen::Vector3f(0.5f, 0.5f, 0));
+        else if (domain == SubjectDomain::Triangle) camera_.reset(true, Eigen::Vector3f(0.4f, 0.4f, 0));
+        else camera_.reset(true);
     }
 
     float point_size() const {
@@ -318,6 +328,7 @@ private:
         wb_.programs.points->set("view_projection", vp);
         wb_.programs.points->set("point_size", point_size());
         wb_.programs.points->set("colormap", static_cast<int>(Turbo));
+        wb_.programs.points->set("round_points", point_size() >= 3 ? 1 : 0);
         points_.draw(GL_POINTS);
         wb_.programs.colored->use();
         wb_.programs.colored->set("view_projection", vp);
@@ -381,7 +392,7 @@ private:
         if (geometry_->has_incident) {
             entry(IncidentColor, "wi (incident)");
             entry(ReflectedColor, "mirror reflection of wi");
-            if (wb_.selection.is_bsdf) entry(RefractedColor, "refraction of wi");
+            if (geometry_->refracts) entry(RefractedColor, "refraction of wi");
         }
     }
 

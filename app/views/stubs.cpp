@@ -1,6 +1,6 @@
 #include "app/views/views.h"
 namespace wb::gui {
-namespace {
+inline namespace stubs {
 struct Stub : View {
     const char* t; const char* n;
     Stub(const char* t_, const char* n_) : t(t_), n(n_) {}
@@ -9,8 +9,10 @@ struct Stub : View {
     void draw_content(const ImVec2&) override { ImGui::Text("%s: not yet", t); }
 };
 }
-std::unique_ptr<View> make_histogram_view(Workbench&) { return std::make_unique<Stub>("Histogram & χ²", "histogram"); }
 std::unique_ptr<View> make_sweep_view(Workbench&) { return std::make_unique<Stub>("Sweep", "sweep"); }
 std::unique_ptr<View> make_compare_view(Workbench&) { return std::make_unique<Stub>("Compare", "compare"); }
 std::unique_ptr<View> make_render_view(Workbench&) { return std::make_unique<Stub>("Render", "render"); }
+}
+namespace wb::gui {
+std::unique_ptr<View> make_histogram_view(Workbench&) { return std::make_unique<Stub>("Histogram & χ²", "histogram"); }
 }

@@ -20,15 +20,16 @@ Eigen::Matrix4f perspective(float fov_y_rad, float aspect, float near, float far
 
 }  // namespace
 
-void OrbitCamera::reset(bool planar) {
+void OrbitCamera::reset(bool planar, const Eigen::Vector3f& target) {
+    target_ = target;
     if (planar) {
         rotation_ = Eigen::Quaternionf::Identity();
-        distance_ = 3.0f;
+        distance_ = 3.6f;
     } else {
         // Tilted so that +z points up on screen and the horizon is visible.
-        rotation_ = Eigen::Quaternionf(Eigen::AngleAxisf(-1.15f, Eigen::Vector3f::UnitX())) *
-                    Eigen::Quaternionf(Eigen::AngleAxisf(-0.6f, Eigen::Vector3f::UnitZ()));
-        distance_ = 3.6f;
+        rotation_ = Eigen::Quaternionf(Eigen::AngleAxisf(-1.25f, Eigen::Vector3f::UnitX())) *
+                    Eigen::Quaternionf(Eigen::AngleAxisf(-0.5f, Eigen::Vector3f::UnitZ()));
+        distance_ = 4.6f;
     }
 }
 

@@ -10,7 +10,7 @@ class OrbitCamera {
 public:
     // Looks straight down on the z = 0 plane (planar domains) or obliquely
     // at the sphere.
-    void reset(bool planar);
+    void reset(bool planar, const Eigen::Vector3f& target = Eigen::Vector3f::Zero());
     void drag(float dx_pixels, float dy_pixels);
     void zoom(float wheel_steps);
     Eigen::Matrix4f view_projection(float aspect) const;

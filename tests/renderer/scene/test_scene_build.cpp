@@ -153,3 +153,42 @@ TEST(SceneBuild, RejectsScenesWithoutOrWithTwoSensors) {
     expect_input_error([] { load("test.xml", "<test type=\"chi2test\"><bsdf type=\"diffuse\"/></test>\n"); },
                        "expected a scene, but the root is a test", 1);
 }
+
+TEST(SceneBuild, NoriSceneBuildsWithNoriDefaults) {
+    write_file("meshes/quad.obj", quad_obj);
+    const auto scene = load_scene(write_file("nori_build.xml", R"(<scene>
+    <integrator type="normals"/>
+    <sampler type="independent"><integer name="sampleCount" value="5"/></sampler>
+    <camera type="perspective">
+        <integer name="width" value="20"/>
+        <integer name="height" value="10"/>
+        <transform name="toWorld">
+            <scale value="-1,1,1"/>
+            <lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/>
+        </transform>
+    </camera>
+    <mesh type="obj"><string name="filename" value="meshes/quad.obj"/></mesh>
+</scene>
+)"));
+    EXPECT_EQ(scene->settings().spp, 5u);
+    EXPECT_EQ(scene->camera().resolution(), Vector2i(20, 10));
+    ASSERT_EQ(scene->shapes().size(), 1u);
+    EXPECT_NE(scene->shapes()[0]->bsdf(), nullptr);
+    // Nori's default near clip is 1e-4 (Mitsuba's 1e-2): the centre ray starts there.
+    const Ray3f centre = scene->camera().generate_ray({10, 5});
+    EXPECT_NEAR(centre.tmin, 1e-4f, 1e-9f);
+    EXPECT_LT((centre.d - Vector3f(0, 0, -1)).norm(), 1e-6f);
+    // Un-mirrored: the left half of the image looks toward world -x.
+    EXPECT_LT(scene->camera().generate_ray({2, 5}).d.x(), 0.0f);
+    Intersection its;
+    ASSERT_TRUE(scene->intersect(centre, its));
+    EXPECT_NEAR(its.t, 5.0f, 1e-5f);
+}
+
+TEST(SceneBuild, EmptySceneHasNothingToHit) {
+    const auto scene = load("empty.xml", scene_with(""));
+    EXPECT_TRUE(scene->shapes().empty());
+    Intersection its;
+    EXPECT_FALSE(scene->intersect(scene->camera().generate_ray({16, 8}), its));
+    EXPECT_FALSE(scene->occluded(Ray3f({0, 0, 0}, {0, 0, 1})));
+}

@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 namespace wb {
@@ -63,11 +64,33 @@ struct ObjConverter {
     }
 };
 
+// tinyobjloader reads "nan" or other junk in a vertex line as 0; this pass
+// rejects it instead, naming the OBJ line.
+void check_vertex_numbers(const std::string& path, const SourceLocation& where) {
+    std::ifstream in(path);
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+        std::istringstream tokens(line);
+        std::string keyword, token;
+        tokens >> keyword;
+        if (keyword != "v" && keyword != "vn" && keyword != "vt") continue;
+        while (tokens >> token) {
+            char* end = nullptr;
+            const float value = std::strtof(token.c_str(), &end);
+            if (*end != '\0' || !std::isfinite(value))
+                throw InputError(where.file, where.line,
+                                 fmt::format("the mesh file '{}' line {}: '{}' in a '{}' line is not a finite number",
+                                             path, number, token, keyword));
+        }
+    }
+}
+
 }  // namespace
 
 MeshData load_obj(const std::string& path, const SourceLocation& where) {
     if (!std::ifstream(path))
         throw InputError(where.file, where.line, fmt::format("cannot open the mesh file '{}': expected a readable OBJ file", path));
+    check_vertex_numbers(path, where);
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;

@@ -212,3 +212,12 @@ TEST(Obj, RejectsMissingAndEmptyFiles) {
     const std::string bad_index = write_file("badindex.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     expect_input_error([&] { load_obj(bad_index, {"scene.xml", 5}); }, "refer", 5);
 }
+
+TEST(Obj, RejectsNonFiniteOrJunkNumbers) {
+    const std::string nan = write_file("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error([&] { load_obj(nan, {"scene.xml", 4}); }, "line 2: 'nan' in a 'v' line is not a finite number", 4);
+    const std::string inf = write_file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e999\nf 1 2 3\n");
+    expect_input_error([&] { load_obj(inf, {"scene.xml", 4}); }, "line 4: '1e999'", 4);
+    const std::string junk = write_file("junk.obj", "v 0 0 0\nv 1 0x 0\nv 0 1 0\nf 1 2 3\n");
+    expect_input_error([&] { load_obj(junk, {"scene.xml", 4}); }, "'0x'", 4);
+}

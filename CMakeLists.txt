@@ -10,6 +10,17 @@ endif()
 
 option(WARPBENCH_GUI "Build warpbench-gui (needs GLFW, OpenGL and Dear ImGui)" ON)
 option(WARPBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(WARPBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies the sanitizers)" OFF)
+
+if(WARPBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "WARPBENCH_FUZZ needs clang (libFuzzer): use the `fuzz` preset")
+  endif()
+  # Everything is instrumented for coverage; only the fuzz targets link the
+  # libFuzzer driver (tests/fuzz/CMakeLists.txt).
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  set(WARPBENCH_SANITIZE ON)
+endif()
 
 if(WARPBENCH_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -34,6 +45,10 @@ add_subdirectory(renderer)
 add_subdirectory(validation)
 if(WARPBENCH_GUI)
   add_subdirectory(app)
+endif()
+
+if(WARPBENCH_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 include(CTest)

@@ -12,7 +12,13 @@
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
+#include <OpenEXR/ImfIO.h>
+
 #include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <optional>
+#include <sstream>
 #include <exception>
 #include <filesystem>
 
@@ -73,6 +79,134 @@ std::vector<std::string> ordered_channel_names(const Imf::ChannelList& list) {
     return names;
 }
 
+void check_pixel_count(int64_t width, int64_t height, int64_t max_pixels, const std::string& path) {
+    if (width <= 0 || height <= 0 || width > max_pixels || height > max_pixels || width * height > max_pixels)
+        throw InputError(path, 0, fmt::format("the data window is {} x {} pixels: expected a non-empty image of at "
+                                              "most {} pixels", width, height, max_pixels));
+}
+
+// OpenEXR allocates what a header declares before reading it (an attribute
+// of 2 GB, offsets for 2^31 scan lines), so a few corrupt bytes could make
+// it allocate gigabytes. This walks the header(s) first -- magic and
+// version (8 bytes), then attributes `name\0 type\0 int32 size, value`,
+// ended by an empty name; multi-part files have several headers ended by
+// an empty one -- and rejects sizes beyond the end of the file and data
+// windows above `max_pixels`. Anything else malformed is left to OpenEXR.
+class HeaderScan {
+public:
+    HeaderScan(const char* data, size_t size, const std::string& path) : data_(data), size_(size), path_(path) {}
+
+    void check(int64_t max_pixels) {
+        if (size_ < 8) throw InputError(path_, 0, "not an OpenEXR file: shorter than its 8-byte signature");
+        const int32_t flags = read_int32(4);
+        const bool multipart = flags & 0x1000;
+        // Names and type names are read as OpenEXR reads them: at most 31
+        // characters (255 with the long-names flag) and the terminator.
+        max_name_length_ = (flags & 0x400) ? 255 : 31;
+        position_ = 8;
+        // Each header consumes at least its terminating NUL, so this ends.
+        while (check_attributes(max_pixels) && multipart && position_ < size_ && data_[position_] != '\0') {
+        }
+    }
+
+private:
+    // One header's attributes; false when the file ends inside it.
+    bool check_attributes(int64_t max_pixels) {
+        while (true) {
+            const auto name = read_string();
+            if (!name) return false;
+            if (name->empty()) return true;
+            const auto type = read_string();
+            if (!type || position_ + 4 > size_) return false;
+            const int32_t bytes = read_int32(position_);
+            position_ += 4;
+            if (bytes < 0 || static_cast<size_t>(bytes) > size_ - position_)
+                throw InputError(path_, 0, fmt::format("header attribute '{}' declares {} bytes where {} remain: "
+                                                       "the file is truncated or corrupt", *name, bytes,
+                                                       size_ - position_));
+            if (*name == "dataWindow" && *type == "box2i" && bytes == 16)
+                check_pixel_count(int64_t(read_int32(position_ + 8)) - read_int32(position_) + 1,
+                                  int64_t(read_int32(position_ + 12)) - read_int32(position_ + 4) + 1, max_pixels,
+                                  path_);
+            position_ += static_cast<size_t>(bytes);
+        }
+    }
+
+    int32_t read_int32(size_t at) const {
+        uint32_t value = 0;  // little endian in the file
+        for (int i = 3; i >= 0; --i) value = (value << 8) | static_cast<unsigned char>(data_[at + i]);
+        return static_cast<int32_t>(value);
+    }
+    // A NUL-terminated string of at most max_name_length_ characters, read
+    // like OpenEXR's Xdr::read (which stops after max + 1 bytes, terminator
+    // or not); nothing when the file ends first.
+    std::optional<std::string> read_string() {
+        const size_t limit = std::min(size_ - position_, max_name_length_ + 1);
+        const void* end = std::memchr(data_ + position_, '\0', limit);
+        if (!end && limit <= max_name_length_) return std::nullopt;
+        const size_t length = end ? static_cast<size_t>(static_cast<const char*>(end) - (data_ + position_)) : limit;
+        std::string text(data_ + position_, std::min(length, max_name_length_));
+        position_ += end ? length + 1 : limit;
+        return text;
+    }
+
+    const char* data_;
+    size_t size_;
+    size_t position_ = 0;
+    size_t max_name_length_ = 31;
+    const std::string& path_;
+};
+
+// An Imf::IStream over bytes already in memory.
+class MemoryStream : public Imf::IStream {
+public:
+    MemoryStream(const char* data, size_t size, const std::string& name)
+        : Imf::IStream(name.c_str()), data_(data), size_(size) {}
+
+    bool read(char c[], int n) override {
+        if (n < 0 || static_cast<uint64_t>(n) > size_ - position_)
+            throw std::runtime_error("unexpected end of file");
+        std::memcpy(c, data_ + position_, static_cast<size_t>(n));
+        position_ += static_cast<uint64_t>(n);
+        return position_ < size_;
+    }
+    uint64_t tellg() override { return position_; }
+    // Seeking past the end is allowed; the next read then fails.
+    void seekg(uint64_t position) override { position_ = std::min<uint64_t>(position, size_); }
+
+private:
+    const char* data_;
+    uint64_t size_;
+    uint64_t position_ = 0;
+};
+
+ExrFile read_pixels(Imf::InputFile& file, const std::string& path, int64_t max_pixels) {
+    const Imath::Box2i window = file.header().dataWindow();
+    const int64_t width = int64_t(window.max.x) - window.min.x + 1, height = int64_t(window.max.y) - window.min.y + 1;
+    check_pixel_count(width, height, max_pixels, path);
+    ExrFile out{Image(static_cast<int>(width), static_cast<int>(height), ordered_channel_names(file.header().channels())),
+                read_attributes(file.header(), path)};
+    Imf::FrameBuffer frame;
+    for (int c = 0; c < out.image.channel_count(); ++c)
+        frame.insert(out.image.channels()[c], channel_slice(out.image.data(), out.image, c, window.min));
+    file.setFrameBuffer(frame);
+    // A truncated file has scan lines missing; OpenEXR then throws here.
+    file.readPixels(window.min.y, window.max.y);
+    return out;
+}
+
+// Runs `read` and turns whatever OpenEXR throws into an InputError naming `path`.
+template <typename Read>
+ExrFile read_guarded(const std::string& path, Read&& read) {
+    try {
+        return read();
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw InputError(path, 0, fmt::format("not a readable OpenEXR file: {}", e.what()));
+    }
+}
+
 }  // namespace
 
 void write_exr(const std::string& path, const Image& image, const RenderAttributes& attributes) {
@@ -100,24 +234,20 @@ void write_exr(const std::string& path, const Image& image, const RenderAttribut
 
 ExrFile read_exr(const std::string& path) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path, 0, "no such image file");
-    try {
-        Imf::InputFile file(path.c_str());
-        const Imath::Box2i window = file.header().dataWindow();
-        const int width = window.max.x - window.min.x + 1, height = window.max.y - window.min.y + 1;
-        ExrFile out{Image(width, height, ordered_channel_names(file.header().channels())),
-                    read_attributes(file.header(), path)};
-        Imf::FrameBuffer frame;
-        for (int c = 0; c < out.image.channel_count(); ++c)
-            frame.insert(out.image.channels()[c], channel_slice(out.image.data(), out.image, c, window.min));
-        file.setFrameBuffer(frame);
-        // A truncated file has scan lines missing; OpenEXR then throws here.
-        file.readPixels(window.min.y, window.max.y);
-        return out;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw InputError(path, 0, fmt::format("not a readable OpenEXR file: {}", e.what()));
-    }
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream bytes;
+    if (!in || !(bytes << in.rdbuf())) throw InputError(path, 0, "cannot read the image file");
+    const std::string data = bytes.str();
+    return read_exr_from_memory(data.data(), data.size(), path);
+}
+
+ExrFile read_exr_from_memory(const char* data, size_t size, const std::string& name, int64_t max_pixels) {
+    HeaderScan(data, size, name).check(max_pixels);
+    return read_guarded(name, [&] {
+        MemoryStream stream(data, size, name);
+        Imf::InputFile file(stream);
+        return read_pixels(file, name, max_pixels);
+    });
 }
 
 }  // namespace wb

@@ -22,6 +22,10 @@ struct RenderAttributes {
     std::optional<bool> partial;
 };
 
+// The largest image read: a 16384 x 16384 render, the largest resolution a
+// scene may ask for.
+constexpr int64_t MaxExrPixels = int64_t(16384) * 16384;
+
 struct ExrFile {
     Image image;
     RenderAttributes attributes;
@@ -36,5 +40,11 @@ void write_exr(const std::string& path, const Image& image, const RenderAttribut
 // others follow by name. Throws InputError for a missing, unreadable,
 // corrupt or truncated file.
 ExrFile read_exr(const std::string& path);
+// The same for the bytes of an OpenEXR file held in memory; `name` stands
+// for the file in messages.
+// `max_pixels` bounds the data window (the fuzzer lowers it to explore
+// small images quickly).
+ExrFile read_exr_from_memory(const char* data, size_t size, const std::string& name,
+                             int64_t max_pixels = MaxExrPixels);
 
 }  // namespace wb

@@ -3,19 +3,30 @@
 #include "renderer/scene/loaders.h"
 
 namespace wb {
+namespace {
 
-std::shared_ptr<SceneNode> parse_scene_file(const std::string& path, const SceneDefines& defines) {
-    const XmlDocument doc(path);
+std::shared_ptr<SceneNode> parse_scene_document(const XmlDocument& doc, const SceneDefines& defines) {
     const pugi::xml_node root = doc.root();
     const std::string tag = root.name();
     if (tag == "scene" && root.attribute("version")) return load_mitsuba(doc, defines);
     if (tag == "scene" || tag == "test") {
         if (!defines.empty())
-            warn("{}: -D definitions are ignored: Nori scene files have no <default> parameters", path);
+            warn("{}: -D definitions are ignored: Nori scene files have no <default> parameters", doc.path());
         return load_nori(doc);
     }
     doc.fail(root, fmt::format("unknown root element <{}>: expected <scene version=\"...\"> (Mitsuba 3), "
                                "<scene> or <test> (Nori)", tag));
+}
+
+}  // namespace
+
+std::shared_ptr<SceneNode> parse_scene_file(const std::string& path, const SceneDefines& defines) {
+    return parse_scene_document(XmlDocument(path), defines);
+}
+
+std::shared_ptr<SceneNode> parse_scene_string(const std::string& text, const std::string& virtual_path,
+                                              const SceneDefines& defines) {
+    return parse_scene_document(XmlDocument::from_text(virtual_path, text), defines);
 }
 
 }  // namespace wb

@@ -72,6 +72,10 @@ using SceneDefines = std::map<std::string, std::string>;
 // Parses a scene (or Nori test) file of either dialect into its node tree.
 // The dialect is detected from the root element.
 std::shared_ptr<SceneNode> parse_scene_file(const std::string& path, const SceneDefines& defines = {});
+// The same for scene text held in memory, parsed as if read from
+// `virtual_path` (used in error messages and to resolve relative paths).
+std::shared_ptr<SceneNode> parse_scene_string(const std::string& text, const std::string& virtual_path,
+                                              const SceneDefines& defines = {});
 // parse_scene_file + Scene::build.
 std::unique_ptr<Scene> load_scene(const std::string& path, const SceneDefines& defines = {},
                                   const std::string& integrator_override = "");

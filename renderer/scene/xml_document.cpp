@@ -17,8 +17,15 @@ std::string read_text_file(const std::string& path) {
 
 }  // namespace
 
-XmlDocument::XmlDocument(std::string path) : path_(std::move(path)) {
-    const std::string text = read_text_file(path_);
+XmlDocument::XmlDocument(std::string path) : path_(std::move(path)) { parse(read_text_file(path_)); }
+
+XmlDocument::XmlDocument(FromText, std::string path, const std::string& text) : path_(std::move(path)) { parse(text); }
+
+XmlDocument XmlDocument::from_text(std::string path, const std::string& text) {
+    return XmlDocument(FromText{}, std::move(path), text);
+}
+
+void XmlDocument::parse(const std::string& text) {
     line_starts_.push_back(0);
     for (std::size_t i = 0; i < text.size(); ++i)
         if (text[i] == '\n') line_starts_.push_back(static_cast<std::ptrdiff_t>(i + 1));

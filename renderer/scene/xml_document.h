@@ -16,6 +16,9 @@ class XmlDocument {
 public:
     // Reads and parses `path`; malformed XML is an InputError with its line.
     explicit XmlDocument(std::string path);
+    // Parses `text` as if it had been read from `path` (errors name `path`;
+    // relative paths in it resolve against `path`'s directory).
+    static XmlDocument from_text(std::string path, const std::string& text);
     XmlDocument(const XmlDocument&) = delete;
     XmlDocument& operator=(const XmlDocument&) = delete;
 
@@ -30,6 +33,9 @@ public:
     std::string required_attribute(const pugi::xml_node& node, const char* name) const;
 
 private:
+    struct FromText {};
+    XmlDocument(FromText, std::string path, const std::string& text);
+    void parse(const std::string& text);
     int line_of_offset(std::ptrdiff_t offset) const;
 
     std::string path_;

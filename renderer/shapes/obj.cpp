@@ -2,6 +2,7 @@
 
 #include <tiny_obj_loader.h>
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -66,8 +67,8 @@ struct ObjConverter {
 
 // tinyobjloader reads "nan" or other junk in a vertex line as 0; this pass
 // rejects it instead, naming the OBJ line.
-void check_vertex_numbers(const std::string& path, const SourceLocation& where) {
-    std::ifstream in(path);
+void check_vertex_numbers(const std::string& text, const std::string& path, const SourceLocation& where) {
+    std::istringstream in(text);
     std::string line;
     for (int number = 1; std::getline(in, line); ++number) {
         std::istringstream tokens(line);
@@ -88,14 +89,23 @@ void check_vertex_numbers(const std::string& path, const SourceLocation& where) 
 }  // namespace
 
 MeshData load_obj(const std::string& path, const SourceLocation& where) {
-    if (!std::ifstream(path))
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    // (A directory opens as a stream that reads nothing.)
+    if (!in || std::filesystem::is_directory(path))
         throw InputError(where.file, where.line, fmt::format("cannot open the mesh file '{}': expected a readable OBJ file", path));
-    check_vertex_numbers(path, where);
+    text << in.rdbuf();
+    return parse_obj(text.str(), path, where);
+}
+
+MeshData parse_obj(const std::string& text, const std::string& path, const SourceLocation& where) {
+    check_vertex_numbers(text, path, where);
     tinyobj::ObjReaderConfig config;
     config.triangulate = false;
     config.vertex_color = false;
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config))
+    // Materials are not used: no .mtl file is read.
+    if (!reader.ParseFromString(text, "", config))
         throw InputError(where.file, where.line, fmt::format("cannot read the mesh file '{}': {}", path, reader.Error()));
 
     ObjConverter converter{reader.GetAttrib(), path, where, {}, {}};

@@ -9,5 +9,7 @@ namespace wb {
 // triple. Normals or uvs are kept only when every face corner has them.
 // A missing or unreadable file is an InputError located at `where`.
 MeshData load_obj(const std::string& path, const SourceLocation& where);
+// The same for OBJ text already in memory; `path` names it in messages.
+MeshData parse_obj(const std::string& text, const std::string& path, const SourceLocation& where);
 
 }  // namespace wb

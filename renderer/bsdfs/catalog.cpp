@@ -1,6 +1,13 @@
 #include "renderer/bsdfs/catalog.h"
 
+#include "renderer/bsdfs/conductor.h"
+#include "renderer/bsdfs/dielectric.h"
 #include "renderer/bsdfs/diffuse.h"
+#include "renderer/bsdfs/nori_microfacet.h"
+#include "renderer/bsdfs/roughconductor.h"
+#include "renderer/bsdfs/roughdielectric.h"
+#include "renderer/bsdfs/twosided.h"
+#include "renderer/bsdfs/zoo/zoo.h"
 
 #include <charconv>
 
@@ -25,9 +32,30 @@ BSDFCatalogEntry correct(std::string type, std::string description, std::vector<
 
 std::vector<BSDFCatalogEntry> build_catalog() {
     const Color3f half(0.5f, 0.5f, 0.5f);
-    return {
+    std::vector<BSDFCatalogEntry> c = {
         correct("diffuse", "Lambertian reflector", {{"reflectance", half}}, &make<Diffuse>),
+        correct("mirror", "perfect specular reflector", {}, &make<SmoothConductor>),
+        correct("conductor", "smooth conductor, material none (perfect reflector)",
+                {{"material", std::string("none")}}, &make<SmoothConductor>),
+        correct("dielectric", "smooth dielectric: Fresnel reflection and refraction",
+                {{"int_ior", 1.5046f}, {"ext_ior", 1.000277f}}, &make<SmoothDielectric>),
+        correct("microfacet", "Nori: diffuse base under a Beckmann coating",
+                {{"alpha", 0.1f}, {"kd", half}, {"int_ior", 1.5046f}, {"ext_ior", 1.000277f}},
+                &make<NoriMicrofacet>),
+        correct("roughconductor", "microfacet conductor, material none (F = 1)",
+                {{"distribution", std::string("beckmann")}, {"alpha", 0.1f}, {"sample_visible", true}},
+                &make<RoughConductor>),
+        correct("roughdielectric", "microfacet dielectric after Walter et al. 2007",
+                {{"distribution", std::string("beckmann")},
+                 {"alpha", 0.1f},
+                 {"int_ior", 1.5046f},
+                 {"ext_ior", 1.000277f},
+                 {"sample_visible", true}},
+                &make<RoughDielectric>),
+        correct("twosided", "two-sided wrapper of a reflective bsdf", {}, &make<TwoSided>, "diffuse"),
     };
+    for (BSDFCatalogEntry& e : zoo_catalog()) c.push_back(std::move(e));
+    return c;
 }
 
 std::optional<float> parse_float(const std::string& text) {

@@ -29,6 +29,7 @@ struct BSDFCatalogEntry {
     Create create = nullptr;
     // Zoo entries only.
     bool zoo = false;
+    std::string base_type;  // the correct type the variant is derived from
     std::string bug;        // one line: the mistake reproduced
     std::string caught_by;  // "chi2" or "consistency"
     float theta_deg = 30.0f;  // an incidence angle at which the bug shows

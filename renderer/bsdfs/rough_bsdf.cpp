@@ -1,0 +1,25 @@
+#include "renderer/bsdfs/rough_bsdf.h"
+
+#include "renderer/bsdfs/bsdf_params.h"
+
+namespace wb {
+
+RoughBSDF::RoughBSDF(const SceneNode& node)
+    // Mitsuba's defaults: Beckmann, alpha 0.1, visible normals.
+    : dist_(read_distribution(node.props, MicrofacetType::Beckmann), read_alpha(node.props, 0.1f)),
+      sample_visible_(node.props.get_bool("sample_visible", true)) {}
+
+Vector3f RoughBSDF::sample_normal(const Vector3f& wi, const Point2f& u) const {
+    return sample_visible_ ? dist_.sample_visible(wi, u) : dist_.sample(u);
+}
+
+float RoughBSDF::normal_pdf(const Vector3f& wi, const Vector3f& m) const {
+    return sample_visible_ ? dist_.pdf_visible(wi, m) : dist_.pdf(m);
+}
+
+std::string RoughBSDF::parameters() const {
+    return fmt::format("distribution={}, alpha={}, sample_visible={}", wb::to_string(dist_.type()), dist_.alpha(),
+                       sample_visible_);
+}
+
+}  // namespace wb

@@ -1,0 +1,58 @@
+#include "renderer/bsdfs/roughconductor.h"
+
+#include "renderer/bsdfs/bsdf_params.h"
+#include "renderer/bsdfs/shading.h"
+
+namespace wb {
+namespace {
+
+bool both_above(const BSDFQuery& rec) { return rec.wi.z() > 0.0f && rec.wo.z() > 0.0f; }
+
+}  // namespace
+
+RoughConductor::RoughConductor(const SceneNode& node)
+    : RoughBSDF(node), reflectance_(read_albedo(node.props, "specular_reflectance", Color3f::Ones())) {
+    require_material_none(node.props);
+}
+
+Color3f RoughConductor::eval(const BSDFQuery& rec) const {
+    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
+    const Vector3f h = (rec.wi + rec.wo).normalized();
+    // Walter et al. 2007, eq. 20 with F = 1
+    const float value = dist_.D(h) * dist_.G(rec.wi, rec.wo, h) / (4.0f * rec.wi.z() * rec.wo.z());
+    return reflectance_ * value;
+}
+
+float RoughConductor::pdf(const BSDFQuery& rec) const {
+    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
+    const Vector3f h = (rec.wi + rec.wo).normalized();
+    const float wo_h = rec.wo.dot(h);
+    if (wo_h <= 0.0f) return 0.0f;
+    // Reflection Jacobian dω_h / dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)
+    return normal_pdf(rec.wi, h) / (4.0f * wo_h);
+}
+
+BSDFSample RoughConductor::sample(BSDFQuery& rec, float, const Point2f& u) const {
+    const Vector3f wi = rec.wi;
+    if (wi.z() <= 0.0f) return no_sample(rec);
+    const Vector3f m = sample_normal(wi, u);
+    if (wi.dot(m) <= 0.0f) return no_sample(rec);
+    rec.wo = reflect(wi, m);
+    if (rec.wo.z() <= 0.0f) return no_sample(rec);
+    // Evaluated at the half-vector of the float wo, the one pdf() sees.
+    const Vector3f h = (wi + rec.wo).normalized();
+    const float wi_h = wi.dot(h);
+    const float pdf_h = normal_pdf(wi, h);
+    if (!(wi_h > 0.0f) || !(pdf_h > 0.0f)) return no_sample(rec);
+    rec.measure = Measure::SolidAngle;
+    rec.lobe = Lobe::GlossyReflection;
+    rec.eta = 1.0f;
+    // f cos_o / pdf with pdf = pdf_h / (4 wo.h) and wo.h = wi.h:
+    //   R D G wi.h / (cos_i pdf_h)  (= R G1(wo) for visible normals)
+    const float weight = dist_.D(h) * dist_.G(wi, rec.wo, h) * wi_h / (wi.z() * pdf_h);
+    return {reflectance_ * weight, pdf_h / (4.0f * wi_h)};
+}
+
+std::string RoughConductor::to_string() const { return fmt::format("roughconductor({})", parameters()); }
+
+}  // namespace wb

@@ -1,0 +1,24 @@
+// Rough conductor (Mitsuba `roughconductor`, material="none": F = 1, tinted
+// by `specular_reflectance`): Torrance-Sparrow microfacet reflection with
+// Smith shadowing, f = R D(h) G(wi, wo, h) / (4 cos_i cos_o)
+// (Walter et al. 2007, eq. 20).
+#pragma once
+
+#include "renderer/bsdfs/rough_bsdf.h"
+
+namespace wb {
+
+class RoughConductor : public RoughBSDF {
+public:
+    explicit RoughConductor(const SceneNode& node);
+
+    Color3f eval(const BSDFQuery& rec) const override;
+    float pdf(const BSDFQuery& rec) const override;
+    BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const override;
+    std::string to_string() const override;
+
+private:
+    Color3f reflectance_;
+};
+
+}  // namespace wb

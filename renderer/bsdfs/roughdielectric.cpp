@@ -1,0 +1,168 @@
+#include "renderer/bsdfs/roughdielectric.h"
+
+#include "renderer/bsdfs/bsdf_params.h"
+#include "renderer/bsdfs/fresnel.h"
+#include "renderer/bsdfs/ior.h"
+#include "renderer/bsdfs/shading.h"
+
+namespace wb {
+namespace {
+
+// Walter et al. 2007, eq. 16: h ∝ wi + eta wo, oriented to the +z side.
+Vector3f generalized_half_vector(const Vector3f& wi, const Vector3f& wo, float eta) {
+    const Vector3f h = wi + eta * wo;
+    const float norm = h.norm();
+    if (!(norm > 0.0f)) return Vector3f::Zero();
+    return (h.z() < 0.0f ? -h : h) / norm;
+}
+
+Vector3f upper(const Vector3f& w) { return w.z() < 0.0f ? Vector3f(-w) : w; }
+
+}  // namespace
+
+// What eval(), pdf() and sample() share for one (wi, wo) pair.
+struct RoughDielectric::Geometry {
+    bool reflection;
+    float eta;   // relative eta along the path (1 for reflection)
+    Vector3f h;  // generalised half-vector, +z side
+    float wi_h, wo_h;
+    float fresnel;
+};
+
+RoughDielectric::RoughDielectric(const SceneNode& node)
+    : RoughBSDF(node),
+      eta_(read_ior(node.props, "int_ior", 1.5046f) / read_ior(node.props, "ext_ior", 1.000277f)),
+      index_matched_(eta_ == 1.0f),
+      reflectance_(read_albedo(node.props, "specular_reflectance", Color3f::Ones())),
+      transmittance_(read_albedo(node.props, "specular_transmittance", Color3f::Ones())) {}
+
+float RoughDielectric::relative_eta(float cos_theta_i) const { return cos_theta_i > 0.0f ? eta_ : 1.0f / eta_; }
+
+Vector3f RoughDielectric::half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const {
+    return generalized_half_vector(wi, wo, eta);
+}
+
+float RoughDielectric::refraction_jacobian(float wi_h, float wo_h, float eta) const {
+    return eta * eta * std::abs(wo_h) / sqr(wi_h + eta * wo_h);
+}
+
+MicrofacetDistribution RoughDielectric::sampling_distribution(const Vector3f& wi) const {
+    if (sample_visible_) return dist_;
+    // Walter et al. 2007, sec. 5.3: a slightly wider lobe keeps weights bounded.
+    return dist_.with_alpha((1.2f - 0.2f * std::sqrt(std::abs(wi.z()))) * dist_.alpha());
+}
+
+Vector3f RoughDielectric::sample_normal(const Vector3f& wi, const Point2f& u) const {
+    const MicrofacetDistribution d = sampling_distribution(wi);
+    return sample_visible_ ? d.sample_visible(wi, u) : d.sample(u);
+}
+
+float RoughDielectric::normal_pdf(const Vector3f& wi, const Vector3f& m) const {
+    const MicrofacetDistribution d = sampling_distribution(wi);
+    return sample_visible_ ? d.pdf_visible(wi, m) : d.pdf(m);
+}
+
+// Valid configurations only: wi and wo off the horizon, a proper half-vector
+// and both directions on the sides of h that Walter's chi+ terms require
+// (wi.h has the sign of cos_i, wo.h that of cos_o).
+bool RoughDielectric::geometry(const BSDFQuery& rec, float eta, const Vector3f& h, Geometry& g) const {
+    const float cos_i = rec.wi.z(), cos_o = rec.wo.z();
+    if (rec.measure != Measure::SolidAngle || cos_i == 0.0f || cos_o == 0.0f || h.z() <= 0.0f) return false;
+    g.reflection = cos_i * cos_o > 0.0f;
+    g.eta = eta;
+    g.h = h;
+    g.wi_h = rec.wi.dot(h);
+    g.wo_h = rec.wo.dot(h);
+    if (g.wi_h * cos_i <= 0.0f || g.wo_h * cos_o <= 0.0f) return false;
+    g.fresnel = fresnel_dielectric(g.wi_h, eta_).reflectance;
+    return true;
+}
+
+bool RoughDielectric::geometry(const BSDFQuery& rec, Geometry& g) const {
+    const bool reflection = rec.wi.z() * rec.wo.z() > 0.0f;
+    const float eta = reflection ? 1.0f : relative_eta(rec.wi.z());
+    return geometry(rec, eta, half_vector(rec.wi, rec.wo, eta), g);
+}
+
+Color3f RoughDielectric::value(const BSDFQuery& rec, const Geometry& g) const {
+    const float dg = dist_.D(g.h) * dist_.G(rec.wi, rec.wo, g.h);
+    const float cos_io = std::abs(rec.wi.z() * rec.wo.z());
+    if (g.reflection) {
+        // Walter et al. 2007, eq. 20: F D G / (4 |cos_i cos_o|)
+        return reflectance_ * (g.fresnel * dg / (4.0f * cos_io));
+    }
+    // Walter et al. 2007, eq. 21 divided by eta_i^2, times 1/eta^2 for radiance:
+    //   (1 - F) D G |wi.h| |wo.h| / (|cos_i cos_o| (wi.h + eta wo.h)^2)
+    const float t = (1.0f - g.fresnel) * dg * std::abs(g.wi_h * g.wo_h) / (cos_io * sqr(g.wi_h + g.eta * g.wo_h));
+    return transmittance_ * t;
+}
+
+float RoughDielectric::density(const BSDFQuery& rec, const Geometry& g) const {
+    const float pdf_m = normal_pdf(upper(rec.wi), g.h);
+    // Reflection: dω_h/dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)
+    if (g.reflection) return g.fresnel * pdf_m / (4.0f * std::abs(g.wo_h));
+    return (1.0f - g.fresnel) * pdf_m * refraction_jacobian(g.wi_h, g.wo_h, g.eta);
+}
+
+Color3f RoughDielectric::pass_through_eval(const BSDFQuery& rec) const {
+    const bool straight = rec.measure == Measure::Discrete && rec.wi.z() != 0.0f && matches_delta(rec.wo, -rec.wi);
+    return straight ? Color3f(transmittance_ / std::abs(rec.wo.z())) : Color3f::Zero();
+}
+
+Color3f RoughDielectric::eval(const BSDFQuery& rec) const {
+    if (index_matched_) return pass_through_eval(rec);
+    Geometry g;
+    return geometry(rec, g) ? value(rec, g) : Color3f::Zero();
+}
+
+float RoughDielectric::pdf(const BSDFQuery& rec) const {
+    if (index_matched_) return pass_through_eval(rec).isZero() ? 0.0f : 1.0f;
+    Geometry g;
+    return geometry(rec, g) ? density(rec, g) : 0.0f;
+}
+
+BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const {
+    const Vector3f wi = rec.wi;
+    const float cos_i = wi.z();
+    if (cos_i == 0.0f) return no_sample(rec);
+    if (index_matched_) {
+        rec.wo = -wi;
+        rec.measure = Measure::Discrete;
+        rec.lobe = Lobe::SpecularTransmission;
+        rec.eta = 1.0f;
+        return {transmittance_, 1.0f};
+    }
+    // Sample m as seen from the side wi is on; m is always on the +z side.
+    const Vector3f m = sample_normal(upper(wi), u);
+    const float wi_m = wi.dot(m);
+    if (wi_m * cos_i <= 0.0f) return no_sample(rec);
+
+    // The lobe is chosen only now that F(wi.m) is known.
+    const FresnelResult fr = fresnel_dielectric(wi_m, eta_);
+    const bool reflection = u_lobe < fr.reflectance;
+    rec.wo = reflection ? reflect(wi, m) : refract(wi, m, fr.cos_theta_t, fr.eta_ti).normalized();
+    rec.measure = Measure::SolidAngle;
+    const bool right_side = reflection ? cos_i * rec.wo.z() > 0.0f : cos_i * rec.wo.z() < 0.0f;
+    // Everything below is evaluated at the half-vector of the float wo, the
+    // one pdf() will see, so that sample and pdf agree to round-off.
+    const float eta = reflection ? 1.0f : fr.eta_it;
+    Geometry g;
+    if (!right_side || !geometry(rec, eta, generalized_half_vector(wi, rec.wo, eta), g)) return no_sample(rec);
+    const float pdf = density(rec, g);
+    const float pdf_m = normal_pdf(upper(wi), g.h);
+    if (!(pdf > 0.0f) || !(pdf_m > 0.0f)) return no_sample(rec);
+
+    rec.lobe = reflection ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
+    rec.eta = eta;
+    // f |cos_o| / pdf: F (or 1 - F) and the Jacobians cancel, leaving
+    //   |wi.h| D G / (|cos_i| pdf_m), and 1/eta^2 on refraction (radiance).
+    const float weight = std::abs(g.wi_h) * dist_.D(g.h) * dist_.G(wi, rec.wo, g.h) / (std::abs(cos_i) * pdf_m);
+    if (reflection) return {reflectance_ * weight, pdf};
+    return {transmittance_ * (weight / (eta * eta)), pdf};
+}
+
+std::string RoughDielectric::to_string() const {
+    return fmt::format("roughdielectric({}, eta={})", parameters(), eta_);
+}
+
+}  // namespace wb

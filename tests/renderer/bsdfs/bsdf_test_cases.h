@@ -96,3 +96,16 @@ inline float relative_difference(const Color3f& a, const Color3f& b) {
 }
 
 }  // namespace wb::test
+
+namespace wb::test {
+
+// Silences warnings (e.g. alpha clamping) for the lifetime of the guard.
+struct CapturedWarningsGuard {
+    std::vector<std::string> messages;
+    CapturedWarningsGuard() {
+        set_warning_sink([this](const std::string& m) { messages.push_back(m); });
+    }
+    ~CapturedWarningsGuard() { set_warning_sink(nullptr); }
+};
+
+}  // namespace wb::test

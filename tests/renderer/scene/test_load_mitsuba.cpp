@@ -258,3 +258,25 @@ TEST(ParseScene, RejectsUnknownRootAndMissingFile) {
     expect_input_error([] { parse("root.xml", "<world/>\n"); }, "unknown root element <world>", 1);
     expect_input_error([] { parse_scene_file((temp_dir() / "does_not_exist.xml").string()); }, "cannot open the scene file");
 }
+
+TEST(LoadMitsuba, TransformElementForms) {
+    const auto root = parse("tforms.xml", mitsuba(R"(<integrator type="depth">
+    <transform name="m3"><matrix value="0 -1 0, 1 0 0, 0 0 1"/></transform>
+    <transform name="m4"><matrix value="1 0 0 5  0 1 0 6  0 0 1 7  0 0 0 1"/></transform>
+    <transform name="look"><lookat origin="0, 0, 0" target="0, 0, -3"/></transform>
+    <transform name="scale3"><scale value="1, 2, 3"/></transform>
+    <transform name="translate"><translate value="1 2 3"/></transform>
+    <transform name="empty"></transform>
+</integrator>)"));
+    const auto& props = root->children.at(0)->props;
+    // 3x3 and 4x4 matrices are row-major.
+    EXPECT_LT((props.get_transform("m3").apply_vector({1, 0, 0}) - Vector3f(0, 1, 0)).norm(), 1e-6f);
+    EXPECT_LT((props.get_transform("m4").apply_point({0, 0, 0}) - Vector3f(5, 6, 7)).norm(), 1e-6f);
+    // Without `up`, lookat still looks at the target with an orthonormal frame.
+    const Transform look = props.get_transform("look");
+    EXPECT_LT((look.apply_vector({0, 0, 1}) - Vector3f(0, 0, -1)).norm(), 1e-6f);
+    EXPECT_NEAR(look.apply_vector({0, 1, 0}).dot(Vector3f(0, 0, -1)), 0.0f, 1e-6f);
+    EXPECT_TRUE(props.get_transform("scale3").apply_vector({1, 1, 1}).isApprox(Vector3f(1, 2, 3)));
+    EXPECT_TRUE(props.get_transform("translate").apply_point({0, 0, 0}).isApprox(Vector3f(1, 2, 3)));
+    EXPECT_TRUE(props.get_transform("empty").matrix().isIdentity());
+}

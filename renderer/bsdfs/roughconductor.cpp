@@ -39,18 +39,19 @@ BSDFSample RoughConductor::sample(BSDFQuery& rec, float, const Point2f& u) const
     if (wi.dot(m) <= 0.0f) return no_sample(rec);
     rec.wo = reflect(wi, m);
     if (rec.wo.z() <= 0.0f) return no_sample(rec);
-    // Evaluated at the half-vector of the float wo, the one pdf() sees.
+    // Evaluated at the half-vector of the float wo and with wo.h, exactly as
+    // pdf() does, so that sample and pdf agree even for grazing facets.
     const Vector3f h = (wi + rec.wo).normalized();
-    const float wi_h = wi.dot(h);
+    const float wo_h = rec.wo.dot(h);
     const float pdf_h = normal_pdf(wi, h);
-    if (!(wi_h > 0.0f) || !(pdf_h > 0.0f)) return no_sample(rec);
+    if (!(wo_h > 0.0f) || !(pdf_h > 0.0f)) return no_sample(rec);
     rec.measure = Measure::SolidAngle;
     rec.lobe = Lobe::GlossyReflection;
     rec.eta = 1.0f;
-    // f cos_o / pdf with pdf = pdf_h / (4 wo.h) and wo.h = wi.h:
-    //   R D G wi.h / (cos_i pdf_h)  (= R G1(wo) for visible normals)
-    const float weight = dist_.D(h) * dist_.G(wi, rec.wo, h) * wi_h / (wi.z() * pdf_h);
-    return {reflectance_ * weight, pdf_h / (4.0f * wi_h)};
+    // f cos_o / pdf with pdf = pdf_h / (4 wo.h):
+    //   R D G wo.h / (cos_i pdf_h)  (= R G1(wo) for visible normals, as wo.h = wi.h)
+    const float weight = dist_.D(h) * dist_.G(wi, rec.wo, h) * wo_h / (wi.z() * pdf_h);
+    return {reflectance_ * weight, pdf_h / (4.0f * wo_h)};
 }
 
 std::string RoughConductor::to_string() const { return fmt::format("roughconductor({})", parameters()); }

@@ -155,10 +155,12 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
     rec.lobe = reflection ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
     rec.eta = eta;
     // f |cos_o| / pdf: F (or 1 - F) and the Jacobians cancel, leaving
-    //   |wi.h| D G / (|cos_i| pdf_m), and 1/eta^2 on refraction (radiance).
-    const float weight = std::abs(g.wi_h) * dist_.D(g.h) * dist_.G(wi, rec.wo, g.h) / (std::abs(cos_i) * pdf_m);
-    if (reflection) return {reflectance_ * weight, pdf};
-    return {transmittance_ * (weight / (eta * eta)), pdf};
+    //   reflection: |wo.h| D G / (|cos_i| pdf_m)
+    //   refraction: |wi.h| D G / (|cos_i| pdf_m) / eta^2 (radiance)
+    // (wo.h = wi.h for reflection up to round-off; this form matches eval/pdf.)
+    const float dg = dist_.D(g.h) * dist_.G(wi, rec.wo, g.h) / (std::abs(cos_i) * pdf_m);
+    if (reflection) return {reflectance_ * (std::abs(g.wo_h) * dg), pdf};
+    return {transmittance_ * (std::abs(g.wi_h) * dg / (eta * eta)), pdf};
 }
 
 std::string RoughDielectric::to_string() const {

@@ -76,6 +76,29 @@ TEST(BSDFStability, NoBadWeightsOrPdfs) {
     EXPECT_GT(tried, 1000000);
 }
 
+// Weight and pdf consistency (as in test_bsdf_consistency.cpp) holds over
+// the whole sweep, up to the precision float allows at the extremes.
+TEST(BSDFStability, SampleAgreesWithEvalAndPdfOverTheSweep) {
+    CapturedWarningsGuard quiet;
+    for (const BSDFCase& c : sweep_cases()) {
+        const auto bsdf = c.create();
+        for (const Vector3f& wi : hard_directions()) {
+            int valid = 0, mismatched = 0;
+            float worst = 0.0f;
+            for_samples(*bsdf, wi, 300, [&](const Drawn& d) {
+                if (d.s.pdf == 0.0f) return;
+                ++valid;
+                const float pdf = bsdf->pdf(d.rec);
+                const Color3f expected = bsdf->eval(d.rec) * std::abs(d.rec.wo.z()) / d.s.pdf;
+                const float err = std::max(relative_difference(pdf, d.s.pdf), relative_difference(expected, d.s.weight));
+                worst = std::max(worst, err);
+                if (err > 1e-4f) ++mismatched;
+            });
+            EXPECT_EQ(mismatched, 0) << c.name() << " wi " << wi.transpose() << " of " << valid << " worst " << worst;
+        }
+    }
+}
+
 TEST(BSDFStability, EvalAndPdfAreFiniteEverywhere) {
     CapturedWarningsGuard quiet;
     for (const BSDFCase& c : sweep_cases()) {

@@ -25,6 +25,12 @@ IntegratorMaker find_integrator(const std::string& type) {
     return nullptr;
 }
 
+std::unique_ptr<Integrator> make_typed(IntegratorMaker make, const std::string& type, const Properties& props) {
+    std::unique_ptr<Integrator> integrator = make(props);
+    integrator->set_type(type);
+    return integrator;
+}
+
 std::string unknown_integrator_message(const std::string& type) {
     return fmt::format("unknown integrator type '{}' (known: {})", type, fmt::join(integrator_names(), ", "));
 }
@@ -38,12 +44,12 @@ std::vector<std::string> integrator_names() {
 }
 
 std::unique_ptr<Integrator> create_integrator(const SceneNode& node) {
-    if (const IntegratorMaker make = find_integrator(node.type)) return make(node.props);
+    if (const IntegratorMaker make = find_integrator(node.type)) return make_typed(make, node.type, node.props);
     node.fail(unknown_integrator_message(node.type));
 }
 
 std::unique_ptr<Integrator> create_integrator(const std::string& name) {
-    if (const IntegratorMaker make = find_integrator(name)) return make(Properties{});
+    if (const IntegratorMaker make = find_integrator(name)) return make_typed(make, name, Properties{});
     throw InputError(unknown_integrator_message(name));
 }
 

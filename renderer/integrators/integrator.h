@@ -21,6 +21,14 @@ public:
     virtual void preprocess(const Scene&) {}
     virtual Color3f Li(const Scene& scene, Sampler& sampler, const Ray3f& ray) const = 0;
     virtual std::string to_string() const = 0;
+
+    // Canonical type name ("normals", ...), as recorded in output files; set
+    // by create_integrator.
+    const std::string& type() const { return type_; }
+    void set_type(std::string type) { type_ = std::move(type); }
+
+private:
+    std::string type_;
 };
 
 // From a scene-file node (canonical names) or from a bare name (--integrator).

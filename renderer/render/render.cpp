@@ -25,11 +25,13 @@ std::vector<Tile> make_tiles(const Vector2i& resolution, int tile_size) {
     return tiles;
 }
 
-// About 16 passes: fine enough that cancelling loses little, coarse enough
-// that merging blocks costs little next to rendering them.
-uint32_t samples_per_pass(const RenderOptions& options) {
-    if (options.spp_per_pass > 0) return std::min(options.spp_per_pass, options.spp);
-    return std::max(1u, (options.spp + 15) / 16);
+// Pass sizes: spp_per_pass when given; otherwise 1, 2, 4, ... up to spp / 16,
+// so that an early stop still has an image while a long render has about 16
+// passes (cancelling loses little, merging blocks costs little).
+uint32_t next_pass_size(const RenderOptions& options, uint32_t previous, uint32_t remaining) {
+    if (options.spp_per_pass > 0) return std::min(options.spp_per_pass, remaining);
+    const uint32_t cap = std::max(1u, options.spp / 16);
+    return std::min({previous == 0 ? 1u : 2 * previous, cap, remaining});
 }
 
 // Serialises progress callbacks from worker threads.
@@ -49,13 +51,16 @@ private:
     std::mutex mutex_;
 };
 
+bool cancelled(const RenderOptions& options) { return options.cancel && options.cancel->load(std::memory_order_relaxed); }
+
 // Samples [first, first + count) of every pixel of the tile, in pixel order.
-// Returns how many were not finite (and so left out).
-uint64_t render_tile(const RenderTask& task, const Tile& tile, uint32_t first, uint32_t count, uint64_t seed,
-                     ImageBlock& block) {
-    Sampler sampler(1, seed);
-    uint64_t invalid = 0;
-    for (int y = tile.offset.y(); y < tile.offset.y() + tile.size.y(); ++y)
+// Counts the samples that were not finite (and so left out) in `invalid`.
+// Returns false when cancelled (checked per row: a pass can be long).
+bool render_tile(const RenderTask& task, const Tile& tile, uint32_t first, uint32_t count, const RenderOptions& options,
+                 ImageBlock& block, std::atomic<uint64_t>& invalid) {
+    Sampler sampler(1, options.seed);
+    for (int y = tile.offset.y(); y < tile.offset.y() + tile.size.y(); ++y) {
+        if (cancelled(options)) return false;
         for (int x = tile.offset.x(); x < tile.offset.x() + tile.size.x(); ++x)
             for (uint32_t j = first; j < first + count; ++j) {
                 sampler.start_pixel_sample({x, y}, j);
@@ -67,54 +72,73 @@ uint64_t render_tile(const RenderTask& task, const Tile& tile, uint32_t first, u
                 }
                 block.put(film, value);
             }
-    return invalid;
+    }
+    return true;
 }
 
-bool cancelled(const RenderOptions& options) { return options.cancel && options.cancel->load(std::memory_order_relaxed); }
+// One render: the tiles, their blocks and the film they are merged into.
+class TiledRender {
+public:
+    TiledRender(const RenderTask& task, const RenderOptions& options)
+        : task_(task), options_(options), tiles_(make_tiles(task.resolution, options.tile_size)),
+          progress_(options, static_cast<double>(task.resolution.prod()) * options.spp),
+          arena_(options.threads > 0 ? options.threads : tbb::task_arena::automatic), film_(task.resolution) {
+        blocks_.reserve(tiles_.size());
+        for (const Tile& tile : tiles_) blocks_.emplace_back(tile.offset, tile.size, *task.filter);
+        for (const ImageBlock& block : blocks_) merge_order_.push_back(&block);
+    }
+
+    // Renders samples [first, first + count) of every pixel into the film.
+    // Returns false, leaving the film unchanged, when cancelled midway.
+    bool render_pass(uint32_t first, uint32_t count, uint64_t& invalid_samples) {
+        std::atomic<bool> incomplete{false};
+        std::atomic<uint64_t> invalid{0};
+        arena_.execute([&] {
+            tbb::parallel_for(size_t{0}, tiles_.size(), [&](size_t i) {
+                blocks_[i].clear();
+                if (!render_tile(task_, tiles_[i], first, count, options_, blocks_[i], invalid)) {
+                    incomplete = true;
+                    return;
+                }
+                progress_.add(static_cast<double>(tiles_[i].size.prod()) * count);
+            });
+        });
+        if (incomplete) return false;
+        arena_.execute([&] { film_.merge(merge_order_); });
+        invalid_samples += invalid;
+        return true;
+    }
+
+    const Film& film() const { return film_; }
+
+private:
+    const RenderTask& task_;
+    const RenderOptions& options_;
+    std::vector<Tile> tiles_;
+    std::vector<ImageBlock> blocks_;
+    std::vector<const ImageBlock*> merge_order_;
+    ProgressCounter progress_;
+    tbb::task_arena arena_;
+    Film film_;
+};
 
 }  // namespace
 
 RenderResult render(const RenderTask& task, const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
-    const std::vector<Tile> tiles = make_tiles(task.resolution, options.tile_size);
-    std::vector<ImageBlock> blocks;
-    std::vector<const ImageBlock*> merge_order;
-    blocks.reserve(tiles.size());
-    for (const Tile& tile : tiles) blocks.emplace_back(tile.offset, tile.size, *task.filter);
-    for (const ImageBlock& block : blocks) merge_order.push_back(&block);
-
-    const double pixel_count = static_cast<double>(task.resolution.x()) * task.resolution.y();
-    ProgressCounter progress(options, pixel_count * options.spp);
-    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
-    Film film(task.resolution);
+    TiledRender tiled(task, options);
     RenderResult result;
-    const uint32_t pass_size = samples_per_pass(options);
-
-    for (uint32_t first = 0; first < options.spp && !cancelled(options); first += pass_size) {
-        const uint32_t count = std::min(pass_size, options.spp - first);
-        std::atomic<bool> pass_incomplete{false};
-        std::atomic<uint64_t> invalid{0};
-        arena.execute([&] {
-            tbb::parallel_for(size_t{0}, tiles.size(), [&](size_t i) {
-                if (cancelled(options)) {
-                    pass_incomplete = true;
-                    return;
-                }
-                blocks[i].clear();
-                invalid += render_tile(task, tiles[i], first, count, options.seed, blocks[i]);
-                progress.add(static_cast<double>(tiles[i].size.prod()) * count);
-            });
-        });
-        if (pass_incomplete) break;
-        arena.execute([&] { film.merge(merge_order); });
+    uint32_t count = 0;
+    for (uint32_t first = 0; first < options.spp && !cancelled(options); first += count) {
+        count = next_pass_size(options, count, options.spp - first);
+        if (!tiled.render_pass(first, count, result.invalid_samples)) break;
         result.spp += count;
-        result.invalid_samples += invalid;
     }
-
-    result.image = film.develop(options.with_variance);
+    result.image = tiled.film().develop(options.with_variance);
     result.partial = result.spp < options.spp;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.samples_per_second = result.seconds > 0 ? pixel_count * result.spp / result.seconds : 0;
+    result.samples_per_second =
+        result.seconds > 0 ? static_cast<double>(task.resolution.prod()) * result.spp / result.seconds : 0;
     return result;
 }
 

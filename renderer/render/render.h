@@ -26,10 +26,10 @@ struct RenderOptions {
     uint32_t spp = 16;
     uint64_t seed = 0;
     int threads = 0;            // 0: all hardware threads
-    uint32_t spp_per_pass = 0;  // 0: automatic (about 16 passes)
+    uint32_t spp_per_pass = 0;  // 0: automatic (1, 2, 4, ... up to spp / 16)
     int tile_size = 32;
     bool with_variance = true;  // add variance.R/G/B and n_eff channels
-    // Checked before each tile; once set, the pass in flight is dropped.
+    // Checked for each tile row; once set, the pass in flight is dropped.
     const std::atomic<bool>* cancel = nullptr;
     // Fraction of all samples done, called (serialised) after each tile.
     std::function<void(double)> progress;

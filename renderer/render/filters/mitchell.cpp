@@ -34,11 +34,18 @@ private:
     float radius_, b_, c_;
 };
 
+// Mitsuba names the parameters B and C; Nori's B and C reach us lower-cased
+// by the Nori loader's camelCase-to-snake_case mapping.
+float read_parameter(const Properties& props, const std::string& upper, const std::string& lower) {
+    const std::string& name = props.has(lower) ? lower : upper;
+    return props.get_float_in(name, 1.0f / 3.0f, -2.0f, 2.0f);
+}
+
 }  // namespace
 
 std::unique_ptr<ReconstructionFilter> make_mitchell_filter(const Properties& props) {
-    const float b = props.get_float_in("B", 1.0f / 3.0f, -2.0f, 2.0f);
-    const float c = props.get_float_in("C", 1.0f / 3.0f, -2.0f, 2.0f);
+    const float b = read_parameter(props, "B", "b");
+    const float c = read_parameter(props, "C", "c");
     return std::make_unique<MitchellFilter>(read_filter_radius(props, 2.0f), b, c);
 }
 

@@ -88,6 +88,13 @@ TEST(Filter, MitchellParametersAndRadius) {
     EXPECT_NEAR(f->eval(0.5f), 1.0f / 6.0f, 1e-6f);  // k(1) = (-B-6C+6B+30C-12B-48C+8B+24C)/6 = B/6
 }
 
+TEST(Filter, MitchellAcceptsNoriLowerCaseParameters) {
+    Properties props;
+    props.set("b", 1.0f);
+    props.set("c", 0.0f);
+    EXPECT_NEAR(make_filter("mitchell", props)->eval(0.0f), 2.0f / 3.0f, 1e-6f);
+}
+
 TEST(Filter, RejectsUnknownTypeAndBadParameters) {
     EXPECT_THROW(make_filter("lanczos"), InputError);
     try {

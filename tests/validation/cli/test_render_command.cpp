@@ -1,0 +1,214 @@
+// End-to-end tests of `warpbench render`: runs the real executable.
+#include "renderer/image/exr.h"
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace wb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A sphere of radius 1 at the origin, seen from 5 units down -z.
+constexpr const char* SphereScene = R"(<scene version="3.0.0">
+    <default name="res" value="32"/>
+    <integrator type="normals"/>
+    <sensor type="perspective">
+        <float name="fov" value="40"/>
+        <transform name="to_world"><lookat origin="0, 0, -5" target="0, 0, 0" up="0, 1, 0"/></transform>
+        <sampler type="independent"><integer name="sample_count" value="4"/></sampler>
+        <film type="hdrfilm">
+            <integer name="width" value="$res"/>
+            <integer name="height" value="24"/>
+        </film>
+    </sensor>
+    <shape type="sphere">
+        <point name="center" value="0, 0, 0"/>
+        <float name="radius" value="1"/>
+    </shape>
+</scene>
+)";
+
+class RenderCommand : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir_ = fs::temp_directory_path() /
+               fmt::format("wb_cli_{}_{}", ::getpid(), ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        write("sphere.xml", SphereScene);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string path(const std::string& name) const { return (dir_ / name).string(); }
+    void write(const std::string& name, const std::string& text) const { std::ofstream(dir_ / name) << text; }
+
+    // Runs `warpbench <args>` in the test directory (arguments are trusted,
+    // single-quoted).
+    CliResult run(const std::vector<std::string>& args) const {
+        std::string command = fmt::format("cd '{}' && '{}'", dir_.string(), WARPBENCH_CLI);
+        for (const auto& a : args) command += fmt::format(" '{}'", a);
+        command += " >stdout.txt 2>stderr.txt";
+        const int status = std::system(command.c_str());
+        CliResult result;
+        result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        result.out = read_text(dir_ / "stdout.txt");
+        result.err = read_text(dir_ / "stderr.txt");
+        return result;
+    }
+
+    fs::path dir_;
+};
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+TEST_F(RenderCommand, HelpExplainsEveryOption) {
+    const CliResult top = run({"--help"});
+    EXPECT_EQ(top.exit_code, 0);
+    EXPECT_TRUE(contains(top.out, "render")) << top.out;
+    const CliResult help = run({"render", "--help"});
+    EXPECT_EQ(help.exit_code, 0);
+    for (const char* option : {"-o", "--spp", "--integrator", "--threads", "--seed", "-D", "--variance", "normals"})
+        EXPECT_TRUE(contains(help.out, option)) << option << " missing from\n" << help.out;
+}
+
+TEST_F(RenderCommand, WritesExrAndPngWithAttributes) {
+    const CliResult r = run({"render", "sphere.xml", "-o", "img/a.exr"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ExrFile file = read_exr(path("img/a.exr"));
+    EXPECT_EQ(file.image.width(), 32);
+    EXPECT_EQ(file.image.height(), 24);
+    EXPECT_EQ(file.image.channels(), RgbChannels);
+    EXPECT_EQ(file.attributes.spp, 4);  // the scene's sample_count
+    EXPECT_EQ(file.attributes.integrator, "normals");
+    EXPECT_EQ(file.attributes.partial, false);
+    EXPECT_EQ(file.attributes.seed, 0u);
+    EXPECT_TRUE(fs::exists(path("img/a.png")));
+    // The sphere faces the camera: the centre's normal is (0, 0, -1), so |n| = (0, 0, 1).
+    EXPECT_NEAR(file.image.at(16, 12, 2), 1.0f, 0.05f);
+    EXPECT_NEAR(file.image.at(0, 0, 2), 0.0f, 1e-6f);
+    // One summary line: resolution, spp, seconds, throughput.
+    EXPECT_TRUE(contains(r.out, "32x24")) << r.out;
+    EXPECT_TRUE(contains(r.out, "4 spp")) << r.out;
+    EXPECT_TRUE(contains(r.out, " s,")) << r.out;
+    EXPECT_TRUE(contains(r.out, "samples/s")) << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+    // Not a terminal: plain progress lines, one per 10 %.
+    EXPECT_TRUE(contains(r.err, "render: 100%")) << r.err;
+}
+
+TEST_F(RenderCommand, OptionsOverrideTheScene) {
+    const CliResult r = run({"render", "sphere.xml", "-o", "d.exr", "--integrator", "depth", "--spp", "2", "--seed",
+                             "99", "--variance", "-D", "res=40", "--threads", "1"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const ExrFile file = read_exr(path("d.exr"));
+    EXPECT_EQ(file.image.width(), 40);
+    EXPECT_EQ(file.attributes.spp, 2);
+    EXPECT_EQ(file.attributes.seed, 99u);
+    EXPECT_EQ(file.attributes.integrator, "depth");
+    EXPECT_TRUE(file.image.has_channels(VarianceChannels));
+    EXPECT_TRUE(file.image.has_channels({EffectiveSampleCountChannel}));
+    // Distance from the camera to the front of the sphere along the centre ray.
+    EXPECT_NEAR(file.image.at(20, 12, 0), 4.0f, 0.05f);
+}
+
+TEST_F(RenderCommand, DefaultOutputGoesToOutDirectory) {
+    const CliResult r = run({"render", "sphere.xml", "--spp", "1"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(path("out/sphere.exr")));
+    EXPECT_TRUE(fs::exists(path("out/sphere.png")));
+}
+
+TEST_F(RenderCommand, ImageDoesNotDependOnThreadCount) {
+    ASSERT_EQ(run({"render", "sphere.xml", "-o", "t1.exr", "--threads", "1", "--variance"}).exit_code, 0);
+    ASSERT_EQ(run({"render", "sphere.xml", "-o", "t2.exr", "--threads", "2", "--variance"}).exit_code, 0);
+    const Image a = read_exr(path("t1.exr")).image, b = read_exr(path("t2.exr")).image;
+    ASSERT_EQ(a.channels(), b.channels());
+    EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * a.width() * a.height() * a.channel_count()), 0);
+}
+
+void expect_input_error(const CliResult& r, const std::string& message) {
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "error: ")) << r.err;
+    EXPECT_TRUE(contains(r.err, message)) << "expected '" << message << "' in\n" << r.err;
+}
+
+TEST_F(RenderCommand, BadInputExitsWithTwoAndWritesNothing) {
+    write("broken.xml", "<scene version=\"3.0.0\">\n  <shape type=\"sphere\">\n</scene>\n");
+    expect_input_error(run({"render", "broken.xml", "-o", "x.exr"}), "broken.xml");
+    expect_input_error(run({"render", "missing.xml", "-o", "x.exr"}), "missing.xml");
+    expect_input_error(run({"render", "sphere.xml", "-o", "x.exr", "--integrator", "photon_magic"}), "photon_magic");
+    expect_input_error(run({"render", "sphere.xml", "-o", "x.exr", "-D", "=3"}), "-D expects name=value");
+    expect_input_error(run({"render", "sphere.xml", "-o", "x.png"}), "must end in .exr");
+    EXPECT_EQ(run({"render", "sphere.xml", "--spp", "0"}).exit_code, 2);
+    EXPECT_EQ(run({"render"}).exit_code, 2);
+    EXPECT_FALSE(fs::exists(path("x.exr")));
+    EXPECT_FALSE(fs::exists(path("x.png")));
+    EXPECT_FALSE(fs::exists(path("out")));
+}
+
+// Ctrl-C: the complete passes are written, marked partial, exit code 130.
+TEST_F(RenderCommand, InterruptWritesPartialImage) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+        const int null_fd = ::open("/dev/null", O_WRONLY);
+        dup2(null_fd, STDOUT_FILENO);
+        dup2(null_fd, STDERR_FILENO);
+        if (chdir(dir_.c_str()) != 0) _exit(99);
+        // Far more samples than the test waits for: only Ctrl-C ends it in time.
+        execl(WARPBENCH_CLI, WARPBENCH_CLI, "render", "sphere.xml", "-o", "p.exr", "--spp", "100000000",
+              static_cast<char*>(nullptr));
+        _exit(98);
+    }
+    // Passes start at 1 spp and double, so some are complete by now.
+    std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+    kill(pid, SIGINT);
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            FAIL() << "SIGINT did not stop the render within 30 s";
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    const ExrFile file = read_exr(path("p.exr"));
+    EXPECT_EQ(file.attributes.partial, true);
+    ASSERT_TRUE(file.attributes.spp.has_value());
+    EXPECT_GT(*file.attributes.spp, 0);
+    EXPECT_LT(*file.attributes.spp, 100000000);
+    EXPECT_NEAR(file.image.at(16, 12, 2), 1.0f, 0.05f);
+    EXPECT_TRUE(fs::exists(path("p.png")));
+}
+
+}  // namespace
+}  // namespace wb

@@ -147,7 +147,8 @@ Subcommand add_render_command(CLI::App& app) {
     cmd->add_option("--threads", args->threads, "Worker threads; 0 uses all cores (the image does not depend on it)")
         ->check(CLI::NonNegativeNumber);
     cmd->add_option("--seed", args->seed, "Seed of the sample streams (default: the scene's, else 0)");
-    cmd->add_option("-D", args->defines, "Override a Mitsuba <default> value: -D name=value (repeatable)");
+    cmd->add_option("-D", args->defines, "Override a Mitsuba <default> value: -D name=value (repeatable)")
+        ->allow_extra_args(false);
     cmd->add_flag("--variance", args->variance,
                   "Also write variance.R/G/B (variance of each pixel's mean estimate) and n_eff (effective "
                   "sample count) channels");

@@ -123,8 +123,9 @@ TEST_F(RenderCommand, WritesExrAndPngWithAttributes) {
 }
 
 TEST_F(RenderCommand, OptionsOverrideTheScene) {
-    const CliResult r = run({"render", "sphere.xml", "-o", "d.exr", "--integrator", "depth", "--spp", "2", "--seed",
-                             "99", "--variance", "-D", "res=40", "--threads", "1"});
+    // -D before the scene file must not swallow it.
+    const CliResult r = run({"render", "-D", "res=40", "sphere.xml", "-o", "d.exr", "--integrator", "depth", "--spp",
+                             "2", "--seed", "99", "--variance", "--threads", "1"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const ExrFile file = read_exr(path("d.exr"));
     EXPECT_EQ(file.image.width(), 40);

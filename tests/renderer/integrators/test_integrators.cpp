@@ -19,6 +19,7 @@ namespace fs = std::filesystem;
 std::unique_ptr<Scene> sphere_scene() {
     const fs::path path = fs::temp_directory_path() / fmt::format("wb_integrators_{}.xml", ::getpid());
     std::ofstream(path) << R"(<scene version="3.0.0">
+    <integrator type="normals"/>
     <sensor type="perspective">
         <float name="fov" value="30"/>
         <transform name="to_world"><lookat origin="0, 0, -5" target="0, 0, 0" up="0, 1, 0"/></transform>

@@ -140,6 +140,7 @@ void Application::save_settings() {
 }
 
 void Application::draw_frame() {
+    for (auto& v : views_) v->update();
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->WorkPos);
     ImGui::SetNextWindowSize(viewport->WorkSize);

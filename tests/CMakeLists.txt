@@ -26,7 +26,7 @@ if(TARGET warpbench-gui)
   if(XVFB_RUN)
     file(GLOB_RECURSE app_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
     add_executable(test_app ${app_test_sources})
-    target_link_libraries(test_app PRIVATE GTest::gtest GTest::gtest_main PkgConfig::STB fmt::fmt
+    target_link_libraries(test_app PRIVATE warpbench_renderer GTest::gtest GTest::gtest_main PkgConfig::STB fmt::fmt
                           nlohmann_json::nlohmann_json)
     target_compile_definitions(test_app PRIVATE
       WARPBENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -40,6 +40,8 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
     app.add_option("--res", s.resolution, "Histogram resolution (cosθ bins)")->check(CLI::Range(2, 512));
     app.add_option("--seed", s.seed, "Random seed");
     app.add_option("--images", o.images, "Two images (EXR or PNG) for the compare view")->expected(2);
+    app.add_option("--compare", o.compare_mode, "Compare view mode")
+        ->check(CLI::IsMember({"side", "split", "flicker", "error"}));
     app.add_option("--scene", o.scene, "Scene file for the render view");
     app.add_option("--frames", o.frames, "Frames drawn after background work finished (screenshot)")
         ->check(CLI::Range(1, 1000));

@@ -25,6 +25,7 @@ struct GuiOptions {
     std::string view;        // explorer|histogram|sweep|compare|render
     SelectionOptions selection;
     std::vector<std::string> images;  // --images A B
+    std::string compare_mode;         // --compare side|split|flicker|error
     std::string scene;
     int frames = 3;
     int width = 1280, height = 800;

@@ -247,8 +247,10 @@ public:
         if (changed) ++settings_revision_;
     }
 
+    void update() override { collect(); }
+
     void draw_content(const ImVec2& size) override {
-        poll();
+        start_if_stale();
         const ImVec2 origin = ImGui::GetCursorScreenPos();
         const float legend_height = 24;
         const ImVec2 canvas(size.x - 90, size.y - legend_height);
@@ -274,7 +276,7 @@ public:
     }
 
 private:
-    void poll() {
+    void start_if_stale() {
         const bool stale = wb_.selection.revision != built_selection_ || settings_revision_ != built_settings_;
         if (stale) {
             built_selection_ = wb_.selection.revision;
@@ -284,6 +286,9 @@ private:
             job_.start([s, settings](JobControl& c) { return build_geometry(s, settings, c); });
             pending_ = true;
         }
+    }
+
+    void collect() {
         if (auto g = job_.take()) {
             pending_ = false;
             error_.clear();

@@ -18,6 +18,9 @@ public:
     virtual const char* name() const = 0;
     // Controls shown in the side panel while this view is active.
     virtual void draw_sidebar() {}
+    // Called every frame for every view, visible or not: takes finished
+    // background results so that hidden views do not stay busy.
+    virtual void update() {}
     // The main area; `size` is the space available.
     virtual void draw_content(const ImVec2& size) = 0;
     // True while background work for what is on screen is still running

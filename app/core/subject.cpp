@@ -4,6 +4,7 @@
 #include "renderer/bsdfs/factory.h"
 #include "renderer/core/log.h"
 #include "renderer/warps/warps.h"
+#include "renderer/warps/zoo/warp_zoo.h"
 
 #include <fmt/format.h>
 
@@ -67,6 +68,19 @@ const std::vector<WarpEntry>& warp_table() {
         {"ggx_visible", SubjectDomain::Sphere,
          [](const Point2f& u, const P& p) { return square_to_ggx_visible(u, p.wi, p.alpha); },
          [](const Vector3f& v, const P& p) { return square_to_ggx_visible_pdf(v, p.wi, p.alpha); }, true},
+        // The warp bug zoo (renderer/warps/zoo): the explorer shows them too.
+        {"zoo/cosine_hemisphere_uniform_pdf", SubjectDomain::Sphere,
+         [](const Point2f& u, const P&) { return zoo::cosine_hemisphere_uniform_pdf(u); },
+         [](const Vector3f& v, const P&) { return zoo::cosine_hemisphere_uniform_pdf_pdf(v); }},
+        {"zoo/beckmann_pdf_missing_cos", SubjectDomain::Sphere,
+         [](const Point2f& u, const P& p) { return zoo::beckmann_pdf_missing_cos(u, p.alpha); },
+         [](const Vector3f& v, const P& p) { return zoo::beckmann_pdf_missing_cos_pdf(v, p.alpha); }},
+        {"zoo/uniform_disk_linear_radius", SubjectDomain::Disk,
+         [](const Point2f& u, const P&) { return planar(zoo::uniform_disk_linear_radius(u)); },
+         [](const Vector3f& p, const P&) { return zoo::uniform_disk_linear_radius_pdf(in_plane(p)); }},
+        {"zoo/spherical_cap_disk_normalisation", SubjectDomain::Sphere,
+         [](const Point2f& u, const P& p) { return zoo::spherical_cap_disk_normalisation(u, p.cos_theta_max); },
+         [](const Vector3f& v, const P& p) { return zoo::spherical_cap_disk_normalisation_pdf(v, p.cos_theta_max); }},
     };
     return table;
 }
@@ -128,6 +142,15 @@ std::vector<std::string> warp_names() {
     return names;
 }
 
+std::vector<std::string> warp_parameters(const std::string& name) {
+    if (name.find("beckmann") != std::string::npos || name.find("ggx") != std::string::npos) {
+        if (name.find("visible") != std::string::npos) return {"alpha", "incident"};
+        return {"alpha"};
+    }
+    if (name.find("spherical_cap") != std::string::npos) return {"cos_theta_max"};
+    return {};
+}
+
 std::vector<BSDFName> bsdf_names() {
     std::vector<BSDFName> names;
     for (const auto& e : bsdf_catalog()) {
@@ -140,7 +163,7 @@ std::vector<BSDFName> bsdf_names() {
 
 // The selection's parameters restricted to those the BSDF type reads (so no
 // "unused property" warnings for the sliders of other types).
-static std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection& s) {
+std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection& s) {
     std::vector<std::pair<std::string, std::string>> out;
     const BSDFCatalogEntry* entry = find_bsdf_entry(s.name);
     if (!entry) return out;

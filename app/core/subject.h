@@ -43,12 +43,18 @@ std::unique_ptr<Subject> make_subject(const Selection& selection);
 
 // Names for the pickers.
 std::vector<std::string> warp_names();
+// What a warp reads: "alpha", "cos_theta_max", "incident".
+std::vector<std::string> warp_parameters(const std::string& name);
 struct BSDFName {
     std::string type, description;
     bool zoo = false;
     std::vector<std::string> parameters;  // those the type reads
 };
 std::vector<BSDFName> bsdf_names();
+
+// The selection's parameters restricted to those the BSDF type reads (no
+// "unused property" warnings for the sliders of other types), plus extras.
+std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection& selection);
 
 // Incident direction for theta/phi in degrees.
 Vector3f incident_direction(float theta_deg, float phi_deg);

@@ -16,14 +16,6 @@ bool uses(const std::vector<std::string>& params, std::initializer_list<const ch
                        [&](const char* n) { return std::find(params.begin(), params.end(), n) != params.end(); });
 }
 
-// Parameters the current warp reads (warps have no catalogue).
-std::vector<std::string> warp_parameters(const std::string& name) {
-    if (name == "beckmann" || name == "ggx") return {"alpha"};
-    if (name == "beckmann_visible" || name == "ggx_visible") return {"alpha", "incident"};
-    if (name == "uniform_spherical_cap") return {"cos_theta_max"};
-    return {};
-}
-
 bool draw_picker(Selection& s, std::vector<std::string>& params) {
     bool changed = false;
     int kind = s.is_bsdf ? 1 : 0;
@@ -57,11 +49,15 @@ bool draw_picker(Selection& s, std::vector<std::string>& params) {
             }
     } else {
         if (ImGui::BeginCombo("Warp", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
-            for (const auto& n : warp_names())
+            for (const auto& n : warp_names()) {
+                const bool zoo = n.rfind("zoo/", 0) == 0;
+                if (zoo) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.62f, 0.45f, 1.0f));
                 if (ImGui::Selectable(n.c_str(), n == s.name)) {
                     s.name = n;
                     changed = true;
                 }
+                if (zoo) ImGui::PopStyleColor();
+            }
             ImGui::EndCombo();
         }
         params = warp_parameters(s.name);

@@ -20,6 +20,8 @@ class JobControl {
 public:
     void set_progress(double fraction) { progress_.store(fraction, std::memory_order_relaxed); }
     bool cancelled() const { return cancelled_.load(std::memory_order_relaxed); }
+    // For code that polls a flag itself (the renderer's RenderOptions::cancel).
+    const std::atomic<bool>* cancel_flag() const { return &cancelled_; }
 
 private:
     template <typename R>

@@ -10,7 +10,6 @@ struct Stub : View {
 };
 }
 std::unique_ptr<View> make_sweep_view(Workbench&) { return std::make_unique<Stub>("Sweep", "sweep"); }
-std::unique_ptr<View> make_render_view(Workbench&) { return std::make_unique<Stub>("Render", "render"); }
 }
 namespace wb::gui {
 std::unique_ptr<View> make_histogram_view(Workbench&) { return std::make_unique<Stub>("Histogram & χ²", "histogram"); }

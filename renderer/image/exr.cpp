@@ -97,7 +97,9 @@ public:
     HeaderScan(const char* data, size_t size, const std::string& path) : data_(data), size_(size), path_(path) {}
 
     void check(int64_t max_pixels) {
-        if (size_ < 8) throw InputError(path_, 0, "not an OpenEXR file: shorter than its 8-byte signature");
+        if (size_ < 8) throw InputError(path_, 0, "not a readable OpenEXR file: shorter than its 8-byte signature");
+        // The magic number 20000630; anything else is left to OpenEXR's message.
+        if (read_int32(0) != 20000630) return;
         const int32_t flags = read_int32(4);
         const bool multipart = flags & 0x1000;
         // Names and type names are read as OpenEXR reads them: at most 31
@@ -121,8 +123,8 @@ private:
             const int32_t bytes = read_int32(position_);
             position_ += 4;
             if (bytes < 0 || static_cast<size_t>(bytes) > size_ - position_)
-                throw InputError(path_, 0, fmt::format("header attribute '{}' declares {} bytes where {} remain: "
-                                                       "the file is truncated or corrupt", *name, bytes,
+                throw InputError(path_, 0, fmt::format("not a readable OpenEXR file: header attribute '{}' "
+                                                       "declares {} bytes where {} remain (truncated or corrupt)", *name, bytes,
                                                        size_ - position_));
             if (*name == "dataWindow" && *type == "box2i" && bytes == 16)
                 check_pixel_count(int64_t(read_int32(position_ + 8)) - read_int32(position_) + 1,
@@ -236,7 +238,9 @@ ExrFile read_exr(const std::string& path) {
     if (!std::filesystem::is_regular_file(path)) throw InputError(path, 0, "no such image file");
     std::ifstream in(path, std::ios::binary);
     std::ostringstream bytes;
-    if (!in || !(bytes << in.rdbuf())) throw InputError(path, 0, "cannot read the image file");
+    if (!in) throw InputError(path, 0, "cannot open the image file for reading");
+    // (An empty file sets failbit on `bytes`; the header check reports it.)
+    bytes << in.rdbuf();
     const std::string data = bytes.str();
     return read_exr_from_memory(data.data(), data.size(), path);
 }

@@ -1,0 +1,44 @@
+// A test image and its reference, checked to be comparable: same size, both
+// with colour channels R, G, B. Every comparison starts from one.
+#pragma once
+
+#include "renderer/core/log.h"
+#include "renderer/image/image.h"
+
+#include <string>
+
+namespace wb::compare {
+
+// Raised when the two images differ in size, so that callers can tell it
+// apart from other bad input (diff exits 3, regress names the reference).
+class SizeMismatch : public InputError {
+public:
+    using InputError::InputError;
+};
+
+struct ImagePair {
+    // Throws SizeMismatch when the sizes differ, InputError when either image
+    // lacks R, G, B. The names appear in the messages.
+    ImagePair(const Image& test, const Image& reference, const std::string& test_name = "test",
+              const std::string& reference_name = "reference");
+
+    int width() const { return test.width(); }
+    int height() const { return test.height(); }
+    size_t pixel_count() const { return static_cast<size_t>(width()) * static_cast<size_t>(height()); }
+
+    // Colour (channels R, G, B) of each image, and the variance of each
+    // pixel's mean estimate (also as R, G, B; zero where the file has none).
+    Image test, reference;
+    Image test_variance, reference_variance;
+    bool has_test_variance = false, has_reference_variance = false;
+};
+
+// The image's variance channels as an image with channels R, G, B, or all
+// zeros when it has none.
+Image variance_of(const Image& image);
+
+// `color` with the R, G, B channels of `variance` attached as variance.R/G/B
+// (for --test-variance / --ref-variance files).
+Image with_variance(const Image& color, const Image& variance, const std::string& variance_name);
+
+}  // namespace wb::compare

@@ -1,0 +1,54 @@
+// The per-pixel two-sample z-test of a render against its reference.
+//
+// Each pixel-channel's mean x has an estimated variance var_x of that mean
+// (the render's variance.R/G/B channels hold var/n already), and so has the
+// reference's. Under the hypothesis that both estimate the same value,
+//   z = (x - ref) / sqrt(var_x / n_x + var_ref / n_ref)
+// is approximately standard normal; its two-sided p-value is tested at the
+// Sidak-corrected significance (Sidak 1967) that keeps the family-wise
+// error over all pixel-channels at alpha. As in Mitsuba 3's render tests
+// (which use the reference variance only; we use both), the image passes
+// when at least 99.75 % of its pixel-channels pass -- a few pixels where the
+// variance estimate itself is poor (rare paths not yet sampled) must not
+// fail a render -- and none is NaN or infinite.
+#pragma once
+
+#include "renderer/image/image.h"
+#include "validation/compare/image_pair.h"
+
+#include <string>
+
+namespace wb::compare {
+
+struct ZTestOptions {
+    double alpha = 0.01;
+    double required_pass_fraction = 0.9975;
+    // The variance of the difference is at least
+    //   absolute_variance_floor + (relative_noise_floor * max(|x|, |ref|))^2,
+    // so that noise-free pixels (flat regions of a deterministic
+    // integrator) compare to float round-off instead of dividing by zero.
+    double absolute_variance_floor = 1e-10;
+    double relative_noise_floor = 1e-4;
+};
+
+struct ZTestResult {
+    size_t pixel_channels = 0;
+    size_t rejected = 0;   // p-value below the corrected significance
+    size_t nonfinite = 0;  // NaN or Inf in the test image (counted as rejected)
+    double significance = 0;  // the Sidak-corrected per-pixel-channel level
+    double pass_fraction = 1;
+    double min_p_value = 1;
+    bool passed = true;
+    std::string reason;  // empty when passed
+    // Per pixel and channel (R, G, B): the p-value, and z itself.
+    Image p_values, z;
+};
+
+ZTestResult z_test(const ImagePair& images, const ZTestOptions& options = {});
+
+// Per-test significance keeping the family-wise error rate at `alpha` over
+// `tests` independent tests: 1 - (1 - alpha)^(1/tests), written with
+// expm1/log1p so that it stays accurate for millions of tests.
+double sidak_level(double alpha, double tests);
+
+}  // namespace wb::compare

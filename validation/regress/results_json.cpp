@@ -1,0 +1,158 @@
+#include "validation/regress/results_json.h"
+
+#include "renderer/image/atomic_file.h"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace wb::regress {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+size_t SuiteResult::count(Verdict verdict) const {
+    return size_t(std::count_if(cases.begin(), cases.end(), [&](const CaseResult& c) { return c.verdict == verdict; }));
+}
+
+namespace {
+
+// JSON has no infinity or NaN; they become null and read back as NaN.
+json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+double number_from(const json& j) { return j.is_number() ? j.get<double>() : std::nan(""); }
+
+std::string relative_to(const fs::path& base, const std::string& path) {
+    return path.empty() ? path : fs::relative(fs::absolute(path), base).generic_string();
+}
+std::string resolved_from(const fs::path& base, const std::string& path) {
+    return path.empty() ? path : (base / path).lexically_normal().string();
+}
+
+json case_to_json(const CaseResult& c, const fs::path& base) {
+    const compare::ImageMetrics& m = c.metrics;
+    json convergence = json::array();
+    for (const ConvergencePoint& p : c.convergence) convergence.push_back({p.seconds, p.spp, number(p.relmse)});
+    return {{"name", c.name},
+            {"scene", relative_to(base, c.scene)},
+            {"integrator", c.integrator},
+            {"kind", c.kind},
+            {"reference_label", c.reference_label},
+            {"verdict", verdict_name(c.verdict)},
+            {"reason", c.reason},
+            {"spp", c.spp},
+            {"seconds", c.seconds},
+            {"invalid_samples", c.invalid_samples},
+            {"alpha", c.thresholds.alpha},
+            {"required_pass_fraction", c.thresholds.required_pass_fraction},
+            {"max_relmse", c.max_relmse ? json(*c.max_relmse) : json(nullptr)},
+            {"metrics",
+             {{"relmse", number(m.relmse)},
+              {"mse", number(m.mse)},
+              {"mae", number(m.mae)},
+              {"max_abs_error", number(m.max_abs_error)},
+              {"max_error_pixel", {m.max_error_x, m.max_error_y}},
+              {"mean_luminance_test", number(m.mean_luminance_test)},
+              {"mean_luminance_reference", number(m.mean_luminance_reference)},
+              {"nonfinite", m.nonfinite}}},
+            {"z_test",
+             {{"pixel_channels", c.pixel_channels},
+              {"rejected", c.rejected},
+              {"pass_fraction", c.pass_fraction},
+              {"significance", c.significance},
+              {"min_p_value", c.min_p_value}}},
+            {"efficiency", number(c.efficiency)},
+            {"convergence", convergence},
+            {"test_image", relative_to(base, c.test_image)},
+            {"reference_image", relative_to(base, c.reference_image)}};
+}
+
+CaseResult case_from_json(const json& j, const fs::path& base) {
+    CaseResult c;
+    c.name = j.at("name").get<std::string>();
+    c.scene = resolved_from(base, j.value("scene", ""));
+    c.integrator = j.value("integrator", "");
+    c.kind = j.value("kind", "reference");
+    c.reference_label = j.value("reference_label", "");
+    c.verdict = parse_verdict(j.at("verdict").get<std::string>());
+    c.reason = j.value("reason", "");
+    c.spp = j.value("spp", 0u);
+    c.seconds = j.value("seconds", 0.0);
+    c.invalid_samples = j.value("invalid_samples", uint64_t(0));
+    c.thresholds.alpha = j.value("alpha", c.thresholds.alpha);
+    c.thresholds.required_pass_fraction = j.value("required_pass_fraction", c.thresholds.required_pass_fraction);
+    if (j.contains("max_relmse") && j["max_relmse"].is_number()) c.max_relmse = j["max_relmse"].get<double>();
+    const json& m = j.at("metrics");
+    c.metrics.relmse = number_from(m.at("relmse"));
+    c.metrics.mse = number_from(m.at("mse"));
+    c.metrics.mae = number_from(m.at("mae"));
+    c.metrics.max_abs_error = number_from(m.at("max_abs_error"));
+    c.metrics.max_error_x = m.at("max_error_pixel").at(0).get<int>();
+    c.metrics.max_error_y = m.at("max_error_pixel").at(1).get<int>();
+    c.metrics.mean_luminance_test = number_from(m.at("mean_luminance_test"));
+    c.metrics.mean_luminance_reference = number_from(m.at("mean_luminance_reference"));
+    c.metrics.nonfinite = m.value("nonfinite", size_t(0));
+    const json& z = j.at("z_test");
+    c.pixel_channels = z.at("pixel_channels").get<size_t>();
+    c.rejected = z.at("rejected").get<size_t>();
+    c.pass_fraction = z.at("pass_fraction").get<double>();
+    c.significance = z.at("significance").get<double>();
+    c.min_p_value = z.at("min_p_value").get<double>();
+    c.efficiency = number_from(j.at("efficiency"));
+    for (const json& p : j.value("convergence", json::array()))
+        c.convergence.push_back({p.at(0).get<double>(), p.at(1).get<uint32_t>(), number_from(p.at(2))});
+    c.test_image = resolved_from(base, j.value("test_image", ""));
+    c.reference_image = resolved_from(base, j.value("reference_image", ""));
+    return c;
+}
+
+}  // namespace
+
+void write_results_json(const std::string& path, const SuiteResult& results) {
+    const fs::path base = fs::absolute(path).parent_path();
+    json cases = json::array();
+    for (const CaseResult& c : results.cases) cases.push_back(case_to_json(c, base));
+    const json document{{"suite", relative_to(base, results.suite)},
+                        {"summary",
+                         {{"cases", results.cases.size()},
+                          {"passed", results.count(Verdict::Pass)},
+                          {"failed", results.count(Verdict::Fail)},
+                          {"errors", results.count(Verdict::Error)}}},
+                        {"cases", cases}};
+    if (!base.empty()) fs::create_directories(base);
+    write_file_atomically(path, [&](const std::string& temp) {
+        std::ofstream out(temp);
+        out << document.dump(2) << '\n';
+        if (!out) throw InputError(temp, 0, "cannot write the results");
+    });
+}
+
+SuiteResult read_results_json(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw InputError(path, 0, "cannot open the results file");
+    const fs::path base = fs::absolute(path).parent_path();
+    try {
+        const json document = json::parse(in);
+        SuiteResult results;
+        results.suite = resolved_from(base, document.value("suite", ""));
+        for (const json& c : document.at("cases")) results.cases.push_back(case_from_json(c, base));
+        return results;
+    } catch (const json::exception& e) {
+        throw InputError(path, 0, fmt::format("not a `warpbench regress --json` file: {}", e.what()));
+    }
+}
+
+SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
+    SuiteResult merged;
+    std::set<std::string> names;
+    for (const SuiteResult& shard : shards) {
+        if (merged.suite.empty()) merged.suite = shard.suite;
+        for (const CaseResult& c : shard.cases) {
+            if (!names.insert(c.name).second)
+                throw InputError(fmt::format("case '{}' appears in more than one result file", c.name));
+            merged.cases.push_back(c);
+        }
+    }
+    return merged;
+}
+
+}  // namespace wb::regress

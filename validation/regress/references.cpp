@@ -1,6 +1,6 @@
 #include "validation/regress/references.h"
 
-#include "renderer/image/atomic_file.h"
+#include "validation/regress/text_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -43,11 +43,7 @@ void write_reference(const SuiteCase& c, const RenderResult& result) {
                                  {"height", result.image.height()},
                                  {"channels", result.image.channels()},
                                  {"written_by", "warpbench regress --update-references"}};
-    write_file_atomically(sidecar_path(path), [&](const std::string& temp) {
-        std::ofstream out(temp);
-        out << sidecar.dump(2) << '\n';
-        if (!out) throw InputError(temp, 0, "cannot write the sidecar");
-    });
+    write_text_file(sidecar_path(path), sidecar.dump(2) + "\n");
 }
 
 }  // namespace wb::regress

@@ -1,6 +1,6 @@
 #include "validation/regress/results_json.h"
 
-#include "renderer/image/atomic_file.h"
+#include "validation/regress/text_file.h"
 
 #include <filesystem>
 #include <fstream>
@@ -118,12 +118,7 @@ void write_results_json(const std::string& path, const SuiteResult& results) {
                           {"failed", results.count(Verdict::Fail)},
                           {"errors", results.count(Verdict::Error)}}},
                         {"cases", cases}};
-    if (!base.empty()) fs::create_directories(base);
-    write_file_atomically(path, [&](const std::string& temp) {
-        std::ofstream out(temp);
-        out << document.dump(2) << '\n';
-        if (!out) throw InputError(temp, 0, "cannot write the results");
-    });
+    write_text_file(path, document.dump(2) + "\n");
 }
 
 SuiteResult read_results_json(const std::string& path) {

@@ -1,9 +1,29 @@
-#include <CLI/CLI.hpp>
-#include <cstdio>
+// The headless `warpbench` executable: a thin list of subcommands, each in
+// its own file.
+#include "validation/cli/command.h"
+#include "validation/cli/diff_command.h"
+#include "validation/cli/merge_command.h"
+#include "validation/cli/regress_command.h"
+
+#include <vector>
 
 int main(int argc, char** argv) {
+    using namespace wb::cli;
     CLI::App app{"warpbench: statistical validation of warps, BSDFs and renders"};
     app.require_subcommand(1);
-    CLI11_PARSE(app, argc, argv);
-    return 0;
+    const std::vector<Subcommand> commands{
+        add_regress_command(app),
+        add_diff_command(app),
+        add_merge_command(app),
+    };
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        // --help prints and succeeds; usage errors are bad input.
+        const int code = app.exit(e);
+        return code == 0 ? ExitOk : ExitInputError;
+    }
+    for (const Subcommand& command : commands)
+        if (command.app->parsed()) return run_reporting_errors(command);
+    return ExitOk;
 }

@@ -18,7 +18,7 @@ main { padding:8px 28px 60px; max-width:1500px; }
 h2 { font-size:17px; margin:26px 0 10px; border-bottom:1px solid var(--line); padding-bottom:6px; }
 h3 { font-size:15px; margin:14px 0 8px; }
 .columns { display:grid; grid-template-columns: minmax(0,3fr) minmax(260px,1.2fr); gap:22px; align-items:start; }
-.panel { background:var(--panel); border:1px solid var(--line); border-radius:8px; padding:12px 14px; }
+.panel { background:var(--panel); border:1px solid var(--line); border-radius:8px; padding:12px 14px; overflow-x:auto; }
 table { border-collapse:collapse; width:100%; font-variant-numeric: tabular-nums; }
 th, td { padding:5px 8px; text-align:right; border-bottom:1px solid var(--line); white-space:nowrap; }
 th { color:var(--muted); font-weight:600; font-size:12px; text-transform:uppercase; letter-spacing:.4px; }
@@ -48,9 +48,9 @@ article.case > header h3 { margin:0; }
 .frame { position:relative; line-height:0; cursor:crosshair; user-select:none; }
 .frame canvas { image-rendering: pixelated; display:block; }
 .frame canvas.over { position:absolute; left:0; top:0; }
-.frame .tag { position:absolute; top:6px; padding:2px 7px; border-radius:4px; background:rgba(0,0,0,.65); color:#fff; font-size:11px; line-height:1.4; pointer-events:none; }
+.frame .tag { position:absolute; top:6px; padding:2px 7px; border-radius:4px; background:rgba(0,0,0,.65); color:#fff; font-size:11px; line-height:1.4; pointer-events:none; z-index:2; }
 .frame .tag.l { left:6px; } .frame .tag.r { right:6px; }
-.handle { position:absolute; top:0; bottom:0; width:2px; margin-left:-1px; background:#fff; box-shadow:0 0 4px #000; cursor:ew-resize; }
+.handle { position:absolute; top:0; bottom:0; width:2px; margin-left:-1px; background:#fff; box-shadow:0 0 4px #000; cursor:ew-resize; z-index:2; }
 .handle::after { content:"\2194"; position:absolute; top:50%; left:-11px; width:24px; height:24px; margin-top:-12px; border-radius:50%; background:#fff; color:#000; font-size:14px; line-height:24px; text-align:center; }
 .colorbar { display:flex; align-items:center; gap:8px; margin-top:8px; font-size:12px; color:var(--muted); }
 .colorbar canvas { width:260px; height:12px; border-radius:3px; }

@@ -1,0 +1,121 @@
+#include "validation/cli/diff_command.h"
+
+#include "renderer/image/exr.h"
+#include "validation/compare/comparison.h"
+#include "validation/regress/results_json.h"
+#include "validation/report/html_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+namespace wb::cli {
+namespace {
+
+// OpenImageIO idiff's exit codes.
+enum DiffExit { DiffPass = 0, DiffWarn = 1, DiffFail = 2, DiffSizeMismatch = 3, DiffFileError = 4 };
+
+struct DiffArguments {
+    std::string test, reference, test_variance, reference_variance, metric, out;
+    std::optional<double> fail, warn;
+};
+
+Image read_with_variance(const std::string& image, const std::string& variance) {
+    const Image color = read_exr(image).image;
+    return variance.empty() ? color : compare::with_variance(color, read_exr(variance).image, variance);
+}
+
+double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
+    if (metric == "mse") return m.mse;
+    if (metric == "mae") return m.mae;
+    return m.relmse;
+}
+
+void print(const compare::Comparison& c, bool variance) {
+    const compare::ImageMetrics& m = c.metrics;
+    std::printf("relMSE %.6g  MSE %.6g  MAE %.6g\n", m.relmse, m.mse, m.mae);
+    std::printf("max |error| %.6g at (%d, %d)\n", m.max_abs_error, m.max_error_x, m.max_error_y);
+    std::printf("mean luminance %.6g (test) %.6g (reference)\n", m.mean_luminance_test, m.mean_luminance_reference);
+    std::printf("z-test%s: %.3f %% of %zu pixel-channels pass at p >= %.3g (smallest p %.3g), %zu NaN/Inf\n",
+                variance ? "" : " (no variance channels: float round-off only)", 100 * c.z_test.pass_fraction,
+                c.z_test.pixel_channels, c.z_test.significance, c.z_test.min_p_value, c.z_test.nonfinite);
+}
+
+int verdict(const DiffArguments& args, const compare::Comparison& c) {
+    if (args.metric == "z") {
+        if (!c.z_test.passed) return DiffFail;
+        return c.z_test.rejected > 0 ? DiffWarn : DiffPass;
+    }
+    const double value = metric_value(args.metric, c.metrics);
+    if (c.metrics.nonfinite > 0 || value > args.fail.value_or(1e-3)) return DiffFail;
+    return args.warn && value > *args.warn ? DiffWarn : DiffPass;
+}
+
+// The same images and page as a regress case, for one pair of files.
+void write_outputs(const DiffArguments& args, const compare::ImagePair& images, const compare::Comparison& c) {
+    compare::write_comparison_images(args.out, images, c);
+    regress::CaseResult result;
+    result.name = "diff";
+    result.integrator = std::filesystem::path(args.test).filename().string();
+    result.reference_label = std::filesystem::path(args.reference).filename().string();
+    result.test_image = args.test;
+    result.reference_image = args.reference;
+    result.kind = "diff";
+    regress::judge(images, result);
+    const std::string index = report::write_html_report(args.out, {"", {result}}, nullptr);
+    std::printf("report: %s\n", index.c_str());
+}
+
+int run_diff(DiffArguments args) {
+    Image test, reference;
+    try {
+        test = read_with_variance(args.test, args.test_variance);
+        reference = read_with_variance(args.reference, args.reference_variance);
+    } catch (const compare::SizeMismatch& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return DiffSizeMismatch;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return DiffFileError;
+    }
+    try {
+        const compare::ImagePair images(test, reference, args.test, args.reference);
+        const bool variance = images.has_test_variance || images.has_reference_variance;
+        if (args.metric.empty()) args.metric = variance ? "z" : "relmse";
+        const compare::Comparison c = compare::compare(images);
+        print(c, variance);
+        if (!args.out.empty()) write_outputs(args, images, c);
+        const int code = verdict(args, c);
+        static const char* names[] = {"PASS", "WARNING", "FAILURE"};
+        std::printf("%s (%s)\n", names[code], args.metric.c_str());
+        return code;
+    } catch (const compare::SizeMismatch& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return DiffSizeMismatch;
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return DiffFileError;
+    }
+}
+
+}  // namespace
+
+Subcommand add_diff_command(CLI::App& app) {
+    auto args = std::make_shared<DiffArguments>();
+    CLI::App* cmd = app.add_subcommand("diff", "Compare a test EXR with a reference EXR");
+    cmd->add_option("test", args->test, "test image (EXR)")->required();
+    cmd->add_option("reference", args->reference, "reference image (EXR)")->required();
+    auto* tv = cmd->add_option("--test-variance", args->test_variance, "EXR with the variance of each test pixel mean");
+    cmd->add_option("--ref-variance", args->reference_variance, "EXR with the variance of each reference pixel mean")
+        ->excludes(tv);
+    cmd->add_option("--metric", args->metric, "what decides: z (default with variance), relmse (default otherwise), mse, mae")
+        ->check(CLI::IsMember({"relmse", "mse", "mae", "z"}));
+    cmd->add_option("--out", args->out, "write the images (PNG) and a one-case report here");
+    cmd->add_option("--fail,--fail-relmse", args->fail, "failure threshold of relmse/mse/mae (default 1e-3)");
+    cmd->add_option("--warn", args->warn, "warning threshold of relmse/mse/mae");
+    cmd->footer("Exit codes (as idiff): 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.");
+    return {cmd, [args] { return run_diff(*args); }};
+}
+
+}  // namespace wb::cli

@@ -1,0 +1,81 @@
+#include "validation/cli/regress_command.h"
+
+#include "validation/cli/results_output.h"
+#include "validation/regress/selection.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+namespace wb::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RegressArguments {
+    std::string suite = "scenes/suite.json";
+    std::string shard = "1/1";
+    std::string only;
+    std::string renders;
+    bool update_references = false;
+    bool quiet = false;
+    ResultOutputs outputs;
+};
+
+// Renders go beside the JSON (so that a shard's JSON travels with them),
+// else into the report folder, else into out/regress.
+std::string renders_directory(const RegressArguments& args) {
+    if (!args.renders.empty()) return args.renders;
+    if (!args.outputs.json.empty()) return fs::path(args.outputs.json).replace_extension(".renders").string();
+    if (!args.outputs.report.empty()) return (fs::path(args.outputs.report) / "renders").string();
+    return "out/regress/renders";
+}
+
+void print_case(const regress::CaseResult& c) {
+    static const char* labels[] = {"PASS ", "FAIL ", "ERROR"};
+    std::printf("%s %-28s %8.3f %%  relMSE %-10.3g %7.2f s  %u spp\n", labels[int(c.verdict)], c.name.c_str(),
+                100 * c.pass_fraction, c.metrics.relmse, c.seconds, c.spp);
+    if (!c.reason.empty()) std::printf("      %s\n", c.reason.c_str());
+    std::fflush(stdout);
+}
+
+int run_regress(const RegressArguments& args) {
+    const regress::Suite suite = regress::load_suite(args.suite);
+    const std::vector<regress::SuiteCase> cases =
+        regress::select_cases(suite, regress::parse_shard(args.shard), args.only);
+    if (cases.empty())
+        throw InputError(args.suite, 0, fmt::format("no case matches --only '{}' in shard {}", args.only, args.shard));
+
+    regress::RunOptions options;
+    options.renders_directory = renders_directory(args);
+    options.update_references = args.update_references;
+    if (!args.quiet) options.log = [](const std::string& what) { std::fprintf(stderr, "  %s\n", what.c_str()); };
+    regress::SuiteResult results{args.suite, {}};
+    for (const regress::SuiteCase& c : cases) {
+        results.cases.push_back(regress::run_case(c, regress::prepare_scene_render, options));
+        print_case(results.cases.back());
+    }
+    return publish_results(results, args.outputs);
+}
+
+}  // namespace
+
+Subcommand add_regress_command(CLI::App& app) {
+    auto args = std::make_shared<RegressArguments>();
+    CLI::App* cmd = app.add_subcommand("regress", "Render a suite's cases and compare them with their references");
+    cmd->add_option("--suite", args->suite, "suite file (JSON)")->capture_default_str();
+    cmd->add_option("--shard", args->shard, "run only shard K of N (K/N)")->capture_default_str();
+    cmd->add_option("--only", args->only, "run only cases whose name matches this regular expression");
+    cmd->add_option("--renders", args->renders, "where the test renders go (default: beside --json, or in --report)");
+    cmd->add_flag("--update-references", args->update_references,
+                  "re-render the references of the selected cases (never done otherwise)");
+    cmd->add_flag("--quiet", args->quiet, "print only one line per case");
+    add_output_options(*cmd, args->outputs);
+    cmd->footer(
+        "Each case passes when >= 99.75 % of its pixel-channels pass a two-sample z-test against the\n"
+        "reference (Sidak-corrected) and no pixel is NaN/Inf. Exit codes: 0 all pass, 1 any fail,\n"
+        "2 bad input or a missing or size-mismatched reference.");
+    return {cmd, [args] { return run_regress(*args); }};
+}
+
+}  // namespace wb::cli

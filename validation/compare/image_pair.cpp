@@ -25,6 +25,8 @@ ImagePair::ImagePair(const Image& test_image, const Image& reference_image, cons
     reference = reference_image.select(RgbChannels);
     test_variance = variance_of(test_image);
     reference_variance = variance_of(reference_image);
+    test_samples = samples_of(test_image);
+    reference_samples = samples_of(reference_image);
     has_test_variance = test_image.has_channels(VarianceChannels);
     has_reference_variance = reference_image.has_channels(VarianceChannels);
 }
@@ -37,6 +39,11 @@ Image variance_of(const Image& image) {
         return renamed;
     }
     return Image(image.width(), image.height(), RgbChannels);
+}
+
+Image samples_of(const Image& image) {
+    if (image.channel_index(EffectiveSampleCountChannel)) return image.select({EffectiveSampleCountChannel});
+    return Image(image.width(), image.height(), {EffectiveSampleCountChannel});
 }
 
 Image with_variance(const Image& color, const Image& variance, const std::string& variance_name) {

@@ -30,12 +30,17 @@ struct ImagePair {
     // pixel's mean estimate (also as R, G, B; zero where the file has none).
     Image test, reference;
     Image test_variance, reference_variance;
+    // Effective sample count of each pixel (channel "n_eff"; zero when the
+    // file has none).
+    Image test_samples, reference_samples;
     bool has_test_variance = false, has_reference_variance = false;
 };
 
 // The image's variance channels as an image with channels R, G, B, or all
 // zeros when it has none.
 Image variance_of(const Image& image);
+// The image's n_eff channel as a one-channel image, or zeros.
+Image samples_of(const Image& image);
 
 // `color` with the R, G, B channels of `variance` attached as variance.R/G/B
 // (for --test-variance / --ref-variance files).

@@ -12,6 +12,19 @@ double sidak_level(double alpha, double tests) { return -std::expm1(std::log1p(-
 
 namespace {
 
+// A variance of the mean estimated from a handful of samples is itself very
+// noisy: 8 samples of an edge pixel may all land on one side and report
+// zero. When both images know their sample counts, each image's per-sample
+// variance is taken as at least the other's (usually the same integrator,
+// so the far better estimate from the longer render applies; for different
+// integrators this can only make the test more conservative).
+void share_sample_variance(double& variance_x, double n_x, double& variance_reference, double n_reference) {
+    if (!(n_x > 0 && n_reference > 0)) return;
+    const double per_sample = std::max(variance_x * n_x, variance_reference * n_reference);
+    variance_x = std::max(variance_x, per_sample / n_x);
+    variance_reference = std::max(variance_reference, per_sample / n_reference);
+}
+
 double difference_variance(double x, double reference, double variance_x, double variance_reference,
                            const ZTestOptions& options) {
     const double noise_floor = options.relative_noise_floor * std::max(std::abs(x), std::abs(reference));
@@ -38,8 +51,12 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                 const double test = images.test.at(x, y, c), reference = images.reference.at(x, y, c);
                 double z = std::numeric_limits<double>::quiet_NaN();
                 if (std::isfinite(test)) {
-                    const double variance = difference_variance(test, reference, images.test_variance.at(x, y, c),
-                                                                images.reference_variance.at(x, y, c), options);
+                    double variance_test = images.test_variance.at(x, y, c);
+                    double variance_reference = images.reference_variance.at(x, y, c);
+                    share_sample_variance(variance_test, images.test_samples.at(x, y, 0), variance_reference,
+                                          images.reference_samples.at(x, y, 0));
+                    const double variance =
+                        difference_variance(test, reference, variance_test, variance_reference, options);
                     z = (test - reference) / std::sqrt(variance);
                 } else {
                     ++r.nonfinite;

@@ -2,7 +2,8 @@
 //
 // Each pixel-channel's mean x has an estimated variance var_x of that mean
 // (the render's variance.R/G/B channels hold var/n already), and so has the
-// reference's. Under the hypothesis that both estimate the same value,
+// reference's; with sample counts (n_eff) each image's per-sample variance
+// is at least the other's, see z_test.cpp. Under the hypothesis that both estimate the same value,
 //   z = (x - ref) / sqrt(var_x / n_x + var_ref / n_ref)
 // is approximately standard normal; its two-sided p-value is tested at the
 // Sidak-corrected significance (Sidak 1967) that keeps the family-wise

@@ -4,6 +4,7 @@
 #include "validation/cli/diff_command.h"
 #include "validation/cli/merge_command.h"
 #include "validation/cli/regress_command.h"
+#include "validation/cli/render_command.h"
 
 #include <vector>
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     CLI::App app{"warpbench: statistical validation of warps, BSDFs and renders"};
     app.require_subcommand(1);
     const std::vector<Subcommand> commands{
+        add_render_command(app),
         add_regress_command(app),
         add_diff_command(app),
         add_merge_command(app),

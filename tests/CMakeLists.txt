@@ -39,3 +39,5 @@ if(TARGET warpbench-gui)
     message(STATUS "xvfb-run not found: the GUI tests are not built (scripts/setup installs xvfb)")
   endif()
 endif()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/validation/regress/suite_cases.cmake)

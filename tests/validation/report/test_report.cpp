@@ -1,0 +1,163 @@
+// The report folder: opens in headless Chromium without script errors and
+// draws something; its check matrices and JUnit output.
+#include "renderer/image/exr.h"
+#include "validation/regress/runner.h"
+#include "validation/report/check_matrix.h"
+#include "validation/report/html_report.h"
+#include "validation/report/junit.h"
+
+#include "../compare/synthetic_render.h"
+#include "../regress/cli_process.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <stb/stb_image.h>
+
+#include <fstream>
+
+namespace wb::report {
+namespace {
+
+namespace fs = std::filesystem;
+using wb::testing::quoted;
+
+// One passing and one failing case from synthetic renders, plus checks.
+struct ReportFixture {
+    fs::path dir;
+    regress::SuiteResult results;
+    CheckResults checks;
+};
+
+regress::CaseResult synthetic_case(const fs::path& dir, const std::string& name, float bias) {
+    const Image test = wb::testing::render_synthetic({32, 0.1f, bias}, 64, 2);
+    const Image reference = wb::testing::render_synthetic({32, 0.1f, 1.0f}, 256, 1);
+    regress::CaseResult c;
+    c.name = name;
+    c.scene = "synthetic.xml";
+    c.integrator = "path";
+    c.reference_label = "reference.exr";
+    c.test_image = (dir / (name + "-test.exr")).string();
+    c.reference_image = (dir / (name + "-reference.exr")).string();
+    write_exr(c.test_image, test);
+    write_exr(c.reference_image, reference);
+    c.seconds = 0.5;
+    c.spp = 64;
+    c.convergence = {{0.1, 8, 0.02}, {0.25, 32, 0.008}, {0.5, 64, 0.004}};
+    regress::judge(compare::ImagePair(test, reference), c);
+    return c;
+}
+
+CheckResults synthetic_checks() {
+    CheckResults checks;
+    for (const char* alpha : {"0.1", "0.5"})
+        for (const char* theta : {"10", "45", "80"}) {
+            CheckRecord r;
+            r.name = fmt::format("bsdf roughconductor alpha={} theta={}", alpha, theta);
+            r.kind = "chi2";
+            r.passed = !(std::string(alpha) == "0.1" && std::string(theta) == "80");
+            r.p_value = r.passed ? 0.4 : 1e-9;
+            r.reason = r.passed ? "" : "chi2 rejects";
+            r.histogram = {{"res", {4, 2}}, {"observed", {1, 2, 3, 4, 5, 6, 7, 8}}, {"expected", {1, 2, 3, 4, 5, 6, 7, 7}}};
+            checks.records.push_back(r);
+        }
+    CheckRecord warp;
+    warp.name = "warp square_to_disk";
+    warp.kind = "chi2";
+    warp.passed = true;
+    warp.p_value = 0.7;
+    checks.records.push_back(warp);
+    return checks;
+}
+
+ReportFixture make_report(const std::string& name) {
+    ReportFixture f;
+    f.dir = wb::testing::fresh_directory(name);
+    f.results.suite = "suite.json";
+    f.results.cases = {synthetic_case(f.dir, "unbiased", 1.0f), synthetic_case(f.dir, "biased", 1.05f)};
+    f.checks = synthetic_checks();
+    write_html_report((f.dir / "report").string(), f.results, &f.checks);
+    return f;
+}
+
+std::string chromium(const fs::path& profile, const std::string& arguments) {
+    return "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
+           "--disable-component-update --disable-sync --user-data-dir=" + quoted(profile) + " " + arguments;
+}
+
+TEST(Report, FailuresComeFirstAndEveryPartIsThere) {
+    const ReportFixture f = make_report("report-parts");
+    ASSERT_EQ(f.results.cases[1].verdict, regress::Verdict::Fail);
+    const std::string html = wb::testing::read_text(f.dir / "report/index.html");
+    EXPECT_LT(html.find("href='#case-biased'"), html.find("href='#case-unbiased'")) << "failures first";
+    for (const char* part : {"relMSE against time (log-log)", "efficiency", "Equal time", "class='viewer'",
+                             "class='matrix'", "data-check=", "2 PROBLEMS", "src='data/biased.js'"})
+        EXPECT_NE(html.find(part), std::string::npos) << part;
+    EXPECT_EQ(html.find("http://"), std::string::npos) << "the report must not load anything from the network";
+    EXPECT_EQ(html.find("https://"), std::string::npos);
+    EXPECT_TRUE(fs::exists(f.dir / "report/cases/biased/pvalues.png"));
+    EXPECT_TRUE(fs::exists(f.dir / "report/cases/biased/error_E.png"));
+}
+
+TEST(Report, OpensInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
+    if (wb::testing::run_process("command -v chromium").exit_code != 0)
+        GTEST_FAIL() << "chromium is not installed (scripts/setup installs it)";
+    const ReportFixture f = make_report("report-chromium");
+    const std::string url = "file://" + fs::absolute(f.dir / "report/index.html").string();
+
+    const wb::testing::ProcessResult dom =
+        wb::testing::run_process(chromium(f.dir / "profile-dom", "--dump-dom " + wb::testing::quoted(fs::path(url))) + " 2>/dev/null");
+    ASSERT_EQ(dom.exit_code, 0) << dom.output;
+    EXPECT_NE(dom.output.find("data-wb-ready=\"1\""), std::string::npos) << "the script did not finish";
+    EXPECT_NE(dom.output.find("data-wb-errors=\"0\""), std::string::npos) << "script errors were reported";
+    EXPECT_NE(dom.output.find("class=\"toolbar\""), std::string::npos) << "the viewers were not built";
+
+    const fs::path shot = f.dir / "shot.png";
+    const wb::testing::ProcessResult r = wb::testing::run_process(
+        chromium(f.dir / "profile-shot", "--screenshot=" + quoted(shot) + " --window-size=1280,900 " + wb::testing::quoted(fs::path(url))));
+    ASSERT_TRUE(fs::exists(shot)) << r.output;
+    int w = 0, h = 0, n = 0;
+    unsigned char* pixels = stbi_load(shot.c_str(), &w, &h, &n, 3);
+    ASSERT_NE(pixels, nullptr);
+    EXPECT_EQ(w, 1280);
+    // Not blank: many distinct colours (text, plots, badges), not one fill.
+    std::set<int> colors;
+    for (int i = 0; i < w * h; i += 7) colors.insert(pixels[3 * i] << 16 | pixels[3 * i + 1] << 8 | pixels[3 * i + 2]);
+    stbi_image_free(pixels);
+    EXPECT_GT(colors.size(), 50u);
+}
+
+TEST(Report, CheckMatrixPutsThetaAlongColumns) {
+    const std::string html = check_matrices_html(synthetic_checks());
+    EXPECT_NE(html.find("bsdf roughconductor"), std::string::npos);
+    EXPECT_NE(html.find("parameters \\ theta"), std::string::npos);
+    EXPECT_NE(html.find("<th>10</th><th>45</th><th>80</th>"), std::string::npos) << html;
+    EXPECT_NE(html.find("alpha=0.1"), std::string::npos);
+    EXPECT_EQ(std::count(html.begin(), html.end(), '\n'), 0);
+    EXPECT_NE(html.find("cell unexpected"), std::string::npos);
+    EXPECT_NE(p_value_color(0.5), p_value_color(1e-9));
+}
+
+TEST(Report, JUnitHasOneTestcasePerCaseAndCheckAndValidates) {
+    const ReportFixture f = make_report("report-junit");
+    const fs::path file = f.dir / "junit.xml";
+    write_junit(file.string(), f.results, &f.checks);
+    const std::string xml = wb::testing::read_text(file);
+    size_t testcases = 0;
+    for (size_t at = xml.find("<testcase"); at != std::string::npos; at = xml.find("<testcase", at + 1)) ++testcases;
+    EXPECT_EQ(testcases, f.results.cases.size() + f.checks.records.size());
+    EXPECT_NE(xml.find("<testsuite name=\"regress\" tests=\"2\" failures=\"1\""), std::string::npos) << xml;
+    EXPECT_NE(xml.find("<testsuite name=\"check\" tests=\"7\" failures=\"1\""), std::string::npos) << xml;
+    const wb::testing::ProcessResult lint = wb::testing::run_process("xmllint --noout " + quoted(file));
+    EXPECT_EQ(lint.exit_code, 0) << lint.output;
+    EXPECT_EQ(xml_escape("a<b & \"c\"\x01"), "a&lt;b &amp; &quot;c&quot;");
+}
+
+TEST(Report, Base64MatchesKnownVectors) {
+    EXPECT_EQ(base64("", 0), "");
+    EXPECT_EQ(base64("f", 1), "Zg==");
+    EXPECT_EQ(base64("fo", 2), "Zm8=");
+    EXPECT_EQ(base64("foobar", 6), "Zm9vYmFy");
+}
+
+}  // namespace
+}  // namespace wb::report

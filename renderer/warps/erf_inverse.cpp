@@ -41,16 +41,19 @@ double erf_inverse_giles(double x) {
 
 }  // namespace
 
+double erf_inverse_approx(double x) {
+    if (!(x > -1.0)) return -Limit;
+    if (!(x < 1.0)) return Limit;
+    return std::fmax(-Limit, std::fmin(Limit, erf_inverse_giles(x)));
+}
+
 double erf_inverse(double x) {
     if (!(x > -1.0)) return -Limit;
     if (!(x < 1.0)) return Limit;
     double y = erf_inverse_giles(x);
-    // Two Newton steps on erf(y) = x bring the estimate to double precision.
-    for (int i = 0; i < 2; ++i) {
-        const double slope = TwoOverSqrtPi * std::exp(-y * y);
-        if (slope <= 0.0) break;
-        y -= (std::erf(y) - x) / slope;
-    }
+    // One Newton step on erf(y) = x squares the relative error (1e-7 -> 1e-14).
+    const double slope = TwoOverSqrtPi * std::exp(-y * y);
+    if (slope > 0.0) y -= (std::erf(y) - x) / slope;
     return std::fmax(-Limit, std::fmin(Limit, y));
 }
 

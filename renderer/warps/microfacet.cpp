@@ -21,8 +21,12 @@ Vector3f normal_from_slope(double sx, double sy) {
 //   exp(-x^2)/sqrt(pi) (c - x s)  on x < c/s,
 // whose antiderivative (unnormalised CDF) is
 //   c (1 + erf x) / 2 + s exp(-x^2) / (2 sqrt(pi)).
-double beckmann_visible_slope_cdf(double x, double c, double s) {
-    return 0.5 * c * std::erfc(-x) + s * std::exp(-x * x) / (2.0 * SqrtPi);
+struct SlopeCdf {
+    double value, density;
+};
+SlopeCdf beckmann_visible_slope_cdf(double x, double c, double s) {
+    const double gauss = std::exp(-x * x) / SqrtPi;
+    return {0.5 * c * std::erfc(-x) + 0.5 * s * gauss, gauss * (c - x * s)};
 }
 
 // Inverts the CDF above by Newton steps safeguarded with bisection.
@@ -30,16 +34,22 @@ double sample_beckmann_visible_slope_x(double c, double s, double u) {
     constexpr double Bound = 8.0;  // exp(-64): beyond float resolution
     double lo = -Bound;
     double hi = s > 0.0 ? std::min(c / s, Bound) : Bound;
-    const double target = u * beckmann_visible_slope_cdf(hi, c, s);
-    double x = std::clamp(erf_inverse(2.0 * u - 1.0), lo, hi);
+    const double target = u * beckmann_visible_slope_cdf(hi, c, s).value;
+    // Start between the exact solutions of the two extremes: normal incidence
+    // (a Gaussian, erf^-1) and grazing incidence (a Rayleigh tail below the
+    // cut c/s), weighted by cos^2 and sin^2. Saves Newton steps.
+    const double normal_guess = erf_inverse_approx(2.0 * u - 1.0);
+    const double grazing_guess = hi - std::sqrt(-std::log(std::max(u, 1e-300)));
+    double x = std::clamp(c * c * normal_guess + s * s * grazing_guess, lo, hi);
     for (int i = 0; i < 100; ++i) {
-        const double f = beckmann_visible_slope_cdf(x, c, s) - target;
+        const SlopeCdf cdf = beckmann_visible_slope_cdf(x, c, s);
+        const double f = cdf.value - target;
         if (f == 0.0) break;
         (f > 0.0 ? hi : lo) = x;
-        const double density = std::exp(-x * x) / SqrtPi * (c - x * s);
-        double next = density > 0.0 ? x - f / density : 0.5 * (lo + hi);
+        double next = cdf.density > 0.0 ? x - f / cdf.density : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-        const bool converged = std::abs(next - x) <= 1e-9 * (1.0 + std::abs(x));
+        // Newton converges quadratically: after a step below 1e-6 the error is ~1e-12.
+        const bool converged = std::abs(next - x) <= 1e-6 * (1.0 + std::abs(x));
         x = next;
         if (converged || hi - lo <= 1e-12) break;
     }
@@ -141,7 +151,7 @@ Vector3f MicrofacetDistribution::sample_visible_beckmann(const Vector3f& wi, con
     const double cos_t = ws.z();
     const double slope_x = sample_beckmann_visible_slope_x(cos_t, sin_t, u.x());
     // The unit Beckmann slope distribution is separable: y ~ N(0, 1/2).
-    const double slope_y = erf_inverse(2.0 * u.y() - 1.0);
+    const double slope_y = erf_inverse_approx(2.0 * u.y() - 1.0);
     const double cos_phi = sin_t > 0.0 ? ws.x() / sin_t : 1.0;
     const double sin_phi = sin_t > 0.0 ? ws.y() / sin_t : 0.0;
     // Rotate back to phi_i and unstretch (sec. 4.1, steps 3-4).

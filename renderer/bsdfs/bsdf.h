@@ -12,6 +12,19 @@
 // 2007 choose reflection vs refraction with probability F(wi.m) after
 // sampling the microfacet normal m) uses `u_lobe` for that choice: it is
 // independent of `u` and may be consumed at any point during sampling.
+//
+// Dirac lobes (mirror, smooth dielectric) answer eval() and pdf() only for
+// Measure::Discrete and the lobe's own direction: pdf() is the discrete
+// probability of the lobe and eval() the coefficient c with
+// c |cos theta_o| / pdf = sample weight (so the consistency check reads the
+// same for both measures).
+//
+// Transport mode is radiance: refraction scales the weight by 1/eta^2
+// (eta = rec.eta = eta_t / eta_i), so eval satisfies f(wi, wo) eta^2 =
+// f(wo, wi), and white-furnace sums are <= 1 only after multiplying each
+// weight by eta^2. Reflective BSDFs are one-sided (black for wi.z <= 0;
+// wrap them in `twosided`); every BSDF returns a failed sample (weight and
+// pdf 0) for wi exactly on the horizon.
 #pragma once
 
 #include "renderer/core/color.h"

@@ -28,6 +28,8 @@ std::string make_temporary_beside(const std::string& path) {
 
 }  // namespace
 
+void check_can_write_beside(const std::string& path) { std::remove(make_temporary_beside(path).c_str()); }
+
 void write_file_atomically(const std::string& path, const std::function<void(const std::string&)>& write) {
     const std::string temp = make_temporary_beside(path);
     try {

@@ -1,6 +1,7 @@
 #include "validation/cli/render_command.h"
 
 #include "renderer/core/log.h"
+#include "renderer/image/atomic_file.h"
 #include "renderer/image/exr.h"
 #include "renderer/image/png.h"
 #include "renderer/render/render.h"
@@ -77,6 +78,7 @@ fs::path output_path(const RenderArguments& args) {
     std::error_code error;
     if (path.has_parent_path()) fs::create_directories(path.parent_path(), error);
     if (error) throw InputError(path.string(), 0, fmt::format("cannot create its directory: {}", error.message()));
+    check_can_write_beside(path.string());
     return path;
 }
 
@@ -141,11 +143,11 @@ Subcommand add_render_command(CLI::App& app) {
     cmd->add_option("scene", args->scene, "Scene file; the dialect is detected from its root element")->required();
     cmd->add_option("-o,--output", args->output, "Output .exr path (default out/<scene-file-stem>.exr)");
     cmd->add_option("--spp", args->spp, "Samples per pixel (default: the scene's sampler sample_count)")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Range(1u, 1u << 30));
     cmd->add_option("--integrator", args->integrator,
                     fmt::format("Use this integrator instead of the scene's ({})", fmt::join(integrator_names(), ", ")));
     cmd->add_option("--threads", args->threads, "Worker threads; 0 uses all cores (the image does not depend on it)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(CLI::Range(0, 4096));
     cmd->add_option("--seed", args->seed, "Seed of the sample streams (default: the scene's, else 0)");
     cmd->add_option("-D", args->defines, "Override a Mitsuba <default> value: -D name=value (repeatable)")
         ->allow_extra_args(false);

@@ -153,6 +153,23 @@ TEST_F(RenderCommand, ImageDoesNotDependOnThreadCount) {
     EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(float) * a.width() * a.height() * a.channel_count()), 0);
 }
 
+// The "done when" of the foundation issue: both shipped Cornell boxes render
+// with --integrator normals, to the same image.
+TEST_F(RenderCommand, BothCornellBoxDialectsRenderTheSameNormals) {
+    const std::string cbox = std::string(WARPBENCH_SOURCE_DIR) + "/scenes/cbox/";
+    ASSERT_EQ(run({"render", cbox + "cbox_mitsuba.xml", "--integrator", "normals", "--spp", "2", "-o", "m.exr"}).exit_code, 0);
+    ASSERT_EQ(run({"render", cbox + "cbox_nori.xml", "--integrator", "normals", "--spp", "2", "-o", "n.exr"}).exit_code, 0);
+    const Image m = read_exr(path("m.exr")).image, n = read_exr(path("n.exr")).image;
+    ASSERT_EQ(m.width(), n.width());
+    ASSERT_EQ(m.height(), n.height());
+    float max_difference = 0;
+    for (int y = 0; y < m.height(); ++y)
+        for (int x = 0; x < m.width(); ++x)
+            max_difference = std::max(max_difference, (m.color(x, y) - n.color(x, y)).abs().maxCoeff());
+    EXPECT_LE(max_difference, 1e-6f);
+    EXPECT_TRUE(fs::exists(path("m.png")) && fs::exists(path("n.png")));
+}
+
 void expect_input_error(const CliResult& r, const std::string& message) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "error: ")) << r.err;
@@ -166,7 +183,9 @@ TEST_F(RenderCommand, BadInputExitsWithTwoAndWritesNothing) {
     expect_input_error(run({"render", "sphere.xml", "-o", "x.exr", "--integrator", "photon_magic"}), "photon_magic");
     expect_input_error(run({"render", "sphere.xml", "-o", "x.exr", "-D", "=3"}), "-D expects name=value");
     expect_input_error(run({"render", "sphere.xml", "-o", "x.png"}), "must end in .exr");
+    expect_input_error(run({"render", "sphere.xml", "-o", "/proc/no/x.exr"}), "/proc/no/x.exr");
     EXPECT_EQ(run({"render", "sphere.xml", "--spp", "0"}).exit_code, 2);
+    EXPECT_EQ(run({"render", "sphere.xml", "--threads", "-1"}).exit_code, 2);
     EXPECT_EQ(run({"render"}).exit_code, 2);
     EXPECT_FALSE(fs::exists(path("x.exr")));
     EXPECT_FALSE(fs::exists(path("x.png")));

@@ -17,7 +17,8 @@ struct Tile {
 };
 
 // Row-major tiles; their index is the merge order.
-std::vector<Tile> make_tiles(const Vector2i& resolution, int tile_size) {
+std::vector<Tile> make_tiles(const Vector2i& resolution, int requested_tile_size) {
+    const int tile_size = std::max(1, requested_tile_size);
     std::vector<Tile> tiles;
     for (int y = 0; y < resolution.y(); y += tile_size)
         for (int x = 0; x < resolution.x(); x += tile_size)

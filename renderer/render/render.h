@@ -27,7 +27,7 @@ struct RenderOptions {
     uint64_t seed = 0;
     int threads = 0;            // 0: all hardware threads
     uint32_t spp_per_pass = 0;  // 0: automatic (1, 2, 4, ... up to spp / 16)
-    int tile_size = 32;
+    int tile_size = 32;         // pixels per side (at least 1)
     bool with_variance = true;  // add variance.R/G/B and n_eff channels
     // Checked for each tile row; once set, the pass in flight is dropped.
     const std::atomic<bool>* cancel = nullptr;

@@ -118,9 +118,8 @@ RTCGeometry TriangleMesh::create_embree_geometry(RTCDevice device) const {
     return geometry;
 }
 
-void TriangleMesh::fill_intersection(const Ray3f& ray, float t, uint32_t prim, const Point2f& barycentric,
+void TriangleMesh::fill_intersection(const Ray3f&, float t, uint32_t prim, const Point2f& barycentric,
                                      Intersection& its) const {
-    (void)ray;
     const float b1 = barycentric.x(), b2 = barycentric.y();
     // Interpolating the vertices is more accurate than o + t d.
     its.t = t;

@@ -1,7 +1,7 @@
-// The shipped Cornell box through the whole pipeline: both files load (with
-// their BSDFs and emitters) and render identical normals images.
+// The shipped Cornell box built in full: both files load with their BSDFs
+// and light, without warnings. (tests/renderer/integrators/test_cbox_render.cpp
+// renders them.)
 #include "renderer/bsdfs/bsdf.h"
-#include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 #include "renderer/shapes/shape.h"
 #include "scene_test_util.h"
@@ -20,7 +20,7 @@ std::unique_ptr<Scene> load_cbox(const std::string& file) {
 
 }  // namespace
 
-TEST(CornellBoxRender, BothFilesLoadWithTheirMaterialsAndLight) {
+TEST(CornellBoxLoad, BothFilesBuildWithTheirMaterialsAndLight) {
     for (const std::string file : {"cbox_mitsuba.xml", "cbox_nori.xml"}) {
         const auto scene = load_cbox(file);
         ASSERT_EQ(scene->shapes().size(), 8u) << file;
@@ -35,24 +35,4 @@ TEST(CornellBoxRender, BothFilesLoadWithTheirMaterialsAndLight) {
         ASSERT_TRUE(scene->shapes()[5]->area_emitter().has_value());
         EXPECT_TRUE(scene->shapes()[5]->area_emitter()->radiance.isApprox(Color3f(17, 12, 4)));
     }
-}
-
-TEST(CornellBoxRender, BothDialectsRenderIdenticalNormalsImages) {
-    RenderOptions options;
-    options.spp = 4;
-    options.threads = 2;
-    options.with_variance = false;
-    const RenderResult mitsuba = render(*load_cbox("cbox_mitsuba.xml"), options);
-    const RenderResult nori = render(*load_cbox("cbox_nori.xml"), options);
-    ASSERT_EQ(mitsuba.image.width(), 128);
-    ASSERT_EQ(nori.image.width(), mitsuba.image.width());
-    ASSERT_EQ(nori.image.height(), mitsuba.image.height());
-    double sum = 0;
-    for (int y = 0; y < mitsuba.image.height(); ++y)
-        for (int x = 0; x < mitsuba.image.width(); ++x)
-            for (int c = 0; c < 3; ++c) {
-                ASSERT_EQ(mitsuba.image.at(x, y, c), nori.image.at(x, y, c)) << x << ", " << y;
-                sum += mitsuba.image.at(x, y, c);
-            }
-    EXPECT_GT(sum, 0.0);
 }

@@ -17,12 +17,13 @@ header.top nav { margin-left:auto; display:flex; gap:16px; }
 main { padding:8px 28px 60px; max-width:1500px; }
 h2 { font-size:17px; margin:26px 0 10px; border-bottom:1px solid var(--line); padding-bottom:6px; }
 h3 { font-size:15px; margin:14px 0 8px; }
-.columns { display:grid; grid-template-columns: minmax(0,3fr) minmax(260px,1.2fr); gap:22px; align-items:start; }
+.columns { display:grid; grid-template-columns: minmax(0,1fr) 300px; gap:22px; align-items:start; }
 .panel { background:var(--panel); border:1px solid var(--line); border-radius:8px; padding:12px 14px; overflow-x:auto; }
 table { border-collapse:collapse; width:100%; font-variant-numeric: tabular-nums; }
 th, td { padding:5px 8px; text-align:right; border-bottom:1px solid var(--line); white-space:nowrap; }
 th { color:var(--muted); font-weight:600; font-size:12px; text-transform:uppercase; letter-spacing:.4px; }
 th:first-child, td:first-child, td.name, th.name { text-align:left; }
+table.summary td.name { white-space:normal; }
 tr.row-fail td { background:rgba(248,81,73,.07); } tr.row-error td { background:rgba(210,153,34,.08); }
 .pill { display:inline-block; min-width:46px; text-align:center; padding:1px 8px; border-radius:4px; font-weight:700; font-size:12px; }
 .pill.pass { background:var(--pass); color:#0c1a0f; } .pill.fail { background:var(--fail); color:#fff; } .pill.error { background:var(--error); color:#1c1405; }

@@ -1,0 +1,137 @@
+#include "validation/stats/domain.h"
+
+#include "renderer/core/pcg32.h"
+#include "validation/stats/integrate.h"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <numbers>
+
+using namespace wb::stats;
+
+namespace {
+
+struct NamedDomain {
+    std::string label;
+    std::function<std::unique_ptr<Domain>()> make;
+};
+
+std::vector<NamedDomain> all_domains() {
+    const Vec3 oblique = Vec3(0.3, -0.5, 0.81).normalized();
+    const Vec3 below = Vec3(-0.2, 0.1, -0.97).normalized();
+    return {
+        {"square", make_square_domain},
+        {"symmetric square", make_symmetric_square_domain},
+        {"disk", make_disk_domain},
+        {"sphere", make_sphere_domain},
+        {"warped wide", [=] { return make_warped_sphere_domain(oblique, 0.3); }},
+        {"warped narrow", [=] { return make_warped_sphere_domain(oblique, 1e-6); }},
+        {"warped at -z", [] { return make_warped_sphere_domain(Vec3(0, 0, -1), 1e-3); }},
+        {"upper hemisphere", [=] { return make_hemisphere_domain(oblique, 1e-3, true); }},
+        {"grazing hemisphere", [] { return make_hemisphere_domain(Vec3(1, 0, 1e-5), 1e-2, true); }},
+        {"split", [=] {
+             return make_split_sphere_domain(make_hemisphere_domain(oblique, 1e-5, true), make_hemisphere_domain(below, 1e-2, false));
+         }},
+    };
+}
+
+// |det d point / d p| by central differences: the area of the parallelogram
+// spanned by the two partial derivatives (in 3D, so it covers both planar
+// domains and the sphere).
+double numerical_jacobian(const Domain& d, const Vec2& p, double h) {
+    const Vec3 dx = (d.chart(p + Vec2(h, 0)).point - d.chart(p - Vec2(h, 0)).point) / (2 * h);
+    const Vec3 dy = (d.chart(p + Vec2(0, h)).point - d.chart(p - Vec2(0, h)).point) / (2 * h);
+    return dx.cross(dy).norm();
+}
+
+}  // namespace
+
+TEST(Domain, ParameterRoundTrip) {
+    for (const auto& nd : all_domains()) {
+        const auto d = nd.make();
+        wb::PCG32 rng;
+        for (int i = 0; i < 2000; ++i) {
+            const Vec2 p(rng.next_double(), rng.next_double());
+            const Chart c = d->chart(p);
+            if (!c.valid) continue;
+            const auto back = d->to_param(c.point);
+            ASSERT_TRUE(back.has_value()) << nd.label;
+            EXPECT_NEAR(back->x(), p.x(), 1e-9) << nd.label;
+            EXPECT_NEAR(back->y(), p.y(), 1e-7 * std::max(1.0, p.y())) << nd.label;
+        }
+    }
+}
+
+TEST(Domain, AnalyticJacobianMatchesNumericalDeterminant) {
+    for (const auto& nd : all_domains()) {
+        const auto d = nd.make();
+        wb::PCG32 rng(7, 3);
+        int checked = 0;
+        for (int i = 0; i < 500; ++i) {
+            const Vec2 p(0.01 + 0.98 * rng.next_double(), 0.01 + 0.98 * rng.next_double());
+            const Chart c = d->chart(p);
+            const double h = 1e-6 * std::min(p.y(), 1 - p.y());
+            if (!c.valid || !d->chart(p + Vec2(0, h)).valid || !d->chart(p - Vec2(0, h)).valid) continue;
+            EXPECT_NEAR(numerical_jacobian(*d, p, h) / c.jacobian, 1.0, 1e-4) << nd.label << " at " << p.transpose();
+            ++checked;
+        }
+        EXPECT_GT(checked, 200) << nd.label;
+    }
+}
+
+TEST(Domain, JacobianIntegratesToTheMeasure) {
+    for (const auto& nd : all_domains()) {
+        const auto d = nd.make();
+        auto jacobian = [&](const Vec2& p) {
+            const Chart c = d->chart(p);
+            return c.valid ? c.jacobian : 0.0;
+        };
+        // Row by row so that the warped domains' steep rows are resolved.
+        double total = 0, error = 0;
+        for (int row = 0; row < 64; ++row) {
+            IntegrationOptions options;
+            options.max_evaluations = 1 << 21;
+            const auto r = integrate_adaptive(jacobian, Vec2(0, row / 64.0), Vec2(1, (row + 1) / 64.0),
+                                              [](double) { return 1e-6; }, options);
+            total += r.value;
+            error += r.error;
+        }
+        EXPECT_LE(error, 1e-6 * d->measure()) << nd.label;
+        EXPECT_NEAR(total, d->measure(), std::max(1e-9, 2 * error)) << nd.label;
+    }
+}
+
+TEST(Domain, RejectsPointsOutsideIt) {
+    EXPECT_FALSE(make_square_domain()->to_param(Vec3(1.01, 0.5, 0)));
+    EXPECT_FALSE(make_square_domain()->to_param(Vec3(0.5, -1e-9, 0)));
+    EXPECT_TRUE(make_square_domain()->to_param(Vec3(1.0, 0.0, 0)));
+    EXPECT_FALSE(make_symmetric_square_domain()->to_param(Vec3(-1.5, 0, 0)));
+    EXPECT_FALSE(make_disk_domain()->to_param(Vec3(0.8, 0.8, 0)));
+    EXPECT_FALSE(make_sphere_domain()->to_param(Vec3(0, 0, 1.01)));
+    EXPECT_FALSE(make_warped_sphere_domain(Vec3(0, 0, 1), 1e-3)->to_param(Vec3(0.5, 0, 0)));
+    EXPECT_FALSE(make_hemisphere_domain(Vec3(0, 0, 1), 1e-3, true)->to_param(Vec3(0, 0.6, -0.8)));
+    EXPECT_TRUE(make_hemisphere_domain(Vec3(0, 0, -1), 1e-3, false)->to_param(Vec3(0, 0.6, -0.8)));
+    EXPECT_TRUE(make_sphere_domain()->to_param(Vec3(0, 0, 1 + 1e-6)));
+}
+
+TEST(Domain, WarpedDomainSpreadsANarrowLobeOverHalfTheRows) {
+    const Vec3 c = Vec3(1, 2, 3).normalized();
+    const double k = 1e-6;
+    const auto d = make_warped_sphere_domain(c, k);
+    // 1 - cos theta' = k lands on the middle row: y = k / 2k * (2 + k) / 2.
+    const Vec3 s = c.cross(Vec3(0, 0, 1)).normalized();
+    const double theta = std::acos(1 - k);
+    const Vec3 at_k = std::cos(theta) * c + std::sin(theta) * s;
+    EXPECT_NEAR(d->to_param(at_k)->y(), 0.5, 1e-6);
+    EXPECT_NEAR(d->to_param(c)->y(), 0.0, 1e-12);
+    EXPECT_NEAR(d->to_param(-c)->y(), 1.0, 1e-12);
+}
+
+TEST(Domain, HemisphereChartPutsTheCentreAtTheOriginAndTheHorizonOnTheLastRow) {
+    const Vec3 c = Vec3(0.7, 0.1, 0.2).normalized();
+    const auto d = make_hemisphere_domain(c, 1e-4, true);
+    EXPECT_NEAR(d->to_param(c)->y(), 0.0, 1e-12);
+    EXPECT_NEAR(d->to_param(Vec3(0.6, 0.8, 0))->y(), 1.0, 1e-12);
+    for (double x : {0.1, 0.5, 0.9}) EXPECT_NEAR(d->chart(Vec2(x, 1.0)).point.z(), 0.0, 1e-9);
+}

@@ -1,0 +1,270 @@
+#include "validation/stats/chi2.h"
+
+#include "validation/stats/integrate.h"
+#include "validation/stats/special_functions.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <optional>
+
+namespace wb::stats {
+namespace {
+
+constexpr uint64_t ChunkSize = 1 << 16;
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string format_point(const Vec3& p) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", p.x(), p.y(), p.z()); }
+
+// ---- Sampling ---------------------------------------------------------------
+
+struct ChunkHistogram {
+    std::vector<double> counts;
+    uint64_t absorbed = 0;
+    std::optional<std::string> failure;  // first hard failure in this chunk
+};
+
+std::optional<std::string> classify_sample(const Sample& s, const Domain& domain, uint64_t index, int& cell,
+                                           int res_x, int res_y) {
+    if (!s.point.allFinite()) return fmt::format("sample {} is NaN/Inf: {}", index, format_point(s.point));
+    if (!std::isfinite(s.weight)) return fmt::format("sample {} has a NaN/Inf weight", index);
+    if (s.weight < 0) return fmt::format("sample {} has a negative weight {}", index, s.weight);
+    const auto p = domain.to_param(s.point);
+    if (!p) return fmt::format("sample {} is outside the domain ({}): {}", index, domain.name(), format_point(s.point));
+    cell = cell_index(*p, res_x, res_y);
+    return std::nullopt;
+}
+
+ChunkHistogram sample_chunk(const SampleFunction& sample, const Domain& domain, const Chi2Config& config,
+                            uint64_t chunk) {
+    ChunkHistogram h;
+    h.counts.assign(static_cast<size_t>(config.res_x) * config.res_y, 0.0);
+    IndependentSampler sampler(1, config.seed);
+    sampler.start_stream(chunk);
+    const uint64_t begin = chunk * ChunkSize, end = std::min(config.samples, begin + ChunkSize);
+    for (uint64_t i = begin; i < end; ++i) {
+        const Sample s = sample(sampler);
+        if (s.absorbed) {
+            ++h.absorbed;
+            continue;
+        }
+        int cell = 0;
+        if (auto failure = classify_sample(s, domain, i, cell, config.res_x, config.res_y)) {
+            h.failure = std::move(failure);
+            break;
+        }
+        h.counts[cell] += s.weight;
+    }
+    return h;
+}
+
+// ---- Expected counts --------------------------------------------------------
+
+struct CellIntegral {
+    IntegrationResult result;
+    std::optional<std::string> failure;  // NaN/Inf or negative pdf met while integrating
+};
+
+CellIntegral integrate_cell(const PdfFunction& pdf, const Domain& domain, const Chi2Config& config, int cell,
+                            int initial_split) {
+    CellIntegral out;
+    const double n = static_cast<double>(config.samples);
+    // Pieces: outside the chart, and the two hemispheres (the densities of
+    // BSDFs jump at the horizon; planar points all have z = 0).
+    auto integrand = [&](const Vec2& p) -> Evaluation {
+        const Chart c = domain.chart(p);
+        if (!c.valid) return {0.0, 0};
+        const int piece = c.point.z() >= 0 ? 1 : 2;
+        const double value = pdf(c.point);
+        if (!std::isfinite(value) || value < 0) {
+            if (!out.failure) {
+                const std::string what = std::isfinite(value) ? fmt::format("negative ({:.6g})", value) : fmt::format("{}", value);
+                out.failure = fmt::format("pdf is {} at {}", what, format_point(c.point));
+            }
+            return {0.0, piece};
+        }
+        return {n * value * c.jacobian, piece + (value > 0 ? 0 : 2)};
+    };
+    // The cell's sampling noise is sqrt(expected); an error well below it
+    // (and below one sample for nearly empty cells) leaves the statistic's
+    // distribution unchanged.
+    auto tolerance = [&](double expected) { return config.integration_fraction * std::sqrt(std::max(expected, 1.0)); };
+    const int ix = cell % config.res_x, iy = cell / config.res_x;
+    const Vec2 lo(double(ix) / config.res_x, double(iy) / config.res_y);
+    const Vec2 hi(double(ix + 1) / config.res_x, double(iy + 1) / config.res_y);
+    IntegrationOptions options;
+    options.max_evaluations = config.max_evaluations_per_cell;
+    options.initial_split = initial_split;
+    out.result = integrate_adaptive(integrand, lo, hi, tolerance, options);
+    return out;
+}
+
+std::vector<CellIntegral> integrate_cells(const PdfFunction& pdf, const Domain& domain, const Chi2Config& config) {
+    std::vector<CellIntegral> cells(static_cast<size_t>(config.res_x) * config.res_y);
+    tbb::parallel_for(size_t(0), cells.size(), [&](size_t i) { cells[i] = integrate_cell(pdf, domain, config, int(i), 2); });
+    return cells;
+}
+
+// ---- Verdict ----------------------------------------------------------------
+
+bool fail(Chi2Result& r, std::string reason) {
+    r.accepted = false;
+    r.p_value = 0;
+    r.reason = std::move(reason);
+    return false;
+}
+
+// A correct density integrates to the fraction of samples that were not
+// absorbed, up to the sampling error of that fraction and the integration
+// error.
+std::optional<std::string> check_normalisation(const Chi2Result& r) {
+    const double n = static_cast<double>(r.samples);
+    const double kept = std::accumulate(r.observed.begin(), r.observed.end(), 0.0) / n;
+    const double absorbed = 1 - kept;
+    const double sampling_sigma = std::sqrt(std::max(absorbed * (1 - absorbed), 1 / n) / n);
+    const double allowed = 5 * sampling_sigma + r.integral_error + 1e-5;
+    if (std::abs(r.integral - kept) <= allowed) return std::nullopt;
+    return fmt::format("pdf integrates to {:.6f} but {:.6f} of the samples were not absorbed (allowed difference {:.2g})",
+                       r.integral, kept, allowed);
+}
+
+}  // namespace
+
+PooledStatistic pooled_chi2_statistic(const std::vector<double>& observed, const std::vector<double>& expected,
+                                      double min_expected) {
+    std::vector<size_t> order;
+    for (size_t i = 0; i < expected.size(); ++i)
+        if (expected[i] > 0) order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return expected[a] < expected[b]; });
+
+    struct Term {
+        double observed = 0, expected = 0;
+        int cells = 0;
+    };
+    std::vector<Term> terms;
+    Term pool;
+    for (size_t i : order) {
+        pool.observed += observed[i];
+        pool.expected += expected[i];
+        ++pool.cells;
+        if (pool.expected >= min_expected) {
+            terms.push_back(pool);
+            pool = {};
+        }
+    }
+    if (pool.cells > 0) {
+        if (terms.empty()) {
+            terms.push_back(pool);
+        } else {
+            terms.back().observed += pool.observed;
+            terms.back().expected += pool.expected;
+            terms.back().cells += pool.cells;
+        }
+    }
+    PooledStatistic s;
+    s.terms = static_cast<int>(terms.size());
+    for (const Term& t : terms) {
+        s.statistic += sqr(t.observed - t.expected) / t.expected;
+        if (t.cells > 1) s.pooled_cells += t.cells;
+    }
+    return s;
+}
+
+Chi2Result chi2_test(const SampleFunction& sample, const PdfFunction& pdf, const Domain& domain, const Chi2Config& config) {
+    const auto start = std::chrono::steady_clock::now();
+    Chi2Result r;
+    r.domain = domain.name();
+    r.res_x = config.res_x;
+    r.res_y = config.res_y;
+    r.samples = config.samples;
+    const size_t cell_count = static_cast<size_t>(config.res_x) * config.res_y;
+    auto finish = [&](Chi2Result& result) {
+        result.seconds = seconds_since(start);
+        return result;
+    };
+    if (config.samples == 0 || config.res_x <= 0 || config.res_y <= 0) {
+        fail(r, "the test needs at least one sample and one cell");
+        return finish(r);
+    }
+
+    // Sampling, one histogram per chunk, summed in chunk order.
+    const uint64_t chunk_count = (config.samples + ChunkSize - 1) / ChunkSize;
+    std::vector<ChunkHistogram> chunks(chunk_count);
+    tbb::parallel_for(uint64_t(0), chunk_count, [&](uint64_t k) { chunks[k] = sample_chunk(sample, domain, config, k); });
+    r.observed.assign(cell_count, 0.0);
+    for (const ChunkHistogram& h : chunks) {
+        if (h.failure) {
+            fail(r, *h.failure);
+            return finish(r);
+        }
+        for (size_t i = 0; i < cell_count; ++i) r.observed[i] += h.counts[i];
+        r.absorbed += h.absorbed;
+    }
+    r.observed_absorbed = static_cast<double>(r.absorbed);
+    chunks.clear();
+    r.sampling_seconds = seconds_since(start);
+
+    // Expected counts. A cell that received samples but integrated to zero
+    // is integrated again on a finer initial grid before it is blamed.
+    const auto integration_start = std::chrono::steady_clock::now();
+    std::vector<CellIntegral> cells = integrate_cells(pdf, domain, config);
+    tbb::parallel_for(size_t(0), cell_count, [&](size_t i) {
+        if (r.observed[i] > 0 && cells[i].result.value == 0)
+            cells[i] = integrate_cell(pdf, domain, config, int(i), 16);
+    });
+    r.expected.resize(cell_count);
+    const double n = static_cast<double>(config.samples);
+    for (size_t i = 0; i < cell_count; ++i) {
+        const CellIntegral& c = cells[i];
+        if (c.failure) {
+            fail(r, *c.failure);
+            return finish(r);
+        }
+        r.expected[i] = c.result.value;
+        r.integral += c.result.value / n;
+        r.integral_error += c.result.error / n;
+        r.pdf_evaluations += c.result.evaluations;
+        r.integration_converged = r.integration_converged && c.result.converged;
+    }
+    r.integration_seconds = seconds_since(integration_start);
+
+    for (size_t i = 0; i < cell_count; ++i)
+        if (r.observed[i] > 0 && r.expected[i] <= 0) {
+            fail(r, fmt::format("{} samples in cell ({}, {}) whose expected count is zero", r.observed[i],
+                                i % config.res_x, i / config.res_x));
+            return finish(r);
+        }
+    if (auto failure = check_normalisation(r)) {
+        fail(r, *failure);
+        return finish(r);
+    }
+
+    // The absorbed samples are one more category of the multinomial.
+    r.expected_absorbed = std::max(0.0, n * (1 - r.integral));
+    std::vector<double> observed = r.observed, expected = r.expected;
+    observed.push_back(r.observed_absorbed);
+    expected.push_back(r.expected_absorbed);
+    const PooledStatistic s = pooled_chi2_statistic(observed, expected, config.min_expected);
+    r.statistic = s.statistic;
+    r.dof = s.terms - 1;
+    r.pooled_cells = s.pooled_cells;
+    if (r.dof < 1) {
+        fail(r, fmt::format("the test has no power: fewer than two cells expect {} samples", config.min_expected));
+        return finish(r);
+    }
+    r.p_value = chi2_survival(r.statistic, r.dof);
+    r.accepted = r.p_value >= config.significance;
+    if (!r.accepted)
+        r.reason = fmt::format("chi2 = {:.1f} with {} dof: p = {:.3g} < {:.3g}", r.statistic, r.dof, r.p_value,
+                               config.significance);
+    return finish(r);
+}
+
+}  // namespace wb::stats

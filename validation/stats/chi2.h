@@ -1,0 +1,94 @@
+// Pearson's chi-square goodness-of-fit test of a sampling routine against
+// its claimed density.
+//
+// N samples are drawn and binned on a grid over a Domain; the expected count
+// of each cell is N times the integral of pdf * |J| over it (adaptive
+// cubature, tolerance tied to the expected count); cells with small expected
+// counts are pooled; the p-value is the chi-square upper tail. Before any
+// statistic, hard failures are reported with their reason: a sample outside
+// the domain, NaN/Inf samples or densities, negative densities, samples in
+// cells whose expected count is zero, and a density whose integral differs
+// from the fraction of samples that were not absorbed.
+//
+// Same seed => same result whatever the number of threads: sample chunk k
+// always uses the sampler stream k and chunk histograms are summed in order.
+#pragma once
+
+#include "renderer/core/sampler.h"
+#include "validation/stats/domain.h"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace wb::stats {
+
+// One draw of the routine under test: a point of the domain with its weight,
+// or `absorbed` when the routine produced nothing (a BSDF sample below the
+// horizon, say).
+struct Sample {
+    Vec3 point = Vec3::Zero();
+    double weight = 1;
+    bool absorbed = false;
+
+    static Sample absorbed_sample() { return {Vec3::Zero(), 0, true}; }
+};
+
+// Draws one sample, taking its variates from the sampler (so that a BSDF may
+// take a lobe variate and a 2D variate, a warp just a 2D variate).
+using SampleFunction = std::function<Sample(IndependentSampler&)>;
+// The claimed density at a point of the domain (area or solid angle).
+using PdfFunction = std::function<double(const Vec3&)>;
+
+struct Chi2Config {
+    uint64_t samples = 1'000'000;
+    int res_x = 40, res_y = 20;
+    uint64_t seed = 0;
+    // Cells expecting fewer samples are pooled (Nori's minExpFrequency).
+    double min_expected = 5;
+    // Reject when p < significance (pass the Sidak-corrected value for a run).
+    double significance = 0.01;
+    // Admissible integration error of a cell, as a fraction of the sampling
+    // noise sqrt(max(expected, 1)) of its count.
+    double integration_fraction = 0.01;
+    uint64_t max_evaluations_per_cell = 1 << 18;
+};
+
+struct Chi2Result {
+    double statistic = 0;
+    int dof = 0;
+    int pooled_cells = 0;  // cells merged into pools of expected >= min_expected
+    double p_value = 0;
+    bool accepted = false;
+    std::string reason;  // why it failed; empty when accepted
+    std::string domain;
+
+    int res_x = 0, res_y = 0;
+    // Row-major (res_y rows of res_x cells), in counts.
+    std::vector<double> observed, expected;
+    double observed_absorbed = 0, expected_absorbed = 0;
+
+    // Integral of the pdf over the domain and its estimated error.
+    double integral = 0, integral_error = 0;
+    bool integration_converged = true;
+    uint64_t pdf_evaluations = 0;
+    uint64_t samples = 0;
+    uint64_t absorbed = 0;
+    double seconds = 0, sampling_seconds = 0, integration_seconds = 0;
+};
+
+Chi2Result chi2_test(const SampleFunction& sample, const PdfFunction& pdf, const Domain& domain, const Chi2Config& config);
+
+// The pooling step on its own: cells sorted by expected count and merged
+// consecutively until each pool expects at least min_expected samples; a
+// remainder joins the last pool. Cells with zero expectation are skipped.
+struct PooledStatistic {
+    double statistic = 0;
+    int terms = 0;
+    int pooled_cells = 0;
+};
+PooledStatistic pooled_chi2_statistic(const std::vector<double>& observed, const std::vector<double>& expected,
+                                      double min_expected);
+
+}  // namespace wb::stats

@@ -1,0 +1,217 @@
+#include "validation/stats/domain.h"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+namespace wb::stats {
+namespace {
+
+constexpr double Pi = std::numbers::pi;
+// Float samplers produce unit vectors to about 1e-6; a larger deviation means
+// the sample is not on the sphere.
+constexpr double UnitLengthTolerance = 1e-4;
+
+bool in_unit_interval(double v) { return v >= 0.0 && v <= 1.0; }
+
+double wrapped_azimuth(double y, double x) {
+    const double phi = std::atan2(y, x);
+    return phi < 0 ? phi + 2 * Pi : phi;
+}
+
+std::optional<Vec3> unit_or_nothing(const Vec3& x) {
+    const double length = x.norm();
+    if (!(std::abs(length - 1.0) <= UnitLengthTolerance)) return std::nullopt;
+    return x / length;
+}
+
+class AffineSquareDomain final : public Domain {
+public:
+    AffineSquareDomain(double lo, double hi, std::string name) : lo_(lo), hi_(hi), name_(std::move(name)) {}
+    Chart chart(const Vec2& p) const override {
+        const Vec2 x = Vec2::Constant(lo_) + (hi_ - lo_) * p;
+        return {Vec3(x.x(), x.y(), 0.0), (hi_ - lo_) * (hi_ - lo_), true};
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const Vec2 p = (x.head<2>() - Vec2::Constant(lo_)) / (hi_ - lo_);
+        if (x.z() != 0.0 || !in_unit_interval(p.x()) || !in_unit_interval(p.y())) return std::nullopt;
+        return p;
+    }
+    double measure() const override { return (hi_ - lo_) * (hi_ - lo_); }
+    std::string name() const override { return name_; }
+
+private:
+    double lo_, hi_;
+    std::string name_;
+};
+
+// p = (r^2, phi / 2 pi); dA = r dr dphi = (1/2) d(r^2) dphi = pi dp.
+class DiskDomain final : public Domain {
+public:
+    Chart chart(const Vec2& p) const override {
+        const double r = std::sqrt(p.x()), phi = 2 * Pi * p.y();
+        return {Vec3(r * std::cos(phi), r * std::sin(phi), 0.0), Pi, true};
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const double r2 = x.head<2>().squaredNorm();
+        if (x.z() != 0.0 || !(r2 <= 1.0)) return std::nullopt;
+        return Vec2(r2, std::min(wrapped_azimuth(x.y(), x.x()) / (2 * Pi), 1.0));
+    }
+    double measure() const override { return Pi; }
+    std::string name() const override { return "disk"; }
+};
+
+// p = (phi / 2 pi, (cos theta + 1) / 2); d omega = d(cos theta) dphi = 4 pi dp.
+class SphereDomain final : public Domain {
+public:
+    Chart chart(const Vec2& p) const override {
+        const double z = 2 * p.y() - 1, phi = 2 * Pi * p.x();
+        const double r = std::sqrt(std::max(0.0, 1 - z * z));
+        return {Vec3(r * std::cos(phi), r * std::sin(phi), z), 4 * Pi, true};
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const auto d = unit_or_nothing(x);
+        if (!d) return std::nullopt;
+        return Vec2(std::min(wrapped_azimuth(d->y(), d->x()) / (2 * Pi), 1.0), std::clamp((d->z() + 1) / 2, 0.0, 1.0));
+    }
+    double measure() const override { return 4 * Pi; }
+    std::string name() const override { return "sphere"; }
+};
+
+// Orthonormal basis around n (Duff et al. 2017, listing 3), in double.
+void orthonormal_basis(const Vec3& n, Vec3& s, Vec3& t) {
+    const double sign = std::copysign(1.0, n.z());
+    const double a = -1.0 / (sign + n.z());
+    const double b = n.x() * n.y() * a;
+    s = Vec3(1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x());
+    t = Vec3(b, sign + n.y() * n.y() * a, -n.y());
+}
+
+// p = (phi' / 2 pi, g(u)) with u = 1 - cos theta' around the centre c.
+// d omega = du dphi', so J = 2 pi du/dy. With g(u) = u / (u + k) * (2 + k) / 2
+// and t = 2 y / (2 + k): u = k t / (1 - t), du/dy = 2 / (2 + k) * k / (1 - t)^2.
+class WarpedSphereDomain final : public Domain {
+public:
+    WarpedSphereDomain(const Vec3& centre, double k) : c_(centre.normalized()), k_(k) { orthonormal_basis(c_, s_, t_); }
+
+    Chart chart(const Vec2& p) const override {
+        const double t = 2 * p.y() / (2 + k_);
+        const double one_minus_t = 1 - t;
+        const double u = std::clamp(k_ * t / one_minus_t, 0.0, 2.0);
+        const double sin_theta = std::sqrt(u * (2 - u)), phi = 2 * Pi * p.x();
+        const Vec3 d = sin_theta * (std::cos(phi) * s_ + std::sin(phi) * t_) + (1 - u) * c_;
+        const double du_dy = 2 / (2 + k_) * k_ / (one_minus_t * one_minus_t);
+        return {d, 2 * Pi * du_dy, true};
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const auto d = unit_or_nothing(x);
+        if (!d) return std::nullopt;
+        // 1 - cos theta' = |d - c|^2 / 2 keeps its digits when d is close to c.
+        const double u = std::clamp((*d - c_).squaredNorm() / 2, 0.0, 2.0);
+        const double y = std::min(u / (u + k_) * (2 + k_) / 2, 1.0);
+        return Vec2(std::min(wrapped_azimuth(d->dot(t_), d->dot(s_)) / (2 * Pi), 1.0), y);
+    }
+    double measure() const override { return 4 * Pi; }
+    std::string name() const override { return "warped sphere"; }
+
+private:
+    Vec3 c_, s_, t_;
+    double k_;
+};
+
+// Chart of a hemisphere: equal-area disk, Moebius recentring, warped polar
+// binning (see domain.h). With w = rho e^{i phi'}, v = rho^2, y = g(v):
+//   d omega = 2 dA_q            (equal-area map onto the unit disk, area pi vs 2 pi)
+//   dA_q = |dq/dw|^2 dA_w,      dq/dw = (1 - |a|^2) / (1 + conj(a) w)^2
+//   dA_w = (1/2) dv dphi' = pi (dv/dy) dx dy,
+// and with t = y / (1 + k): v = k t / (1 - t), dv/dy = k / ((1 + k)(1 - t)^2).
+class HemisphereDomain final : public Domain {
+public:
+    using Complex = std::complex<double>;
+
+    HemisphereDomain(const Vec3& centre, double k, bool upper) : k_(k), sign_(upper ? 1.0 : -1.0) {
+        const Vec3 c = centre.normalized();
+        Complex a = disk_point(c.x(), c.y(), std::max(0.0, sign_ * c.z()));
+        // A centre on the horizon would make the map singular; any a inside
+        // the disk gives an exact chart, so pull it in slightly.
+        if (std::abs(a) > MaxCentreRadius) a *= MaxCentreRadius / std::abs(a);
+        a_ = a;
+    }
+
+    Chart chart(const Vec2& p) const override {
+        const double t = p.y() / (1 + k_);
+        const double v = std::clamp(k_ * t / (1 - t), 0.0, 1.0);
+        const Complex w = std::polar(std::sqrt(v), 2 * Pi * p.x());
+        const Complex denominator = 1.0 + std::conj(a_) * w;
+        const Complex q = (w + a_) / denominator;
+        const double z = std::max(0.0, 1 - std::norm(q));
+        const double lateral = std::sqrt(1 + z);
+        const double dq_dw = (1 - std::norm(a_)) / std::norm(denominator);
+        const double dv_dy = k_ / ((1 + k_) * (1 - t) * (1 - t));
+        return {Vec3(q.real() * lateral, q.imag() * lateral, sign_ * z), 2 * Pi * dq_dw * dq_dw * dv_dy, true};
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const auto d = unit_or_nothing(x);
+        if (!d || sign_ * d->z() < 0) return std::nullopt;
+        const Complex q = disk_point(d->x(), d->y(), sign_ * d->z());
+        const Complex w = (q - a_) / (1.0 - std::conj(a_) * q);
+        const double v = std::min(std::norm(w), 1.0);
+        const double y = std::min(v / (v + k_) * (1 + k_), 1.0);
+        return Vec2(std::min(wrapped_azimuth(w.imag(), w.real()) / (2 * Pi), 1.0), y);
+    }
+    double measure() const override { return 2 * Pi; }
+    std::string name() const override { return sign_ > 0 ? "upper hemisphere" : "lower hemisphere"; }
+
+private:
+    static constexpr double MaxCentreRadius = 0.999;
+    // |q|^2 = 1 - z: the equal-area map, written without 0/0 at the pole.
+    static Complex disk_point(double x, double y, double z) {
+        const double scale = 1 / std::sqrt(1 + z);
+        return {x * scale, y * scale};
+    }
+    double k_, sign_;
+    Complex a_;
+};
+
+class SplitSphereDomain final : public Domain {
+public:
+    SplitSphereDomain(std::unique_ptr<Domain> upper, std::unique_ptr<Domain> lower)
+        : upper_(std::move(upper)), lower_(std::move(lower)) {}
+
+    Chart chart(const Vec2& p) const override {
+        Chart c = p.y() < 0.5 ? upper_->chart({p.x(), 2 * p.y()}) : lower_->chart({p.x(), 2 * p.y() - 1});
+        c.jacobian *= 2;
+        return c;
+    }
+    std::optional<Vec2> to_param(const Vec3& x) const override {
+        const bool upper = x.z() >= 0;
+        auto p = (upper ? upper_ : lower_)->to_param(x);
+        if (p) p->y() = upper ? p->y() / 2 : (p->y() + 1) / 2;
+        return p;
+    }
+    double measure() const override { return upper_->measure() + lower_->measure(); }
+    std::string name() const override { return "split sphere (" + upper_->name() + " | " + lower_->name() + ")"; }
+
+private:
+    std::unique_ptr<Domain> upper_, lower_;
+};
+
+}  // namespace
+
+std::unique_ptr<Domain> make_square_domain() { return std::make_unique<AffineSquareDomain>(0.0, 1.0, "square"); }
+std::unique_ptr<Domain> make_symmetric_square_domain() {
+    return std::make_unique<AffineSquareDomain>(-1.0, 1.0, "square [-1,1]^2");
+}
+std::unique_ptr<Domain> make_disk_domain() { return std::make_unique<DiskDomain>(); }
+std::unique_ptr<Domain> make_sphere_domain() { return std::make_unique<SphereDomain>(); }
+std::unique_ptr<Domain> make_warped_sphere_domain(const Vec3& centre, double k) {
+    return std::make_unique<WarpedSphereDomain>(centre, k);
+}
+std::unique_ptr<Domain> make_hemisphere_domain(const Vec3& centre, double k, bool upper) {
+    return std::make_unique<HemisphereDomain>(centre, k, upper);
+}
+std::unique_ptr<Domain> make_split_sphere_domain(std::unique_ptr<Domain> upper, std::unique_ptr<Domain> lower) {
+    return std::make_unique<SplitSphereDomain>(std::move(upper), std::move(lower));
+}
+
+}  // namespace wb::stats

@@ -18,3 +18,6 @@ endfunction()
 
 warpbench_test_module(test_renderer renderer warpbench_renderer)
 warpbench_test_module(test_validation validation warpbench_validation)
+
+# The whole validation suite at its quick level (warps, BSDFs, bug zoo).
+add_test(NAME check_quick COMMAND warpbench check --quick --seed 1)

@@ -129,7 +129,9 @@ std::optional<std::string> check_normalisation(const Chi2Result& r) {
     const double kept = std::accumulate(r.observed.begin(), r.observed.end(), 0.0) / n;
     const double absorbed = 1 - kept;
     const double sampling_sigma = std::sqrt(std::max(absorbed * (1 - absorbed), 1 / n) / n);
-    const double allowed = 5 * sampling_sigma + r.integral_error + 1e-5;
+    // 1e-4: float evaluation of a sharp pdf (1 - cos theta near 1e-4) is
+    // biased at the 1e-5 level (measured for GGX alpha 0.01).
+    const double allowed = 5 * sampling_sigma + r.integral_error + 1e-4;
     if (std::abs(r.integral - kept) <= allowed) return std::nullopt;
     return fmt::format("pdf integrates to {:.6f} but {:.6f} of the samples were not absorbed (allowed difference {:.2g})",
                        r.integral, kept, allowed);

@@ -38,6 +38,7 @@ public:
         return p;
     }
     double measure() const override { return (hi_ - lo_) * (hi_ - lo_); }
+    bool spherical() const override { return false; }
     std::string name() const override { return name_; }
 
 private:
@@ -58,6 +59,7 @@ public:
         return Vec2(r2, std::min(wrapped_azimuth(x.y(), x.x()) / (2 * Pi), 1.0));
     }
     double measure() const override { return Pi; }
+    bool spherical() const override { return false; }
     std::string name() const override { return "disk"; }
 };
 

@@ -38,6 +38,8 @@ public:
     virtual std::optional<Vec2> to_param(const Vec3& x) const = 0;
     // Total measure (area or solid angle) covered by the domain.
     virtual double measure() const = 0;
+    // Directions on the unit sphere (else points of the plane, z = 0).
+    virtual bool spherical() const { return true; }
     virtual std::string name() const = 0;
 };
 

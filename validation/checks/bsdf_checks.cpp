@@ -1,0 +1,216 @@
+#include "validation/checks/bsdf_checks.h"
+
+#include "renderer/bsdfs/catalog.h"
+#include "renderer/bsdfs/factory.h"
+#include "renderer/bsdfs/ior.h"
+#include "validation/checks/lobe_domain.h"
+#include "validation/stats/ttest.h"
+
+#include <fmt/format.h>
+
+#include <array>
+
+namespace wb::checks {
+namespace {
+
+using stats::Vec3;
+
+// sample() and eval()/pdf() compute the same quantities by different
+// formulas in float; they must agree to this relative tolerance.
+constexpr double ConsistencyTolerance = 1e-4;
+constexpr double AbsurdWeight = 1e6;
+
+double relative_difference(double a, double b) {
+    const double scale = std::max({std::abs(a), std::abs(b), 1e-30});
+    return std::abs(a - b) / scale;
+}
+
+bool is_transmission(const Vector3f& wi, const Vector3f& wo) { return wi.z() * wo.z() < 0; }
+
+// IOR on the side of direction v (+z is outside).
+float ior_of_side(const BsdfSetup& s, const Vector3f& v) { return v.z() >= 0 ? s.ext_ior : s.int_ior; }
+
+BSDFSample draw(const BSDF& bsdf, BSDFQuery& rec, IndependentSampler& sampler) {
+    const float u_lobe = sampler.next_1d();
+    const Point2f u = sampler.next_2d();
+    return bsdf.sample(rec, u_lobe, u);
+}
+
+// Mirror direction of wi about the normal, and the refracted one (Snell's
+// law, local frame), if any.
+Vector3f reflected(const Vector3f& wi) { return {-wi.x(), -wi.y(), wi.z()}; }
+std::optional<Vector3f> refracted(const Vector3f& wi, float eta) {
+    const float cos2_t = 1 - (1 - wi.z() * wi.z()) / (eta * eta);
+    if (cos2_t <= 0) return std::nullopt;
+    return Vector3f(-wi.x() / eta, -wi.y() / eta, -std::copysign(std::sqrt(cos2_t), wi.z()));
+}
+
+}  // namespace
+
+std::string BsdfSetup::label() const {
+    std::string s = type;
+    for (const auto& [k, v] : params) s += fmt::format(" {}={}", k, v);
+    return s;
+}
+
+BsdfSetup make_bsdf_setup(const std::string& type, const std::vector<std::pair<std::string, std::string>>& params) {
+    BsdfSetup s;
+    s.type = type;
+    s.params = params;
+    const SceneNode node = make_bsdf_node(type, params);
+    s.bsdf = create_bsdf(node);
+    const Properties& p = node.children.empty() ? node.props : node.children.front()->props;
+    if (p.has("alpha")) s.alpha = p.get_float("alpha");
+    if (p.has("int_ior")) s.int_ior = read_ior(p, "int_ior", 1.5f);
+    if (p.has("ext_ior")) s.ext_ior = read_ior(p, "ext_ior", 1.0f);
+    return s;
+}
+
+Vector3f incident_direction(float theta_deg, float phi_deg) {
+    // Exactly on the normal and on the horizon, not what cos/sin round to.
+    if (theta_deg == 0) return {0, 0, 1};
+    if (theta_deg == 180) return {0, 0, -1};
+    Vector3f wi = spherical_direction(deg_to_rad(theta_deg), deg_to_rad(phi_deg));
+    if (theta_deg == 90) wi.z() = 0;
+    return wi.normalized();
+}
+
+Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t seed) {
+    Chi2Case c;
+    c.name = fmt::format("bsdf {} theta={:.4g}", setup.label(), rad_to_deg(safe_acos(wi.z())));
+    std::shared_ptr<const BSDF> bsdf = setup.bsdf;
+    c.sample = [bsdf, wi](IndependentSampler& s) {
+        BSDFQuery rec(wi);
+        const BSDFSample r = draw(*bsdf, rec, s);
+        if (!(r.pdf > 0) || rec.measure == Measure::Discrete) return stats::Sample::absorbed_sample();
+        return stats::Sample{rec.wo.cast<double>()};
+    };
+    c.pdf = [bsdf, wi](const Vec3& d) {
+        const BSDFQuery rec(wi, d.cast<float>().normalized());
+        return double(bsdf->pdf(rec));
+    };
+    c.domain = stats::make_sphere_domain();
+    set_resolution(c, 20);
+    if (setup.alpha < SharpLobeAlpha) {
+        // Reflection lobe in wi's hemisphere; refraction lobe (if any) in the other.
+        const Vector3f r = reflected(wi);
+        const float eta = wi.z() >= 0 ? setup.int_ior / setup.ext_ior : setup.ext_ior / setup.int_ior;
+        const auto t = setup.bsdf->has_transmission() ? refracted(wi, eta) : std::nullopt;
+        const Vector3f other = t ? *t : Vector3f(r.x(), r.y(), -r.z());
+        const Vector3f upper = r.z() >= 0 ? r : other, lower = r.z() >= 0 ? other : r;
+        c.domain = make_lobe_domain(c.sample, upper.cast<double>(), lower.cast<double>(), seed);
+        set_resolution(c, 40);
+    }
+    return c;
+}
+
+CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint64_t samples, uint64_t seed) {
+    CheckOutcome out;
+    out.samples = samples;
+    auto fail = [&](std::string why) {
+        if (out.passed) out.reason = std::move(why);
+        out.passed = false;
+    };
+    const BSDF& bsdf = *setup.bsdf;
+    IndependentSampler sampler(1, seed);
+    sampler.start_stream(0);
+    std::array<stats::OnlineMoments, 3> albedo;
+    double worst = 0;
+    for (uint64_t i = 0; i < samples && out.passed; ++i) {
+        BSDFQuery rec(wi);
+        const BSDFSample s = draw(bsdf, rec, sampler);
+        if (!(s.pdf > 0)) {
+            if (!(s.weight == 0).all()) fail(fmt::format("sample {}: weight {} with pdf {}", i, s.weight.maxCoeff(), s.pdf));
+            for (auto& a : albedo) a.add(0);
+            continue;
+        }
+        if (!s.weight.allFinite() || (s.weight < 0).any()) {
+            fail(fmt::format("sample {}: weight ({}, {}, {})", i, s.weight.x(), s.weight.y(), s.weight.z()));
+            break;
+        }
+        // Undo the radiance scaling 1 / eta^2 of refraction for the furnace.
+        const float unscale = is_transmission(wi, rec.wo) ? sqr(rec.eta) : 1.0f;
+        for (int ch = 0; ch < 3; ++ch) albedo[ch].add(double(s.weight[ch]) * unscale);
+        const float pdf = bsdf.pdf(rec);
+        const double pdf_error = relative_difference(pdf, s.pdf);
+        worst = std::max(worst, pdf_error);
+        if (pdf_error > ConsistencyTolerance) {
+            fail(fmt::format("sample {}: sample() says pdf {:.7g}, pdf() says {:.7g}", i, s.pdf, pdf));
+            break;
+        }
+        const Color3f f = bsdf.eval(rec);
+        if (!f.allFinite() || (f < 0).any()) {
+            fail(fmt::format("sample {}: eval ({}, {}, {})", i, f.x(), f.y(), f.z()));
+            break;
+        }
+        const float cosine = rec.measure == Measure::Discrete ? 1.0f : std::abs(rec.wo.z());
+        for (int ch = 0; ch < 3; ++ch) {
+            const double expected = double(f[ch]) * cosine / s.pdf;
+            const double e = relative_difference(s.weight[ch], expected);
+            worst = std::max(worst, e);
+            if (e > ConsistencyTolerance) {
+                fail(fmt::format("sample {}: weight {:.7g} but eval*|cos|/pdf = {:.7g}", i, s.weight[ch], expected));
+                break;
+            }
+        }
+        // Reciprocity at the sampled pair: f(wi, wo) = f(wo, wi) for
+        // reflection; f(wi, wo) / eta_i^2 = f(wo, wi) / eta_o^2 for
+        // refraction with radiance scaling.
+        if (rec.measure == Measure::SolidAngle) {
+            const BSDFQuery swapped(rec.wo, wi);
+            const Color3f g = bsdf.eval(swapped);
+            const double scale = is_transmission(wi, rec.wo) ? sqr(ior_of_side(setup, rec.wo) / ior_of_side(setup, wi)) : 1.0;
+            const double lhs = f.maxCoeff(), rhs = g.maxCoeff() / scale;
+            if (relative_difference(lhs, rhs) > 1e-3 && std::abs(lhs - rhs) > 1e-6) {
+                fail(fmt::format("reciprocity: f(wi, wo) = {:.7g} but f(wo, wi) scaled = {:.7g}", lhs, rhs));
+                break;
+            }
+        }
+    }
+    out.statistic = worst;
+    if (!out.passed) return out;
+    // White furnace: the albedo (mean weight) must not exceed 1 beyond its
+    // sampling error; delta BSDFs conserve energy exactly.
+    for (int ch = 0; ch < 3; ++ch) {
+        const double mean = albedo[ch].mean(), se = std::sqrt(albedo[ch].variance() / double(samples));
+        if (mean > 1 + 4 * se + 1e-3) fail(fmt::format("white furnace: albedo {:.5f} > 1 (+- {:.1g})", mean, se));
+    }
+    return out;
+}
+
+CheckOutcome check_stability(const BsdfSetup& setup, const Vector3f& wi, uint64_t samples, uint64_t seed) {
+    CheckOutcome out;
+    out.samples = samples;
+    const BSDF& bsdf = *setup.bsdf;
+    IndependentSampler sampler(1, seed);
+    sampler.start_stream(1);
+    // A density may legitimately reach ~1 / (pi alpha^2) for sharp lobes.
+    const double absurd_pdf = AbsurdWeight * std::max(1.0, 1.0 / (setup.alpha * setup.alpha));
+    uint64_t bad = 0;
+    auto bad_value = [](float v, double limit) { return !std::isfinite(v) || v < 0 || v > limit; };
+    for (uint64_t i = 0; i < samples; ++i) {
+        BSDFQuery rec(wi);
+        const BSDFSample s = draw(bsdf, rec, sampler);
+        std::string what;
+        if (bad_value(s.pdf, absurd_pdf)) what = fmt::format("pdf {}", s.pdf);
+        else if (bad_value(s.weight.maxCoeff(), AbsurdWeight) || bad_value(s.weight.minCoeff(), AbsurdWeight))
+            what = fmt::format("weight ({}, {}, {})", s.weight.x(), s.weight.y(), s.weight.z());
+        else if (s.pdf > 0 && !rec.wo.allFinite()) what = "wo is not finite";
+        else if (s.pdf > 0 && rec.measure == Measure::SolidAngle) {
+            const float p = bsdf.pdf(rec);
+            const Color3f f = bsdf.eval(rec);
+            if (bad_value(p, absurd_pdf)) what = fmt::format("pdf() {}", p);
+            else if (!f.allFinite() || (f < 0).any()) what = fmt::format("eval ({}, {}, {})", f.x(), f.y(), f.z());
+        }
+        if (!what.empty()) {
+            if (bad == 0) out.reason = fmt::format("sample {}: {}", i, what);
+            ++bad;
+        }
+    }
+    out.statistic = double(bad);
+    out.passed = bad == 0;
+    if (!out.passed) out.reason = fmt::format("{} of {} samples bad; first: {}", bad, samples, out.reason);
+    return out;
+}
+
+}  // namespace wb::checks

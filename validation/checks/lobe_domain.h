@@ -1,0 +1,32 @@
+// Domains for sharp lobes: the sphere split into two hemisphere charts
+// (stats/domain.h), each centred on the lobe of its hemisphere, with the
+// width parameter k of each chart estimated from a pilot run of the sampler.
+//
+// The pilot uses its own sampler streams, disjoint from those of the test,
+// so the domain does not depend on the samples it bins: the test stays exact
+// whatever k is (k only decides how well the lobe is spread over the cells).
+#pragma once
+
+#include "validation/stats/chi2.h"
+
+#include <memory>
+#include <optional>
+
+namespace wb::checks {
+
+// Lobes with roughness below this are tested in the lobe domain; rougher
+// ones in the plain (phi, cos theta) sphere.
+inline constexpr double SharpLobeAlpha = 0.05;
+
+// Median over pilot samples of |w|^2 in the chart centred on `centre` (the
+// chart's natural width), or nothing when no pilot sample fell in that
+// hemisphere.
+std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, const stats::Vec3& centre, bool upper,
+                                       uint64_t seed);
+
+// Split sphere with the upper chart centred on `upper_centre` and the lower
+// one on `lower_centre`.
+std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleFunction& sample, const stats::Vec3& upper_centre,
+                                                const stats::Vec3& lower_centre, uint64_t seed);
+
+}  // namespace wb::checks

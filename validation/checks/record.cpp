@@ -1,0 +1,105 @@
+#include "validation/checks/record.h"
+
+#include "renderer/core/log.h"
+#include "renderer/image/atomic_file.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+namespace wb::checks {
+namespace {
+
+nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+std::string xml_escape(const std::string& s) {
+    std::string out;
+    for (char c : s) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+CheckRecord chi2_record(const std::string& name, const stats::Chi2Result& r) {
+    CheckRecord c;
+    c.name = name;
+    c.kind = "chi2";
+    c.passed = r.accepted;
+    c.p_value = r.p_value;
+    c.statistic = r.statistic;
+    c.dof = r.dof;
+    c.samples = r.samples;
+    c.seconds = r.seconds;
+    c.reason = r.reason;
+    return c;
+}
+
+RunSummary summarize(const std::vector<CheckRecord>& records) {
+    RunSummary s;
+    s.total = static_cast<int>(records.size());
+    for (const CheckRecord& r : records) {
+        s.passed += r.passed;
+        s.unexpected += !r.as_expected();
+    }
+    return s;
+}
+
+nlohmann::json to_json(const CheckRecord& r) {
+    return {{"name", r.name},
+            {"kind", r.kind},
+            {"expected", r.expected},
+            {"passed", r.passed},
+            {"p_value", number_or_null(r.p_value)},
+            {"statistic", number_or_null(r.statistic)},
+            {"dof", r.dof},
+            {"samples", r.samples},
+            {"seconds", r.seconds},
+            {"reason", r.reason}};
+}
+
+nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const CheckRecord& r : records) list.push_back(to_json(r));
+    return {{"records", list},
+            {"summary",
+             {{"total", summary.total},
+              {"passed", summary.passed},
+              {"unexpected", summary.unexpected},
+              {"ok", summary.ok()},
+              {"seconds", summary.seconds},
+              {"seed", summary.seed},
+              {"per_test_significance", summary.per_test_significance}}}};
+}
+
+std::string to_junit(const std::vector<CheckRecord>& records, const RunSummary& summary) {
+    std::string xml = fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"warpbench check\" tests=\"{}\" failures=\"{}\" time=\"{:.3f}\">\n",
+                                  summary.total, summary.unexpected, summary.seconds);
+    for (const CheckRecord& r : records) {
+        xml += fmt::format("  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3f}\"", r.kind, xml_escape(r.name), r.seconds);
+        if (r.as_expected()) {
+            xml += "/>\n";
+            continue;
+        }
+        const std::string message = r.expected == "fail" ? "zoo bug not caught" : r.reason;
+        xml += fmt::format(">\n    <failure message=\"{}\"/>\n  </testcase>\n", xml_escape(message));
+    }
+    return xml + "</testsuite>\n";
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+    write_file_atomically(path, [&](const std::string& temp) {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out) throw InputError(path, 0, "cannot write the file");
+    });
+}
+
+}  // namespace wb::checks

@@ -1,0 +1,48 @@
+// One line of a validation run's report, and the report formats: JSON (one
+// record per test plus a summary) and JUnit XML (for CI dashboards).
+#pragma once
+
+#include "validation/stats/chi2.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace wb::checks {
+
+struct CheckRecord {
+    std::string name;
+    std::string kind;               // "chi2", "ttest", "consistency", "stability"
+    std::string expected = "pass";  // zoo cases expect "fail"
+    bool passed = false;
+    double p_value = NAN;  // uncorrected
+    double statistic = NAN;
+    int dof = 0;
+    uint64_t samples = 0;
+    double seconds = 0;
+    std::string reason;
+
+    bool as_expected() const { return passed == (expected == "pass"); }
+};
+
+CheckRecord chi2_record(const std::string& name, const stats::Chi2Result& r);
+
+struct RunSummary {
+    int total = 0, passed = 0, unexpected = 0;
+    double seconds = 0;
+    double per_test_significance = 0;
+    uint64_t seed = 0;
+    bool ok() const { return unexpected == 0; }
+};
+RunSummary summarize(const std::vector<CheckRecord>& records);
+
+nlohmann::json to_json(const CheckRecord& r);
+nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary);
+std::string to_junit(const std::vector<CheckRecord>& records, const RunSummary& summary);
+
+// Writes text to path through a temporary file and a rename.
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace wb::checks

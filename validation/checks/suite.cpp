@@ -1,0 +1,294 @@
+#include "validation/checks/suite.h"
+
+#include "renderer/bsdfs/catalog.h"
+#include "renderer/core/pcg32.h"
+#include "validation/checks/bsdf_checks.h"
+#include "validation/checks/warp_checks.h"
+#include "validation/stats/special_functions.h"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+
+namespace wb::checks {
+namespace {
+
+using Params = std::vector<std::pair<std::string, std::string>>;
+
+// Seeds derive from the test's name (FNV-1a), so adding a test does not
+// change the numbers of the others.
+uint64_t test_seed(uint64_t seed, const std::string& name) {
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ULL;
+    return hash_combine(seed, h);
+}
+
+double now_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool has_default(const BSDFCatalogEntry& e, const std::string& name) {
+    for (const auto& p : e.defaults)
+        if (p.name == name) return true;
+    return false;
+}
+
+// One BSDF configuration: parameters and incidence angle.
+struct BsdfConfiguration {
+    std::string type;
+    Params params;
+    float theta_deg;
+    std::string name() const {
+        std::string s = type;
+        for (const auto& [k, v] : params) s += fmt::format(" {}={}", k, v);
+        return s + fmt::format(" theta={:g}", theta_deg);
+    }
+};
+
+// Variants of the discrete options a catalogue entry has (distribution,
+// visible-normal sampling).
+std::vector<Params> discrete_variants(const BSDFCatalogEntry& e) {
+    std::vector<Params> variants{{}};
+    auto expand = [&](const std::string& name, std::vector<std::string> values) {
+        if (!has_default(e, name)) return;
+        std::vector<Params> out;
+        for (const auto& v : variants)
+            for (const auto& value : values) {
+                Params p = v;
+                p.emplace_back(name, value);
+                out.push_back(p);
+            }
+        variants = out;
+    };
+    expand("distribution", {"beckmann", "ggx"});
+    expand("sample_visible", {"true", "false"});
+    return variants;
+}
+
+// The chi2 and consistency sweep: roughness x incidence at IOR 1.5, plus the
+// IOR extremes, each also from inside for transmissive BSDFs.
+std::vector<BsdfConfiguration> bsdf_sweep(const BSDFCatalogEntry& e, bool transmissive, SuiteLevel level) {
+    const bool rough = has_default(e, "alpha"), refractive = has_default(e, "int_ior");
+    const std::vector<std::string> alphas =
+        !rough ? std::vector<std::string>{""}
+        : level == SuiteLevel::Quick ? std::vector<std::string>{"0.001", "0.1", "0.5"}
+                                     : std::vector<std::string>{"0.001", "0.01", "0.1", "0.5"};
+    std::vector<float> thetas = {0, 60, 89};
+    if (transmissive) thetas.insert(thetas.end(), {120, 179});
+    std::vector<BsdfConfiguration> out;
+    for (const Params& variant : discrete_variants(e)) {
+        for (const auto& alpha : alphas)
+            for (float theta : thetas) {
+                Params p = variant;
+                if (!alpha.empty()) p.emplace_back("alpha", alpha);
+                out.push_back({e.type, p, theta});
+            }
+        if (refractive)
+            for (const char* ior : {"1.01", "2.4"})
+                for (float theta : transmissive ? std::vector<float>{30, 150} : std::vector<float>{30}) {
+                    Params p = variant;
+                    if (rough) p.emplace_back("alpha", "0.1");
+                    p.emplace_back("int_ior", ior);
+                    out.push_back({e.type, p, theta});
+                }
+    }
+    return out;
+}
+
+// The stability sweep of the issue: alpha x IOR (each also from inside) x
+// theta, plus wi exactly on the normal, on the horizon and below it.
+std::vector<BsdfConfiguration> stability_sweep(const BSDFCatalogEntry& e) {
+    const bool rough = has_default(e, "alpha"), refractive = has_default(e, "int_ior");
+    std::vector<std::string> alphas = {""}, iors = {""};
+    if (rough) alphas = {"0.0001", "0.001", "0.01", "0.05", "0.1", "0.3", "0.6", "1"};
+    if (refractive) iors = {"1.0001", "1.01", "1.33", "1.5", "2.4"};
+    const std::vector<float> thetas = {0, 30, 60, 80, 85, 89, 89.9f, 90, 100};
+    std::vector<BsdfConfiguration> out;
+    for (const Params& variant : discrete_variants(e))
+        for (const auto& alpha : alphas)
+            for (const auto& ior : iors)
+                for (float theta : thetas)
+                    for (bool inside : {false, true}) {
+                        if (inside && !refractive) continue;
+                        Params p = variant;
+                        if (!alpha.empty()) p.emplace_back("alpha", alpha);
+                        if (!ior.empty()) p.emplace_back("int_ior", ior);
+                        out.push_back({e.type, p, inside ? 180 - theta : theta});
+                    }
+    return out;
+}
+
+struct PendingChi2 {
+    std::string name;
+    std::function<Chi2Case(uint64_t seed)> make;
+    std::string expected = "pass";
+};
+
+CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, const SuiteBudget& budget,
+                             double significance) {
+    const uint64_t seed = test_seed(options.seed, t.name);
+    try {
+        const Chi2Case c = t.make(seed);
+        stats::Chi2Config config;
+        config.samples = budget.chi2_samples;
+        config.res_x = c.res_x;
+        config.res_y = c.res_y;
+        config.seed = seed;
+        config.significance = significance;
+        CheckRecord r = chi2_record(t.name, stats::chi2_test(c.sample, c.pdf, *c.domain, config));
+        r.expected = t.expected;
+        return r;
+    } catch (const std::exception& e) {
+        CheckRecord r;
+        r.name = t.name;
+        r.kind = "chi2";
+        r.expected = t.expected;
+        r.reason = fmt::format("could not set up: {}", e.what());
+        return r;
+    }
+}
+
+CheckRecord outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o, double seconds) {
+    CheckRecord r;
+    r.name = name;
+    r.kind = kind;
+    r.passed = o.passed;
+    r.statistic = o.statistic;
+    r.samples = o.samples;
+    r.seconds = seconds;
+    r.reason = o.reason;
+    return r;
+}
+
+// Runs fn(i) for i in [0, n) in parallel, keeping results in order.
+template <typename F>
+std::vector<CheckRecord> parallel_records(size_t n, F&& fn) {
+    std::vector<CheckRecord> out(n);
+    tbb::parallel_for(size_t(0), n, [&](size_t i) { out[i] = fn(i); });
+    return out;
+}
+
+}  // namespace
+
+SuiteBudget suite_budget(SuiteLevel level) {
+    switch (level) {
+        case SuiteLevel::Quick: return {100'000, 5'000, 2'000};
+        case SuiteLevel::Full: return {1'000'000, 100'000, 100'000};
+        default: return {1'000'000, 20'000, 20'000};
+    }
+}
+
+SuiteResult run_suite(const SuiteOptions& options) {
+    const double start = now_seconds();
+    const SuiteBudget budget = suite_budget(options.level);
+    SuiteResult result;
+    auto emit = [&](CheckRecord r) {
+        if (options.on_record) options.on_record(r);
+        result.records.push_back(std::move(r));
+    };
+
+    // Statistical tests first, so that the Sidak correction knows their number.
+    std::vector<PendingChi2> chi2_tests;
+    for (const WarpConfiguration& w : warp_suite()) {
+        const Chi2Case probe = make_warp_case(w.name, ParamList(w.params), w.theta_deg, 0, 0);
+        chi2_tests.push_back({probe.name, [w](uint64_t seed) {
+                                  return make_warp_case(w.name, ParamList(w.params), w.theta_deg, 0, seed);
+                              }});
+    }
+    struct ZooCase {
+        const BSDFCatalogEntry* entry;
+        size_t chi2_index = SIZE_MAX;
+    };
+    std::vector<ZooCase> zoo;
+    std::vector<BsdfConfiguration> consistency_configs, stability_configs;
+    for (const BSDFCatalogEntry& e : bsdf_catalog()) {
+        const BsdfSetup probe = make_bsdf_setup(e.type, {});
+        if (e.zoo) {
+            ZooCase z{&e};
+            if (!probe.bsdf->is_delta()) {
+                z.chi2_index = chi2_tests.size();
+                const float theta = e.theta_deg;
+                chi2_tests.push_back({fmt::format("zoo {} theta={:g}", e.type, theta), [&e, theta](uint64_t seed) {
+                                          return make_bsdf_case(make_bsdf_setup(e.type, {}), incident_direction(theta), seed);
+                                      }, "fail"});
+            }
+            zoo.push_back(z);
+            continue;
+        }
+        for (const BsdfConfiguration& c : bsdf_sweep(e, probe.bsdf->has_transmission(), options.level)) {
+            consistency_configs.push_back(c);
+            if (!probe.bsdf->is_delta())
+                chi2_tests.push_back({"bsdf " + c.name(), [c](uint64_t seed) {
+                                          return make_bsdf_case(make_bsdf_setup(c.type, c.params), incident_direction(c.theta_deg), seed);
+                                      }});
+        }
+        for (const BsdfConfiguration& c : stability_sweep(e)) stability_configs.push_back(c);
+    }
+    const double significance = stats::sidak_significance(options.significance, double(chi2_tests.size()));
+
+    std::vector<CheckRecord> chi2_records;
+    for (const PendingChi2& t : chi2_tests) {
+        chi2_records.push_back(run_pending_chi2(t, options, budget, significance));
+        if (t.expected == "pass") emit(chi2_records.back());
+    }
+
+    auto timed = [](auto&& fn) {
+        const double t0 = now_seconds();
+        CheckOutcome o = fn();
+        return std::pair{o, now_seconds() - t0};
+    };
+    for (CheckRecord& r : parallel_records(consistency_configs.size(), [&](size_t i) {
+             const BsdfConfiguration& c = consistency_configs[i];
+             const auto [o, s] = timed([&] {
+                 return check_consistency(make_bsdf_setup(c.type, c.params), incident_direction(c.theta_deg),
+                                          budget.consistency_samples, test_seed(options.seed, c.name()));
+             });
+             return outcome_record("consistency " + c.name(), "consistency", o, s);
+         }))
+        emit(std::move(r));
+    for (CheckRecord& r : parallel_records(stability_configs.size(), [&](size_t i) {
+             const BsdfConfiguration& c = stability_configs[i];
+             const auto [o, s] = timed([&] {
+                 return check_stability(make_bsdf_setup(c.type, c.params), incident_direction(c.theta_deg),
+                                        budget.stability_samples, test_seed(options.seed, "stability " + c.name()));
+             });
+             return outcome_record("stability " + c.name(), "stability", o, s);
+         }))
+        emit(std::move(r));
+
+    // The zoo: each entry must fail chi2 or consistency; the record says which.
+    for (const ZooCase& z : zoo) {
+        const BSDFCatalogEntry& e = *z.entry;
+        const Vector3f wi = incident_direction(e.theta_deg);
+        const auto [consistency, seconds] = timed([&] {
+            return check_consistency(make_bsdf_setup(e.type, {}), wi, budget.consistency_samples,
+                                     test_seed(options.seed, "zoo " + e.type));
+        });
+        CheckRecord r = z.chi2_index != SIZE_MAX ? chi2_records[z.chi2_index] : CheckRecord{};
+        r.name = fmt::format("zoo {} theta={:g}", e.type, e.theta_deg);
+        r.expected = "fail";
+        r.seconds += seconds;
+        const bool chi2_caught = z.chi2_index != SIZE_MAX && !chi2_records[z.chi2_index].passed;
+        if (chi2_caught) {
+            r.kind = "chi2";
+            r.reason = "caught by chi2: " + r.reason;
+        } else if (!consistency.passed) {
+            r.kind = "consistency";
+            r.reason = "caught by consistency: " + consistency.reason;
+        } else {
+            r.kind = z.chi2_index != SIZE_MAX ? "chi2" : "consistency";
+            r.reason = fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug);
+        }
+        r.passed = !chi2_caught && consistency.passed;
+        emit(std::move(r));
+    }
+
+    result.summary = summarize(result.records);
+    result.summary.seconds = now_seconds() - start;
+    result.summary.per_test_significance = significance;
+    result.summary.seed = options.seed;
+    return result;
+}
+
+}  // namespace wb::checks

@@ -1,0 +1,38 @@
+// The whole validation suite run by `warpbench check`: chi2 of every warp,
+// chi2 of every BSDF over a sweep of roughness x IOR x incidence angle,
+// consistency and stability of every BSDF configuration, and the bug zoo,
+// whose entries must be caught. See docs/validation.md for the sweeps.
+#pragma once
+
+#include "validation/checks/record.h"
+
+#include <functional>
+
+namespace wb::checks {
+
+enum class SuiteLevel { Quick, Default, Full };
+
+struct SuiteOptions {
+    uint64_t seed = 1;
+    SuiteLevel level = SuiteLevel::Default;
+    // Family-wise significance of the run's statistical tests; each test
+    // uses the Sidak-corrected level.
+    double significance = 0.01;
+    // Called after each record, in suite order (progress output).
+    std::function<void(const CheckRecord&)> on_record;
+};
+
+struct SuiteResult {
+    std::vector<CheckRecord> records;
+    RunSummary summary;
+};
+
+SuiteResult run_suite(const SuiteOptions& options);
+
+// Sample counts per level (documented in docs/validation.md).
+struct SuiteBudget {
+    uint64_t chi2_samples, consistency_samples, stability_samples;
+};
+SuiteBudget suite_budget(SuiteLevel level);
+
+}  // namespace wb::checks

@@ -1,0 +1,193 @@
+#include "validation/checks/warp_checks.h"
+
+#include "renderer/core/log.h"
+#include "renderer/warps/warps.h"
+#include "validation/checks/lobe_domain.h"
+
+#include <functional>
+
+namespace wb::checks {
+namespace {
+
+using stats::Sample;
+using stats::Vec3;
+
+struct WarpArgs {
+    float alpha = 0.3f;
+    float cos_theta_max = 0.5f;
+    Vector3f wi{0, 0, 1};
+    uint64_t seed = 0;
+};
+
+using PlanarWarp = std::function<Point2f(const Point2f&)>;
+using PlanarPdf = std::function<float(const Point2f&)>;
+using SphericalWarp = std::function<Vector3f(const Point2f&)>;
+using SphericalPdf = std::function<float(const Vector3f&)>;
+
+Chi2Case planar_case(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats::Domain> domain) {
+    Chi2Case c;
+    c.sample = [warp](IndependentSampler& s) {
+        const Point2f p = warp(s.next_2d());
+        return Sample{Vec3(p.x(), p.y(), 0.0)};
+    };
+    c.pdf = [pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); };
+    c.domain = std::move(domain);
+    set_resolution(c, 20);
+    return c;
+}
+
+Chi2Case spherical_case(SphericalWarp warp, SphericalPdf pdf) {
+    Chi2Case c;
+    c.sample = [warp](IndependentSampler& s) { return Sample{warp(s.next_2d()).cast<double>()}; };
+    c.pdf = [pdf](const Vec3& d) { return double(pdf(d.cast<float>())); };
+    c.domain = stats::make_sphere_domain();
+    set_resolution(c, 20);
+    return c;
+}
+
+// Microfacet normals concentrate around +z: sharp ones are binned in the
+// lobe domain centred there. So are visible normals of any roughness: their
+// support is cut by the great circle wi.m = 0, which for grazing wi passes
+// next to the pole, where (phi, cos theta) cells degenerate into slivers.
+Chi2Case microfacet_case(SphericalWarp warp, SphericalPdf pdf, const WarpArgs& a, bool visible = false) {
+    Chi2Case c = spherical_case(std::move(warp), std::move(pdf));
+    if (a.alpha < SharpLobeAlpha || visible) {
+        c.domain = make_lobe_domain(c.sample, Vec3(0, 0, 1), Vec3(0, 0, -1), a.seed);
+        set_resolution(c, 40);
+    }
+    return c;
+}
+
+struct WarpDefinition {
+    std::string name;
+    std::function<Chi2Case(const WarpArgs&)> make;
+    bool uses_alpha = false, uses_cap = false, uses_wi = false;
+};
+
+const std::vector<WarpDefinition>& definitions() {
+    using namespace wb::warp;
+    static const std::vector<WarpDefinition> defs = {
+        {"square", [](const WarpArgs&) {
+             return planar_case(square_to_uniform_square, square_to_uniform_square_pdf, stats::make_square_domain());
+         }},
+        {"tent", [](const WarpArgs&) {
+             return planar_case(square_to_tent, square_to_tent_pdf, stats::make_symmetric_square_domain());
+         }},
+        {"uniform_disk", [](const WarpArgs&) {
+             return planar_case(square_to_uniform_disk, square_to_uniform_disk_pdf, stats::make_disk_domain());
+         }},
+        {"concentric_disk", [](const WarpArgs&) {
+             return planar_case(square_to_concentric_disk, square_to_concentric_disk_pdf, stats::make_disk_domain());
+         }},
+        {"uniform_triangle", [](const WarpArgs&) {
+             return planar_case(square_to_uniform_triangle, square_to_uniform_triangle_pdf, stats::make_square_domain());
+         }},
+        {"uniform_sphere", [](const WarpArgs&) {
+             return spherical_case(square_to_uniform_sphere, square_to_uniform_sphere_pdf);
+         }},
+        {"uniform_hemisphere", [](const WarpArgs&) {
+             return spherical_case(square_to_uniform_hemisphere, square_to_uniform_hemisphere_pdf);
+         }},
+        {"cosine_hemisphere", [](const WarpArgs&) {
+             return spherical_case(square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf);
+         }},
+        {"uniform_spherical_cap",
+         [](const WarpArgs& a) {
+             const float m = a.cos_theta_max;
+             return spherical_case([m](const Point2f& u) { return square_to_uniform_spherical_cap(u, m); },
+                                   [m](const Vector3f& v) { return square_to_uniform_spherical_cap_pdf(v, m); });
+         },
+         false, true},
+        {"beckmann",
+         [](const WarpArgs& a) {
+             const float al = a.alpha;
+             return microfacet_case([al](const Point2f& u) { return square_to_beckmann(u, al); },
+                                    [al](const Vector3f& m) { return square_to_beckmann_pdf(m, al); }, a);
+         },
+         true},
+        {"ggx",
+         [](const WarpArgs& a) {
+             const float al = a.alpha;
+             return microfacet_case([al](const Point2f& u) { return square_to_ggx(u, al); },
+                                    [al](const Vector3f& m) { return square_to_ggx_pdf(m, al); }, a);
+         },
+         true},
+        {"beckmann_visible",
+         [](const WarpArgs& a) {
+             const float al = a.alpha;
+             const Vector3f wi = a.wi;
+             return microfacet_case([=](const Point2f& u) { return square_to_beckmann_visible(u, wi, al); },
+                                    [=](const Vector3f& m) { return square_to_beckmann_visible_pdf(m, wi, al); }, a, true);
+         },
+         true, false, true},
+        {"ggx_visible",
+         [](const WarpArgs& a) {
+             const float al = a.alpha;
+             const Vector3f wi = a.wi;
+             return microfacet_case([=](const Point2f& u) { return square_to_ggx_visible(u, wi, al); },
+                                    [=](const Vector3f& m) { return square_to_ggx_visible_pdf(m, wi, al); }, a, true);
+         },
+         true, false, true},
+    };
+    return defs;
+}
+
+std::string format_param(float v) { return fmt::format("{:g}", v); }
+
+}  // namespace
+
+std::vector<std::string> warp_names() {
+    std::vector<std::string> names;
+    for (const auto& d : definitions()) names.push_back(d.name);
+    return names;
+}
+
+Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_deg, float phi_deg, uint64_t seed) {
+    const WarpDefinition* def = nullptr;
+    for (const auto& d : definitions())
+        if (d.name == name) def = &d;
+    if (!def) {
+        std::string known;
+        for (const auto& n : warp_names()) known += (known.empty() ? "" : ", ") + n;
+        throw InputError(fmt::format("unknown warp '{}': expected one of {}", name, known));
+    }
+    WarpArgs a;
+    a.seed = seed;
+    std::string label = name;
+    if (def->uses_alpha) {
+        a.alpha = params.take_float("alpha", a.alpha);
+        if (!(a.alpha > 0)) throw InputError("parameter alpha: expected a positive number");
+        label += " alpha=" + format_param(a.alpha);
+    }
+    if (def->uses_cap) {
+        a.cos_theta_max = params.take_float("cos_theta_max", a.cos_theta_max);
+        if (!(a.cos_theta_max >= -1 && a.cos_theta_max < 1)) throw InputError("parameter cos_theta_max: expected [-1, 1)");
+        label += " cos_theta_max=" + format_param(a.cos_theta_max);
+    }
+    if (def->uses_wi) {
+        a.wi = spherical_direction(deg_to_rad(theta_deg), deg_to_rad(phi_deg));
+        label += fmt::format(" theta={:g}", theta_deg);
+    }
+    params.require_all_used("warp " + name);
+    Chi2Case c = def->make(a);
+    c.name = "warp " + label;
+    return c;
+}
+
+std::vector<WarpConfiguration> warp_suite() {
+    std::vector<WarpConfiguration> suite;
+    for (const auto& d : definitions()) {
+        if (d.uses_cap) {
+            for (const char* m : {"0.5", "-0.3", "0.99"}) suite.push_back({d.name, {{"cos_theta_max", m}}, 0});
+        } else if (d.uses_alpha) {
+            for (const char* alpha : {"0.001", "0.01", "0.1", "0.5", "1"})
+                for (float theta : d.uses_wi ? std::vector<float>{0, 60, 89} : std::vector<float>{0})
+                    suite.push_back({d.name, {{"alpha", alpha}}, theta});
+        } else {
+            suite.push_back({d.name, {}, 0});
+        }
+    }
+    return suite;
+}
+
+}  // namespace wb::checks

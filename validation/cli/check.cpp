@@ -1,0 +1,54 @@
+// warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
+#include "validation/checks/suite.h"
+#include "validation/cli/commands.h"
+
+#include <fmt/format.h>
+
+namespace wb::cli {
+namespace {
+
+struct CheckOptions {
+    uint64_t seed = 1;
+    bool quick = false, full = false, verbose = false;
+    std::string json, junit;
+};
+
+int run_check(const CheckOptions& o) {
+    checks::SuiteOptions options;
+    options.seed = o.seed;
+    options.level = o.quick ? checks::SuiteLevel::Quick : o.full ? checks::SuiteLevel::Full : checks::SuiteLevel::Default;
+    options.on_record = [&](const checks::CheckRecord& r) {
+        if (r.as_expected() && !o.verbose) return;
+        fmt::print("{} {:<12} {}{}\n", r.as_expected() ? "ok  " : "FAIL", r.kind, r.name,
+                   r.reason.empty() ? "" : "\n       " + r.reason);
+    };
+    const checks::SuiteResult result = checks::run_suite(options);
+    int zoo = 0, zoo_caught = 0;
+    for (const auto& r : result.records)
+        if (r.expected == "fail") {
+            ++zoo;
+            zoo_caught += !r.passed;
+        }
+    const auto& s = result.summary;
+    fmt::print("{} tests, {} as expected, {} unexpected; zoo {}/{} caught; per-test significance {:.3g}; {:.1f} s\n",
+               s.total, s.total - s.unexpected, s.unexpected, zoo_caught, zoo, s.per_test_significance, s.seconds);
+    if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(result.records, s).dump(1) + "\n");
+    if (!o.junit.empty()) checks::write_text_file(o.junit, checks::to_junit(result.records, s));
+    return s.ok() ? 0 : 1;
+}
+
+}  // namespace
+
+void add_check_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<CheckOptions>();
+    CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, bug zoo)");
+    sub->add_option("--seed", o->seed, "random seed");
+    auto* quick = sub->add_flag("--quick", o->quick, "fewer samples and configurations (what ctest runs)");
+    sub->add_flag("--full", o->full, "the full sample counts (100 000 per stability configuration)")->excludes(quick);
+    sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
+    sub->add_option("--json", o->json, "write every record and a summary as JSON");
+    sub->add_option("--junit", o->junit, "write a JUnit XML report");
+    sub->callback([o, &exit_code] { exit_code = run_guarded([o] { return run_check(*o); }); });
+}
+
+}  // namespace wb::cli

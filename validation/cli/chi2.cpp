@@ -1,0 +1,125 @@
+// warpbench chi2 (--warp NAME | --bsdf TYPE) [--param key=value]... [--theta DEG]
+//   [--phi DEG] [--samples N] [--res N] [--seed K] [--json FILE] [--dump DIR]
+#include "renderer/core/log.h"
+#include "renderer/image/exr.h"
+#include "renderer/image/png.h"
+#include "validation/checks/bsdf_checks.h"
+#include "validation/checks/record.h"
+#include "validation/checks/warp_checks.h"
+#include "validation/cli/commands.h"
+
+#include <filesystem>
+
+namespace wb::cli {
+namespace {
+
+struct Chi2Options {
+    std::string warp, bsdf, json, dump;
+    std::vector<std::string> params;
+    float theta = 30, phi = 0;
+    uint64_t samples = 1'000'000, seed = 0;
+    int res = 20;
+    bool res_given = false;
+};
+
+std::vector<std::pair<std::string, std::string>> parse_params(const std::vector<std::string>& list) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const std::string& p : list) {
+        const size_t eq = p.find('=');
+        if (eq == std::string::npos || eq == 0) throw InputError(fmt::format("--param {}: expected key=value", p));
+        out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+    }
+    return out;
+}
+
+// A diverging colour map for signed differences (blue < 0 < red) and a
+// grey ramp for counts, both relative to the largest magnitude.
+Color3f colour_of(float v, float scale, bool signed_map) {
+    const float t = scale > 0 ? std::clamp(v / scale, -1.0f, 1.0f) : 0.0f;
+    if (!signed_map) return Color3f::Constant(t);
+    return t >= 0 ? Color3f(1, 1 - t, 1 - t) : Color3f(1 + t, 1 + t, 1);
+}
+
+void dump_table(const std::string& dir, const std::string& name, const std::vector<double>& values, int w, int h,
+                bool signed_map) {
+    Image raw(w, h, {"Y"}), preview(w, h, RgbChannels);
+    float scale = 0;
+    for (double v : values) scale = std::max(scale, float(std::abs(v)));
+    // Row 0 of the table is the lowest parameter row; images start at the top.
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float v = float(values[size_t(h - 1 - y) * w + x]);
+            raw.at(x, y, 0) = v;
+            preview.set_color(x, y, colour_of(v, scale, signed_map));
+        }
+    write_exr(dir + "/" + name + ".exr", raw);
+    write_png(dir + "/" + name + ".png", preview);
+}
+
+void dump_result(const std::string& dir, const stats::Chi2Result& r) {
+    std::filesystem::create_directories(dir);
+    std::vector<double> difference(r.observed.size());
+    for (size_t i = 0; i < difference.size(); ++i) difference[i] = r.observed[i] - r.expected[i];
+    dump_table(dir, "observed", r.observed, r.res_x, r.res_y, false);
+    dump_table(dir, "expected", r.expected, r.res_x, r.res_y, false);
+    dump_table(dir, "difference", difference, r.res_x, r.res_y, true);
+}
+
+int run_chi2(const Chi2Options& o) {
+    if (o.warp.empty() == o.bsdf.empty()) throw InputError("give exactly one of --warp NAME or --bsdf TYPE");
+    const auto params = parse_params(o.params);
+    checks::Chi2Case c;
+    if (!o.warp.empty()) {
+        c = checks::make_warp_case(o.warp, checks::ParamList({params.begin(), params.end()}), o.theta, o.phi, o.seed);
+    } else {
+        c = checks::make_bsdf_case(checks::make_bsdf_setup(o.bsdf, params), checks::incident_direction(o.theta, o.phi), o.seed);
+        if (c.domain->name().rfind("split", 0) != 0 && !o.res_given) checks::set_resolution(c, o.res);
+    }
+    if (o.res_given) checks::set_resolution(c, o.res);
+    stats::Chi2Config config;
+    config.samples = o.samples;
+    config.res_x = c.res_x;
+    config.res_y = c.res_y;
+    config.seed = o.seed;
+    const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+    fmt::print("{}\n  domain     {} ({} x {} cells)\n  samples    {} ({} absorbed)\n", c.name, r.domain, r.res_x,
+               r.res_y, r.samples, r.absorbed);
+    fmt::print("  integral   {:.6f} +- {:.2g}\n  statistic  {:.3f}\n  dof        {}\n  pooled     {} cells\n",
+               r.integral, r.integral_error, r.statistic, r.dof, r.pooled_cells);
+    fmt::print("  p-value    {:.4g}\n  seconds    {:.3f}\n  verdict    {}{}\n", r.p_value, r.seconds,
+               r.accepted ? "accepted" : "rejected", r.reason.empty() ? "" : ": " + r.reason);
+    if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(checks::chi2_record(c.name, r)).dump(2) + "\n");
+    if (!o.dump.empty() && !r.observed.empty() && !r.expected.empty()) dump_result(o.dump, r);
+    return r.accepted ? 0 : 1;
+}
+
+}  // namespace
+
+int run_guarded(const std::function<int()>& fn) {
+    try {
+        return fn();
+    } catch (const InputError& e) {
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 2;
+    }
+}
+
+void add_chi2_command(CLI::App& app, int& exit_code) {
+    auto o = std::make_shared<Chi2Options>();
+    CLI::App* sub = app.add_subcommand("chi2", "chi-square test of one warp or BSDF against its pdf");
+    sub->add_option("--warp", o->warp, "warp name (square, tent, ..., ggx_visible)");
+    sub->add_option("--bsdf", o->bsdf, "BSDF type from the catalogue (zoo/... included)");
+    sub->add_option("--param", o->params, "parameter key=value (repeatable)");
+    sub->add_option("--theta", o->theta, "incidence angle in degrees (> 90: from inside)");
+    sub->add_option("--phi", o->phi, "incidence azimuth in degrees");
+    sub->add_option("--samples", o->samples, "number of samples")->check(CLI::PositiveNumber);
+    sub->add_option("--res", o->res, "rows of the grid (columns: twice as many on the sphere)")
+        ->check(CLI::Range(2, 4096))
+        ->each([o](const std::string&) { o->res_given = true; });
+    sub->add_option("--seed", o->seed, "random seed");
+    sub->add_option("--json", o->json, "write the record as JSON");
+    sub->add_option("--dump", o->dump, "write observed/expected/difference tables (EXR + PNG) to DIR");
+    sub->callback([o, &exit_code] { exit_code = run_guarded([o] { return run_chi2(*o); }); });
+}
+
+}  // namespace wb::cli

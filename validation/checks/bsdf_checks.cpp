@@ -16,8 +16,13 @@ namespace {
 using stats::Vec3;
 
 // sample() and eval()/pdf() compute the same quantities by different
-// formulas in float; they must agree to this relative tolerance.
-constexpr double ConsistencyTolerance = 1e-4;
+// formulas in float; they must agree to 1e-4 relative, plus 1e-5 / |cos|
+// for each grazing direction, where float cancellation in the half vector
+// and the Fresnel term grows like 1 / cos theta (measured: 2e-4 at 89 deg).
+double consistency_tolerance(const Vector3f& wi, const Vector3f& wo) {
+    auto grazing = [](float c) { return 1e-5 / std::max(std::abs(double(c)), 1e-6); };
+    return 1e-4 + grazing(wi.z()) + grazing(wo.z());
+}
 constexpr double AbsurdWeight = 1e6;
 
 double relative_difference(double a, double b) {
@@ -46,6 +51,14 @@ std::optional<Vector3f> refracted(const Vector3f& wi, float eta) {
 }
 
 }  // namespace
+
+double refraction_lobe_width(const BsdfSetup& s) {
+    if (!s.bsdf->has_transmission()) return s.alpha;
+    // Snell at a microfacet tilted by alpha deviates the refracted ray by
+    // about alpha |1 - 1/eta| from the straight-through direction.
+    const double eta = double(s.int_ior) / s.ext_ior;
+    return s.alpha * std::abs(1 - 1 / eta);
+}
 
 std::string BsdfSetup::label() const {
     std::string s = type;
@@ -91,7 +104,7 @@ Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t see
     };
     c.domain = stats::make_sphere_domain();
     set_resolution(c, 20);
-    if (setup.alpha < SharpLobeAlpha) {
+    if (std::min(double(setup.alpha), refraction_lobe_width(setup)) < SharpLobeAlpha) {
         // Reflection lobe in wi's hemisphere; refraction lobe (if any) in the other.
         const Vector3f r = reflected(wi);
         const float eta = wi.z() >= 0 ? setup.int_ior / setup.ext_ior : setup.ext_ior / setup.int_ior;
@@ -134,7 +147,8 @@ CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint6
         const float pdf = bsdf.pdf(rec);
         const double pdf_error = relative_difference(pdf, s.pdf);
         worst = std::max(worst, pdf_error);
-        if (pdf_error > ConsistencyTolerance) {
+        const double tolerance = consistency_tolerance(wi, rec.wo);
+        if (pdf_error > tolerance) {
             fail(fmt::format("sample {}: sample() says pdf {:.7g}, pdf() says {:.7g}", i, s.pdf, pdf));
             break;
         }
@@ -143,12 +157,14 @@ CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint6
             fail(fmt::format("sample {}: eval ({}, {}, {})", i, f.x(), f.y(), f.z()));
             break;
         }
-        const float cosine = rec.measure == Measure::Discrete ? 1.0f : std::abs(rec.wo.z());
+        // Delta lobes follow pbrt's convention f = F / |cos theta_o| (times
+        // the Dirac delta), so the same identity holds for them.
+        const float cosine = std::abs(rec.wo.z());
         for (int ch = 0; ch < 3; ++ch) {
             const double expected = double(f[ch]) * cosine / s.pdf;
             const double e = relative_difference(s.weight[ch], expected);
             worst = std::max(worst, e);
-            if (e > ConsistencyTolerance) {
+            if (e > tolerance) {
                 fail(fmt::format("sample {}: weight {:.7g} but eval*|cos|/pdf = {:.7g}", i, s.weight[ch], expected));
                 break;
             }
@@ -161,7 +177,16 @@ CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint6
             const Color3f g = bsdf.eval(swapped);
             const double scale = is_transmission(wi, rec.wo) ? sqr(ior_of_side(setup, rec.wo) / ior_of_side(setup, wi)) : 1.0;
             const double lhs = f.maxCoeff(), rhs = g.maxCoeff() / scale;
-            if (relative_difference(lhs, rhs) > 1e-3 && std::abs(lhs - rhs) > 1e-6) {
+            // Looser than the weight identity: the two evaluations take the
+            // generalised half vector from different float sums, whose
+            // cancellation grows like 1 / cos theta (1 % measured at 89 deg),
+            // and near the critical angle F changes so fast that only an
+            // absolute comparison in weight units (f |cos theta_o| / pdf,
+            // floor 1e-3) is meaningful.
+            auto grazing = [](float c) { return 2e-4 / std::max(std::abs(double(c)), 1e-6); };
+            const double reciprocity_tolerance = 1e-3 + grazing(wi.z()) + grazing(rec.wo.z());
+            const double to_weight = std::abs(rec.wo.z()) / s.pdf;
+            if (relative_difference(lhs, rhs) > reciprocity_tolerance && std::abs(lhs - rhs) * to_weight > 1e-3) {
                 fail(fmt::format("reciprocity: f(wi, wo) = {:.7g} but f(wo, wi) scaled = {:.7g}", lhs, rhs));
                 break;
             }
@@ -184,8 +209,10 @@ CheckOutcome check_stability(const BsdfSetup& setup, const Vector3f& wi, uint64_
     const BSDF& bsdf = *setup.bsdf;
     IndependentSampler sampler(1, seed);
     sampler.start_stream(1);
-    // A density may legitimately reach ~1 / (pi alpha^2) for sharp lobes.
-    const double absurd_pdf = AbsurdWeight * std::max(1.0, 1.0 / (setup.alpha * setup.alpha));
+    // A density may legitimately reach ~1 / (pi w^2) for a lobe of angular
+    // width w: alpha for reflection, alpha |1 - 1/eta| for refraction.
+    const double width = std::min(double(setup.alpha), refraction_lobe_width(setup));
+    const double absurd_pdf = AbsurdWeight * std::max(1.0, 1.0 / (width * width));
     uint64_t bad = 0;
     auto bad_value = [](float v, double limit) { return !std::isfinite(v) || v < 0 || v > limit; };
     for (uint64_t i = 0; i < samples; ++i) {

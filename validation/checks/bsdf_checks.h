@@ -26,11 +26,15 @@ struct BsdfSetup {
 // errors propagate.
 BsdfSetup make_bsdf_setup(const std::string& type, const std::vector<std::pair<std::string, std::string>>& params);
 
+// Angular width of the refraction lobe, alpha |1 - 1/eta| (alpha for BSDFs
+// that do not transmit): what decides whether chi2 needs the lobe domain.
+double refraction_lobe_width(const BsdfSetup& setup);
+
 // Incident direction for theta (degrees from +z; > 90 means from inside) and phi.
 Vector3f incident_direction(float theta_deg, float phi_deg = 0);
 
-// chi2 of sample() against pdf() for this wi. Sharp lobes (alpha below
-// SharpLobeAlpha) use the lobe domain centred on the specular reflection
+// chi2 of sample() against pdf() for this wi. Sharp lobes (alpha or the
+// refraction lobe width below SharpLobeAlpha) use the lobe domain centred on the specular reflection
 // and refraction directions; others the (phi, cos theta) sphere.
 Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t seed);
 

@@ -103,19 +103,23 @@ std::vector<BsdfConfiguration> stability_sweep(const BSDFCatalogEntry& e) {
     std::vector<std::string> alphas = {""}, iors = {""};
     if (rough) alphas = {"0.0001", "0.001", "0.01", "0.05", "0.1", "0.3", "0.6", "1"};
     if (refractive) iors = {"1.0001", "1.01", "1.33", "1.5", "2.4"};
-    const std::vector<float> thetas = {0, 30, 60, 80, 85, 89, 89.9f, 90, 100};
+    // Outside angles, their mirror images from inside (IOR sweeps only), and
+    // the horizon; reflectors also get a direction below the surface.
+    std::vector<float> thetas = {0, 30, 60, 80, 85, 89, 89.9f};
+    if (refractive)
+        for (float t : std::vector<float>(thetas)) thetas.push_back(180 - t);
+    thetas.push_back(90);
+    if (!refractive) thetas.push_back(100);
     std::vector<BsdfConfiguration> out;
     for (const Params& variant : discrete_variants(e))
         for (const auto& alpha : alphas)
             for (const auto& ior : iors)
-                for (float theta : thetas)
-                    for (bool inside : {false, true}) {
-                        if (inside && !refractive) continue;
-                        Params p = variant;
-                        if (!alpha.empty()) p.emplace_back("alpha", alpha);
-                        if (!ior.empty()) p.emplace_back("int_ior", ior);
-                        out.push_back({e.type, p, inside ? 180 - theta : theta});
-                    }
+                for (float theta : thetas) {
+                    Params p = variant;
+                    if (!alpha.empty()) p.emplace_back("alpha", alpha);
+                    if (!ior.empty()) p.emplace_back("int_ior", ior);
+                    out.push_back({e.type, p, theta});
+                }
     return out;
 }
 
@@ -123,6 +127,7 @@ struct PendingChi2 {
     std::string name;
     std::function<Chi2Case(uint64_t seed)> make;
     std::string expected = "pass";
+    bool standalone_zoo = false;  // a zoo warp: its chi2 record is its verdict
 };
 
 CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, const SuiteBudget& budget,
@@ -194,7 +199,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
         const Chi2Case probe = make_warp_case(w.name, ParamList(w.params), w.theta_deg, 0, 0);
         chi2_tests.push_back({probe.name, [w](uint64_t seed) {
                                   return make_warp_case(w.name, ParamList(w.params), w.theta_deg, 0, seed);
-                              }});
+                              }, w.zoo ? "fail" : "pass", w.zoo});
     }
     struct ZooCase {
         const BSDFCatalogEntry* entry;
@@ -231,6 +236,11 @@ SuiteResult run_suite(const SuiteOptions& options) {
     for (const PendingChi2& t : chi2_tests) {
         chi2_records.push_back(run_pending_chi2(t, options, budget, significance));
         if (t.expected == "pass") emit(chi2_records.back());
+        if (t.standalone_zoo) {
+            CheckRecord r = chi2_records.back();
+            r.reason = r.passed ? "not caught" : "caught by chi2: " + r.reason;
+            emit(std::move(r));
+        }
     }
 
     auto timed = [](auto&& fn) {

@@ -2,6 +2,7 @@
 
 #include "renderer/core/log.h"
 #include "renderer/warps/warps.h"
+#include "renderer/warps/zoo/warp_zoo.h"
 #include "validation/checks/lobe_domain.h"
 
 #include <functional>
@@ -128,6 +129,27 @@ const std::vector<WarpDefinition>& definitions() {
                                     [=](const Vector3f& m) { return square_to_ggx_visible_pdf(m, wi, al); }, a, true);
          },
          true, false, true},
+        // The zoo (renderer/warps/zoo): each must be rejected.
+        {"zoo/cosine_hemisphere_uniform_pdf", [](const WarpArgs&) {
+             return spherical_case(zoo::cosine_hemisphere_uniform_pdf, zoo::cosine_hemisphere_uniform_pdf_pdf);
+         }},
+        {"zoo/beckmann_pdf_missing_cos",
+         [](const WarpArgs& a) {
+             const float al = a.alpha;
+             return microfacet_case([al](const Point2f& u) { return zoo::beckmann_pdf_missing_cos(u, al); },
+                                    [al](const Vector3f& m) { return zoo::beckmann_pdf_missing_cos_pdf(m, al); }, a);
+         },
+         true},
+        {"zoo/uniform_disk_linear_radius", [](const WarpArgs&) {
+             return planar_case(zoo::uniform_disk_linear_radius, zoo::uniform_disk_linear_radius_pdf, stats::make_disk_domain());
+         }},
+        {"zoo/spherical_cap_disk_normalisation",
+         [](const WarpArgs& a) {
+             const float m = a.cos_theta_max;
+             return spherical_case([m](const Point2f& u) { return zoo::spherical_cap_disk_normalisation(u, m); },
+                                   [m](const Vector3f& v) { return zoo::spherical_cap_disk_normalisation_pdf(v, m); });
+         },
+         false, true},
     };
     return defs;
 }
@@ -177,7 +199,11 @@ Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_d
 std::vector<WarpConfiguration> warp_suite() {
     std::vector<WarpConfiguration> suite;
     for (const auto& d : definitions()) {
-        if (d.uses_cap) {
+        if (d.name.rfind("zoo/", 0) == 0) {
+            std::map<std::string, std::string> params;
+            if (d.uses_alpha) params["alpha"] = "0.5";
+            suite.push_back({d.name, params, 0, true});
+        } else if (d.uses_cap) {
             for (const char* m : {"0.5", "-0.3", "0.99"}) suite.push_back({d.name, {{"cos_theta_max", m}}, 0});
         } else if (d.uses_alpha) {
             for (const char* alpha : {"0.001", "0.01", "0.1", "0.5", "1"})

@@ -23,6 +23,7 @@ struct WarpConfiguration {
     std::string name;
     std::map<std::string, std::string> params;
     float theta_deg = 0;
+    bool zoo = false;  // a deliberately wrong warp: expected to fail
 };
 std::vector<WarpConfiguration> warp_suite();
 

@@ -20,13 +20,20 @@ stats::Chi2Result run(const Chi2Case& c, uint64_t samples, uint64_t seed) {
 
 }  // namespace
 
-TEST(WarpChecks, EveryWarpOfTheSuitePasses) {
+TEST(WarpChecks, EveryCorrectWarpPassesAndEveryZooWarpIsCaught) {
+    int zoo = 0;
     for (const WarpConfiguration& w : warp_suite()) {
         const Chi2Case c = make_warp_case(w.name, ParamList(w.params), w.theta_deg, 0, 5);
         const stats::Chi2Result r = run(c, 50000, 5);
-        // Sidak over the suite at family level 0.01.
-        EXPECT_GE(r.p_value, 1e-4) << c.name << ": " << r.reason;
+        // Sidak over the suite at family level 0.01 is ~1.5e-4.
+        if (w.zoo) {
+            ++zoo;
+            EXPECT_LT(r.p_value, 1e-10) << c.name;
+        } else {
+            EXPECT_GE(r.p_value, 1e-4) << c.name << ": " << r.reason;
+        }
     }
+    EXPECT_EQ(zoo, 4);
 }
 
 TEST(WarpChecks, AWrongPdfIsRejected) {

@@ -1,0 +1,65 @@
+#include "validation/checks/bsdf_checks.h"
+
+#include <gtest/gtest.h>
+
+using namespace wb;
+using namespace wb::checks;
+
+namespace {
+
+stats::Chi2Result run(const Chi2Case& c, uint64_t samples, uint64_t seed) {
+    stats::Chi2Config config;
+    config.samples = samples;
+    config.res_x = c.res_x;
+    config.res_y = c.res_y;
+    config.seed = seed;
+    return stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+}
+
+}  // namespace
+
+TEST(BsdfChecks, SharpRoughLobesPassInTheLobeDomain) {
+    for (const char* dist : {"beckmann", "ggx"}) {
+        const BsdfSetup conductor = make_bsdf_setup("roughconductor", {{"alpha", "0.001"}, {"distribution", dist}});
+        const Chi2Case c = make_bsdf_case(conductor, incident_direction(60), 3);
+        EXPECT_NE(c.domain->name().find("split"), std::string::npos);
+        const stats::Chi2Result r = run(c, 200000, 3);
+        EXPECT_GE(r.p_value, 1e-3) << c.name << ": " << r.reason;
+        EXPECT_GT(r.dof, 300) << c.name;
+    }
+    // Both lobes of a dielectric, from outside and from inside.
+    for (float theta : {45.0f, 150.0f}) {
+        const BsdfSetup glass = make_bsdf_setup("roughdielectric", {{"alpha", "0.01"}});
+        const Chi2Case c = make_bsdf_case(glass, incident_direction(theta), 4);
+        const stats::Chi2Result r = run(c, 200000, 4);
+        EXPECT_GE(r.p_value, 1e-3) << c.name << ": " << r.reason;
+        EXPECT_GT(r.dof, 300) << c.name;
+    }
+}
+
+TEST(BsdfChecks, ConsistencyAcceptsCorrectBsdfsAndCatchesAMissingCosine) {
+    for (const char* type : {"diffuse", "dielectric", "roughdielectric", "microfacet", "twosided"}) {
+        const CheckOutcome ok = check_consistency(make_bsdf_setup(type, {}), incident_direction(40), 5000, 1);
+        EXPECT_TRUE(ok.passed) << type << ": " << ok.reason;
+    }
+    const CheckOutcome bad =
+        check_consistency(make_bsdf_setup("zoo/diffuse_weight_missing_cosine", {}), incident_direction(30), 5000, 1);
+    EXPECT_FALSE(bad.passed);
+    EXPECT_NE(bad.reason.find("weight"), std::string::npos) << bad.reason;
+}
+
+TEST(BsdfChecks, ChiSquareCatchesAZooPdf) {
+    const Chi2Case c = make_bsdf_case(make_bsdf_setup("zoo/diffuse_uniform_pdf", {}), incident_direction(30), 1);
+    const stats::Chi2Result r = run(c, 50000, 1);
+    EXPECT_FALSE(r.accepted);
+    EXPECT_LT(r.p_value, 1e-10);
+}
+
+TEST(BsdfChecks, StabilityCountsNothingBadOnHardAngles) {
+    for (float theta : {0.0f, 89.9f, 90.0f, 95.0f, 180.0f}) {
+        const CheckOutcome o = check_stability(
+            make_bsdf_setup("roughdielectric", {{"alpha", "0.0001"}, {"int_ior", "1.0001"}}), incident_direction(theta), 2000, 1);
+        EXPECT_TRUE(o.passed) << theta << ": " << o.reason;
+        EXPECT_EQ(o.samples, 2000u);
+    }
+}

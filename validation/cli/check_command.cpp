@@ -1,6 +1,6 @@
 // warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
 #include "validation/checks/suite.h"
-#include "validation/cli/commands.h"
+#include "validation/cli/check_command.h"
 
 #include <fmt/format.h>
 
@@ -34,12 +34,12 @@ int run_check(const CheckOptions& o) {
                s.total, s.total - s.unexpected, s.unexpected, zoo_caught, zoo, s.per_test_significance, s.seconds);
     if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(result.records, s).dump(1) + "\n");
     if (!o.junit.empty()) checks::write_text_file(o.junit, checks::to_junit(result.records, s));
-    return s.ok() ? 0 : 1;
+    return s.ok() ? ExitOk : ExitFailure;
 }
 
 }  // namespace
 
-void add_check_command(CLI::App& app, int& exit_code) {
+Subcommand add_check_command(CLI::App& app) {
     auto o = std::make_shared<CheckOptions>();
     CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, bug zoo)");
     sub->add_option("--seed", o->seed, "random seed");
@@ -48,7 +48,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
     sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
     sub->add_option("--json", o->json, "write every record and a summary as JSON");
     sub->add_option("--junit", o->junit, "write a JUnit XML report");
-    sub->callback([o, &exit_code] { exit_code = run_guarded([o] { return run_check(*o); }); });
+    return {sub, [o] { return run_check(*o); }};
 }
 
 }  // namespace wb::cli

@@ -6,7 +6,7 @@
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/record.h"
 #include "validation/checks/warp_checks.h"
-#include "validation/cli/commands.h"
+#include "validation/cli/chi2_command.h"
 
 #include <filesystem>
 
@@ -18,6 +18,7 @@ struct Chi2Options {
     std::vector<std::string> params;
     float theta = 30, phi = 0;
     uint64_t samples = 1'000'000, seed = 0;
+    double significance = 0.01;
     int res = 20;
     bool res_given = false;
 };
@@ -81,6 +82,7 @@ int run_chi2(const Chi2Options& o) {
     config.res_x = c.res_x;
     config.res_y = c.res_y;
     config.seed = o.seed;
+    config.significance = o.significance;
     const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
     fmt::print("{}\n  domain     {} ({} x {} cells)\n  samples    {} ({} absorbed)\n", c.name, r.domain, r.res_x,
                r.res_y, r.samples, r.absorbed);
@@ -90,21 +92,12 @@ int run_chi2(const Chi2Options& o) {
                r.accepted ? "accepted" : "rejected", r.reason.empty() ? "" : ": " + r.reason);
     if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(checks::chi2_record(c.name, r)).dump(2) + "\n");
     if (!o.dump.empty() && !r.observed.empty() && !r.expected.empty()) dump_result(o.dump, r);
-    return r.accepted ? 0 : 1;
+    return r.accepted ? ExitOk : ExitFailure;
 }
 
 }  // namespace
 
-int run_guarded(const std::function<int()>& fn) {
-    try {
-        return fn();
-    } catch (const InputError& e) {
-        fmt::print(stderr, "error: {}\n", e.what());
-        return 2;
-    }
-}
-
-void add_chi2_command(CLI::App& app, int& exit_code) {
+Subcommand add_chi2_command(CLI::App& app) {
     auto o = std::make_shared<Chi2Options>();
     CLI::App* sub = app.add_subcommand("chi2", "chi-square test of one warp or BSDF against its pdf");
     sub->add_option("--warp", o->warp, "warp name (square, tent, ..., ggx_visible)");
@@ -117,9 +110,10 @@ void add_chi2_command(CLI::App& app, int& exit_code) {
         ->check(CLI::Range(2, 4096))
         ->each([o](const std::string&) { o->res_given = true; });
     sub->add_option("--seed", o->seed, "random seed");
+    sub->add_option("--significance", o->significance, "reject when p is below this")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--json", o->json, "write the record as JSON");
     sub->add_option("--dump", o->dump, "write observed/expected/difference tables (EXR + PNG) to DIR");
-    sub->callback([o, &exit_code] { exit_code = run_guarded([o] { return run_chi2(*o); }); });
+    return {sub, [o] { return run_chi2(*o); }};
 }
 
 }  // namespace wb::cli

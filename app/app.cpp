@@ -9,6 +9,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <fmt/format.h>
 
+#include <cfloat>
 #include <chrono>
 #include <filesystem>
 
@@ -28,7 +29,7 @@ void load_font() {
     static ImVector<ImWchar> ranges;
     ImFontGlyphRangesBuilder builder;
     builder.AddRanges(ImGui::GetIO().Fonts->GetGlyphRangesDefault());
-    static const ImWchar extra[] = {0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x2264, 0x2265, 0};
+    static const ImWchar extra[] = {0x0100, 0x017F, 0x0370, 0x03FF, 0x2000, 0x206F, 0x2070, 0x209F, 0x2190, 0x21FF, 0x2200, 0x22FF, 0x2264, 0x2265, 0};
     builder.AddRanges(extra);
     builder.BuildRanges(&ranges);
     ImGui::GetIO().Fonts->AddFontFromFileTTF(path, 15.0f, nullptr, ranges.Data);
@@ -186,6 +187,9 @@ int Application::run() {
         else glfwWaitEventsTimeout(0.1);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
+        // Screenshots must not depend on where Xvfb's pointer happens to be
+        // (it sits over the panels and would open tooltips).
+        if (screenshot) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         ImGui::NewFrame();
         Regions::instance().clear();
         draw_frame();

@@ -360,6 +360,7 @@ private:
         ImGui::BeginGroup();
         ImGui::TextDisabled(settings_.mode == ExplorerMode::BSDFValue ? "value" : by_value ? "weight" : "index");
         draw_color_bar(wb_.programs, bar_, 0.0f, hi, Turbo, height - 40, by_value ? "%.3g" : "%.2f");
+        ImGui::SameLine(0, 64);
         ImGui::EndGroup();
     }
 

@@ -38,21 +38,23 @@ std::optional<ImVec2> draw_heatmap(const Programs& programs, HeatmapPanel& panel
 }
 
 void draw_color_bar(const Programs& programs, RenderTarget& target, float lo, float hi, int colormap, float height,
-                    const char* label_format) {
+                    const char* label_format, float (*label_of)(float)) {
+    auto label = [&](float v) { return label_of ? label_of(v) : v; };
     ImGui::BeginGroup();
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     draw_field(programs, target, nullptr, 0.0f, 1.0f, colormap, ImVec2(14, height));
     ImDrawList* dl = ImGui::GetWindowDrawList();
     char text[64];
     const float x = origin.x + 18;
-    snprintf(text, sizeof(text), label_format, hi);
-    dl->AddText(ImVec2(x, origin.y - 2), IM_COL32(220, 220, 220, 255), text);
-    snprintf(text, sizeof(text), label_format, 0.5f * (lo + hi));
-    dl->AddText(ImVec2(x, origin.y + height / 2 - 8), IM_COL32(220, 220, 220, 255), text);
-    snprintf(text, sizeof(text), label_format, lo);
-    dl->AddText(ImVec2(x, origin.y + height - 14), IM_COL32(220, 220, 220, 255), text);
+    const int ticks = 4;
+    for (int i = 0; i <= ticks; ++i) {
+        const float t = static_cast<float>(i) / ticks;
+        snprintf(text, sizeof(text), label_format, label(lo + (hi - lo) * (1 - t)));
+        const float y = origin.y + t * height;
+        dl->AddLine(ImVec2(origin.x + 14, y), ImVec2(origin.x + 17, y), IM_COL32(220, 220, 220, 255));
+        dl->AddText(ImVec2(x, std::clamp(y - 7, origin.y - 2, origin.y + height - 14)), IM_COL32(220, 220, 220, 255), text);
+    }
     ImGui::EndGroup();
-    ImGui::SameLine(0, 64);
 }
 
 }  // namespace wb::gui

@@ -25,8 +25,10 @@ struct HeatmapPanel {
 std::optional<ImVec2> draw_heatmap(const Programs& programs, HeatmapPanel& panel, float lo, float hi, int colormap,
                                    const ImVec2& size);
 
-// A vertical colour bar of `height` with its range written beside it.
+// A vertical colour bar of `height` with its range written beside it. The
+// bar spans field values [lo, hi]; `label_of` turns a field value into the
+// number printed (for fields stored on a log scale), identity by default.
 void draw_color_bar(const Programs& programs, RenderTarget& target, float lo, float hi, int colormap, float height,
-                    const char* label_format = "%.3g");
+                    const char* label_format = "%.3g", float (*label_of)(float) = nullptr);
 
 }  // namespace wb::gui

@@ -1,0 +1,259 @@
+// Sweep: for the chosen BSDF, a grid of chi2 and consistency results over
+// alpha x IOR or alpha x theta_i, coloured by p-value, computed cell by cell
+// on a worker thread (cancellable); clicking a cell opens it in the explorer
+// and the histogram.
+#include "app/core/background_job.h"
+#include "app/core/chi2_binding.h"
+#include "app/core/screenshot.h"
+#include "app/core/settings.h"
+#include "app/core/subject.h"
+#include "app/views/views.h"
+
+#include "validation/checks/bsdf_checks.h"
+#include "validation/stats/special_functions.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <mutex>
+
+namespace wb::gui {
+
+namespace {
+
+const std::vector<float> Alphas{1e-3f, 0.01f, 0.05f, 0.1f, 0.3f, 0.6f, 1.0f};
+const std::vector<float> Iors{1.01f, 1.33f, 1.5f, 2.4f};
+const std::vector<float> Thetas{0, 30, 60, 80, 85, 89};
+// Samples of the consistency check per cell.
+constexpr uint64_t ConsistencySamples = 20000;
+
+enum class SweepAxis : int { Ior, Theta };
+
+struct SweepCell {
+    bool done = false;
+    float alpha = 0, column_value = 0;
+    double p_value = 0;
+    bool chi2_passed = false, consistent = false;
+    std::string reason;
+};
+
+struct SweepGrid {
+    SweepAxis axis = SweepAxis::Ior;
+    std::vector<float> columns;
+    std::vector<SweepCell> cells;  // rows: alphas, columns: IOR or theta
+    double cell_significance = 0.01;
+    std::string bsdf;
+    std::mutex mutex;
+};
+
+Selection cell_selection(const Selection& base, SweepAxis axis, float alpha, float column) {
+    Selection s = base;
+    s.alpha = alpha;
+    if (axis == SweepAxis::Ior) s.int_ior = column;
+    else s.theta = column;
+    s.resolution = 0;
+    return s;
+}
+
+SweepCell run_cell(const Selection& s, double significance) {
+    SweepCell cell;
+    cell.done = true;
+    try {
+        const checks::Chi2Case c = make_chi2_case(s);
+        stats::Chi2Config config;
+        config.samples = s.samples;
+        config.res_x = c.res_x;
+        config.res_y = c.res_y;
+        config.seed = s.seed;
+        config.significance = significance;
+        const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+        cell.p_value = r.p_value;
+        cell.chi2_passed = r.accepted;
+        cell.reason = r.reason;
+        const auto setup = checks::make_bsdf_setup(s.name, bsdf_overrides(s));
+        const auto consistency =
+            checks::check_consistency(setup, incident_direction(s.theta, s.phi), ConsistencySamples, s.seed);
+        cell.consistent = consistency.passed;
+        if (!consistency.passed) cell.reason += (cell.reason.empty() ? "" : "; ") + consistency.reason;
+    } catch (const std::exception& e) {
+        cell.reason = e.what();
+    }
+    return cell;
+}
+
+bool run_sweep(const Selection& base, std::shared_ptr<SweepGrid> grid, JobControl& control) {
+    const std::size_t n = grid->cells.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        if (control.cancelled()) return false;
+        const float alpha = Alphas[i / grid->columns.size()], column = grid->columns[i % grid->columns.size()];
+        SweepCell cell = run_cell(cell_selection(base, grid->axis, alpha, column), grid->cell_significance);
+        cell.alpha = alpha;
+        cell.column_value = column;
+        {
+            std::lock_guard lock(grid->mutex);
+            grid->cells[i] = std::move(cell);
+        }
+        control.set_progress((i + 1.0) / n);
+    }
+    return true;
+}
+
+// Green for comfortable p-values, through yellow, to red below the
+// significance level; log scale in p.
+ImU32 p_value_color(const SweepCell& c, double significance) {
+    if (!c.chi2_passed) return IM_COL32(185, 35, 35, 255);
+    const double t = std::clamp(std::log10(std::max(c.p_value, 1e-300) / significance) / std::log10(1 / significance),
+                                0.0, 1.0);
+    const float r = static_cast<float>(0.85 - 0.7 * t), g = static_cast<float>(0.55 + 0.15 * t);
+    return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, 0.25f, 1.0f));
+}
+
+class SweepView final : public View {
+public:
+    explicit SweepView(Workbench& wb) : wb_(wb) {}
+    const char* title() const override { return "Sweep"; }
+    const char* name() const override { return "sweep"; }
+    bool busy() const override { return job_.running(); }
+
+    void update() override {
+        if (job_.take()) finished_ = true;
+    }
+
+    void draw_sidebar() override {
+        Selection& s = wb_.selection;
+        ImGui::TextWrapped("Sweep of %s over roughness and %s.", s.is_bsdf ? s.name.c_str() : "(pick a BSDF)",
+                           axis_ == SweepAxis::Ior ? "interior IOR" : "incidence angle");
+        int axis = static_cast<int>(axis_);
+        ImGui::RadioButton("alpha × IOR", &axis, 0);
+        ImGui::SameLine();
+        ImGui::RadioButton("alpha × θi", &axis, 1);
+        axis_ = static_cast<SweepAxis>(axis);
+        int exponent = static_cast<int>(std::lround(std::log2(static_cast<double>(std::max<uint64_t>(s.samples, 1)))));
+        ImGui::PushItemWidth(-110);
+        if (ImGui::SliderInt("samples/cell", &exponent, 10, 20, "2^%d")) s.samples = uint64_t{1} << exponent;
+        ImGui::PopItemWidth();
+        ImGui::BeginDisabled(!s.is_bsdf);
+        if (ImGui::Button(job_.running() ? "restart sweep" : "run sweep")) start();
+        ImGui::EndDisabled();
+        ImGui::SameLine();
+        ImGui::BeginDisabled(!job_.running());
+        if (ImGui::Button("cancel")) job_.cancel();
+        ImGui::EndDisabled();
+        ImGui::Separator();
+        ImGui::TextWrapped("Each cell: the chi2 test (colour: p-value; red = rejected) and the consistency check of "
+                           "sample/eval/pdf (a violet frame = inconsistent). Click a cell to open it in the explorer "
+                           "and the histogram.");
+    }
+
+    void draw_content(const ImVec2& size) override {
+        if (!started_ && wb_.selection.is_bsdf && (wb_.screenshot_mode() || auto_start_)) start();
+        if (!grid_) {
+            ImGui::TextWrapped("Pick a BSDF and press \"run sweep\".");
+            return;
+        }
+        if (job_.running()) ImGui::ProgressBar(static_cast<float>(job_.progress()), ImVec2(300, 0), "sweeping…");
+        else ImGui::Text("%s — %s", grid_->bsdf.c_str(), summary().c_str());
+        draw_grid(size);
+    }
+
+    void load_settings(const nlohmann::json& j) override { axis_ = static_cast<SweepAxis>(setting_or(j, "axis", 0)); }
+    void save_settings(nlohmann::json& j) const override { j = {{"axis", static_cast<int>(axis_)}}; }
+
+private:
+    void start() {
+        started_ = true;
+        auto grid = std::make_shared<SweepGrid>();
+        grid->axis = axis_;
+        grid->columns = axis_ == SweepAxis::Ior ? Iors : Thetas;
+        grid->cells.resize(Alphas.size() * grid->columns.size());
+        grid->cell_significance = stats::sidak_significance(0.01, static_cast<double>(grid->cells.size()));
+        grid->bsdf = wb_.selection.name;
+        grid_ = grid;
+        const Selection base = wb_.selection;
+        job_.start([base, grid](JobControl& c) { return run_sweep(base, grid, c); });
+    }
+
+    std::string summary() {
+        std::lock_guard lock(grid_->mutex);
+        int done = 0, rejected = 0, inconsistent = 0;
+        for (const auto& c : grid_->cells) {
+            done += c.done;
+            rejected += c.done && !c.chi2_passed;
+            inconsistent += c.done && !c.consistent;
+        }
+        return fmt::format("{} of {} cells: {} rejected by chi2, {} inconsistent (per-cell significance {:.2g}, Šidák)",
+                           done, grid_->cells.size(), rejected, inconsistent, grid_->cell_significance);
+    }
+
+    void draw_grid(const ImVec2& avail) {
+        std::lock_guard lock(grid_->mutex);
+        const std::size_t cols = grid_->columns.size(), rows = Alphas.size();
+        const float label_w = 70, header_h = 24;
+        const ImVec2 origin = ImGui::GetCursorScreenPos();
+        const float cell_w = std::min(150.0f, (avail.x - label_w - 10) / cols);
+        const float cell_h = std::min(72.0f, (avail.y - header_h - 60) / rows);
+        ImDrawList* dl = ImGui::GetWindowDrawList();
+        const char* column_name = grid_->axis == SweepAxis::Ior ? "int IOR" : "θi";
+        dl->AddText(ImVec2(origin.x, origin.y + 4), IM_COL32(180, 180, 180, 255), "alpha ↓");
+        for (std::size_t c = 0; c < cols; ++c) {
+            const std::string h = fmt::format("{} {:g}", column_name, grid_->columns[c]);
+            dl->AddText(ImVec2(origin.x + label_w + c * cell_w + 6, origin.y + 4), IM_COL32(220, 220, 220, 255), h.c_str());
+        }
+        const SweepCell* hovered = nullptr;
+        for (std::size_t r = 0; r < rows; ++r) {
+            const float y = origin.y + header_h + r * cell_h;
+            dl->AddText(ImVec2(origin.x, y + cell_h / 2 - 8), IM_COL32(220, 220, 220, 255),
+                        fmt::format("{:g}", Alphas[r]).c_str());
+            for (std::size_t c = 0; c < cols; ++c) {
+                const SweepCell& cell = grid_->cells[r * cols + c];
+                const ImVec2 a(origin.x + label_w + c * cell_w, y), b(a.x + cell_w - 3, y + cell_h - 3);
+                dl->AddRectFilled(a, b, cell.done ? p_value_color(cell, grid_->cell_significance) : IM_COL32(50, 50, 56, 255), 3);
+                if (cell.done && !cell.consistent) dl->AddRect(a, b, IM_COL32(200, 90, 255, 255), 3, 0, 4);
+                if (cell.done) {
+                    const std::string t = cell.chi2_passed ? fmt::format("p={:.2g}", cell.p_value)
+                                                           : fmt::format("REJ p={:.1g}", cell.p_value);
+                    dl->AddText(ImVec2(a.x + 6, a.y + cell_h / 2 - 9), IM_COL32_WHITE, t.c_str());
+                }
+                if (ImGui::IsMouseHoveringRect(a, b)) {
+                    hovered = &cell;
+                    if (ImGui::IsMouseClicked(ImGuiMouseButton_Left)) open(cell);
+                }
+            }
+        }
+        const float height = header_h + rows * cell_h;
+        Regions::instance().add("sweep.grid", origin.x + label_w, origin.y + header_h, cols * cell_w, rows * cell_h);
+        ImGui::Dummy(ImVec2(label_w + cols * cell_w, height));
+        ImGui::TextDisabled("Colour: chi2 p-value from the per-cell significance (orange) to 1 (green); red: rejected. "
+                            "Violet frame: the consistency check failed. Hover for the reason, click to open.");
+        if (hovered && hovered->done) {
+            ImGui::BeginTooltip();
+            ImGui::Text("alpha %g, %s %g", hovered->alpha, column_name, hovered->column_value);
+            ImGui::Text("chi2: %s (p = %.4g)", hovered->chi2_passed ? "accepted" : "rejected", hovered->p_value);
+            ImGui::Text("consistency: %s", hovered->consistent ? "ok" : "FAILED");
+            if (!hovered->reason.empty()) ImGui::TextWrapped("%s", hovered->reason.c_str());
+            ImGui::TextDisabled("click: open in the explorer and the histogram");
+            ImGui::EndTooltip();
+        }
+    }
+
+    void open(const SweepCell& cell) {
+        if (!cell.done) return;
+        wb_.selection = cell_selection(wb_.selection, grid_->axis, cell.alpha, cell.column_value);
+        wb_.selection.name = grid_->bsdf;
+        wb_.selection.is_bsdf = true;
+        wb_.selection.touch();
+        wb_.show_view("histogram");
+    }
+
+    Workbench& wb_;
+    SweepAxis axis_ = SweepAxis::Ior;
+    BackgroundJob<bool> job_;
+    std::shared_ptr<SweepGrid> grid_;
+    bool started_ = false, finished_ = false, auto_start_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<View> make_sweep_view(Workbench& wb) { return std::make_unique<SweepView>(wb); }
+
+}  // namespace wb::gui

@@ -39,3 +39,8 @@ if(TARGET warpbench-gui)
     message(STATUS "xvfb-run not found: the GUI tests are not built (scripts/setup installs xvfb)")
   endif()
 endif()
+
+# The whole validation suite at its quick level (warps, BSDFs, bug zoo).
+add_test(NAME check_quick COMMAND warpbench check --quick --seed 1)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/validation/regress/suite_cases.cmake)

@@ -14,9 +14,17 @@ using IntegratorMaker = std::unique_ptr<Integrator> (*)(const Properties&);
 
 // Canonical name -> constructor. A new integrator is one line here (and one
 // declaration in integrators.h).
-constexpr std::array<std::pair<const char*, IntegratorMaker>, 2> integrator_types{{
+constexpr std::array<std::pair<const char*, IntegratorMaker>, 10> integrator_types{{
     {"normals", make_normals_integrator},
     {"depth", make_depth_integrator},
+    {"simple", make_simple_integrator},
+    {"ao", make_ao_integrator},
+    {"whitted", make_whitted_integrator},
+    {"path_mats", make_path_mats_integrator},
+    {"path_ems", make_path_ems_integrator},
+    {"path_mis", make_path_mis_integrator},
+    {"direct", make_direct_integrator},
+    {"path", make_mitsuba_path_integrator},
 }};
 
 IntegratorMaker find_integrator(const std::string& type) {

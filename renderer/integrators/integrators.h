@@ -8,5 +8,13 @@ namespace wb {
 
 std::unique_ptr<Integrator> make_normals_integrator(const Properties& props);
 std::unique_ptr<Integrator> make_depth_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_simple_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_ao_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_whitted_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_path_mats_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_path_ems_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_path_mis_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_direct_integrator(const Properties& props);
+std::unique_ptr<Integrator> make_mitsuba_path_integrator(const Properties& props);
 
 }  // namespace wb

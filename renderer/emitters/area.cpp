@@ -1,0 +1,31 @@
+#include "renderer/emitters/area.h"
+
+#include "renderer/emitters/shape_sampling.h"
+#include "renderer/shapes/shape.h"
+
+namespace wb {
+
+AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : shape_(shape), radiance_(radiance) {}
+
+Color3f AreaEmitter::eval(const EmitterQuery& q) const {
+    // One-sided: only light leaving toward the normal's side reaches ref.
+    return q.n.dot(q.wi) < 0.0f ? radiance_ : Color3f::Zero();
+}
+
+EmitterSample AreaEmitter::sample(EmitterQuery& q, const Point2f& u) const {
+    const float pdf = sample_shape_direction(shape_, q, u);
+    if (!(pdf > 0.0f) || !std::isfinite(pdf)) return {};
+    return {eval(q) / pdf, pdf};
+}
+
+float AreaEmitter::pdf(const EmitterQuery& q) const { return shape_direction_pdf(shape_, q); }
+
+// Lambertian emission: pi L per unit area (Nori's and Mitsuba's convention).
+float AreaEmitter::power() const { return Pi * shape_.area() * luminance(radiance_); }
+
+std::string AreaEmitter::to_string() const {
+    return fmt::format("AreaEmitter[radiance ({}, {}, {}) on {}]", radiance_.x(), radiance_.y(), radiance_.z(),
+                       shape_.to_string());
+}
+
+}  // namespace wb

@@ -1,0 +1,83 @@
+#include "renderer/emitters/shape_sampling.h"
+
+#include "renderer/shapes/sphere.h"
+
+namespace wb {
+namespace {
+
+// Area density -> solid-angle density at q.ref.
+float area_to_solid_angle(const EmitterQuery& q, float pdf_area) {
+    const float cos_light = std::abs(q.n.dot(q.wi));
+    if (cos_light <= 0.0f || !(q.distance > 0.0f)) return 0.0f;
+    return pdf_area * q.distance * q.distance / cos_light;
+}
+
+float sample_area(const Shape& shape, EmitterQuery& q, const Point2f& u) {
+    const PositionSample s = shape.sample_position(u);
+    const Vector3f to_light = s.p - q.ref;
+    q.distance = to_light.norm();
+    if (!(q.distance > 0.0f)) return 0.0f;
+    q.wi = to_light / q.distance;
+    q.p = s.p;
+    q.n = s.n;
+    return area_to_solid_angle(q, s.pdf);
+}
+
+// The cone of directions from ref toward a sphere that ref lies outside of:
+// its axis and 1 - cos(theta_max), computed as sin^2 / (1 + cos) so that
+// tiny, distant spheres keep their precision (1 - cos would cancel).
+struct VisibleCone {
+    Vector3f axis;
+    float center_distance;
+    float one_minus_cos_max;
+};
+
+std::optional<VisibleCone> visible_cone(const Sphere& sphere, const Point3f& ref) {
+    const Vector3f to_center = sphere.center() - ref;
+    const float d2 = to_center.squaredNorm();
+    const float r2 = sphere.radius() * sphere.radius();
+    // Inside (or on) the sphere every direction sees it: no cone.
+    if (d2 <= r2 * (1.0f + 1e-4f)) return std::nullopt;
+    const float sin2_max = r2 / d2;
+    const float cos_max = std::sqrt(1.0f - sin2_max);
+    const float d = std::sqrt(d2);
+    return VisibleCone{to_center / d, d, sin2_max / (1.0f + cos_max)};
+}
+
+float cone_pdf(const VisibleCone& cone) { return 1.0f / (2.0f * Pi * cone.one_minus_cos_max); }
+
+// Uniform direction in the cone (pbrt-v3, sec. 14.2.2), then the nearest
+// point where it meets the sphere, projected back onto the surface.
+float sample_cone(const Sphere& sphere, const VisibleCone& cone, EmitterQuery& q, const Point2f& u) {
+    const float h = u.x() * cone.one_minus_cos_max;  // 1 - cos(theta)
+    const float cos_theta = 1.0f - h;
+    const float sin_theta = safe_sqrt(h * (2.0f - h));
+    const float phi = 2.0f * Pi * u.y();
+    const Frame frame(cone.axis);
+    q.wi = frame.to_world({sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta});
+    const float r = sphere.radius();
+    const float along = cone.center_distance * cos_theta;
+    const float off_axis2 = sqr(cone.center_distance * sin_theta);
+    const float t = along - safe_sqrt(r * r - off_axis2);
+    const Vector3f outward = (q.ref + t * q.wi - sphere.center()).normalized();
+    q.p = sphere.center() + r * outward;
+    q.n = sphere.flip_normals() ? Vector3f(-outward) : outward;
+    q.distance = (q.p - q.ref).norm();
+    return cone_pdf(cone);
+}
+
+}  // namespace
+
+float sample_shape_direction(const Shape& shape, EmitterQuery& q, const Point2f& u) {
+    if (const auto* sphere = dynamic_cast<const Sphere*>(&shape))
+        if (const auto cone = visible_cone(*sphere, q.ref)) return sample_cone(*sphere, *cone, q, u);
+    return sample_area(shape, q, u);
+}
+
+float shape_direction_pdf(const Shape& shape, const EmitterQuery& q) {
+    if (const auto* sphere = dynamic_cast<const Sphere*>(&shape))
+        if (const auto cone = visible_cone(*sphere, q.ref)) return cone_pdf(*cone);
+    return area_to_solid_angle(q, shape.pdf_position());
+}
+
+}  // namespace wb

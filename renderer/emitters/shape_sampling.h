@@ -1,0 +1,22 @@
+// Choosing a direction toward a shape from a reference point, with its
+// density per unit solid angle. Spheres seen from outside are sampled within
+// the cone they subtend (every direction hits); everything else by uniform
+// area, converted to solid angle with the Jacobian d^2 / |cos theta_light|
+// (Veach 1997, eq. 8.10).
+#pragma once
+
+#include "renderer/emitters/emitter.h"
+
+namespace wb {
+
+class Shape;
+
+// Fills q.wi, q.p, q.n and q.distance; returns the solid-angle density of
+// q.wi, or 0 when the sample is unusable (ref on the sampled point, or the
+// point seen exactly edge-on).
+float sample_shape_direction(const Shape& shape, EmitterQuery& q, const Point2f& u);
+// The density sample_shape_direction gives q.wi, q.p being where q.wi
+// meets the shape first.
+float shape_direction_pdf(const Shape& shape, const EmitterQuery& q);
+
+}  // namespace wb

@@ -8,6 +8,8 @@
 #include "renderer/core/color.h"
 #include "renderer/core/math.h"
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <string>
 

@@ -3,6 +3,7 @@
 #include "renderer/scene/scene.h"
 
 #include "renderer/bsdfs/factory.h"
+#include "renderer/emitters/factory.h"
 #include "renderer/shapes/accel.h"
 #include "renderer/shapes/factory.h"
 
@@ -32,6 +33,7 @@ public:
             shapes.push_back(shape.get());
         }
         scene_.accel_ = std::make_unique<Accel>(std::move(shapes));
+        scene_.emitters_ = create_emitters(scene_.shapes_, scene_.emitter_nodes_, scene_.bbox_);
         scene_.integrator_->preprocess(scene_);
         warn_unused_properties(root);
     }

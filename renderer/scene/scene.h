@@ -3,6 +3,7 @@
 
 #include "renderer/bsdfs/bsdf.h"
 #include "renderer/core/bbox.h"
+#include "renderer/emitters/emitter.h"
 #include "renderer/integrators/integrator.h"
 #include "renderer/render/camera.h"
 #include "renderer/shapes/intersection.h"
@@ -44,6 +45,9 @@ public:
     // reachable through Shape::area_emitter) and top-level ones. They are
     // parsed and validated but not built yet.
     const std::vector<std::shared_ptr<const SceneNode>>& emitter_nodes() const { return emitter_nodes_; }
+    // The emitters built from emitter_nodes(): area lights first (in shape
+    // order), then the top-level ones; emitters()[i]->index() == i.
+    const std::vector<std::unique_ptr<Emitter>>& emitters() const { return emitters_; }
     const BoundingBox3f& bbox() const { return bbox_; }
     const std::string& source_file() const { return source_file_; }
 
@@ -61,6 +65,7 @@ private:
     std::vector<std::unique_ptr<Shape>> shapes_;
     std::vector<std::unique_ptr<BSDF>> bsdfs_;
     std::vector<std::shared_ptr<const SceneNode>> emitter_nodes_;
+    std::vector<std::unique_ptr<Emitter>> emitters_;
     RenderSettings settings_;
     BoundingBox3f bbox_;
     std::string source_file_;

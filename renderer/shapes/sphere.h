@@ -12,6 +12,8 @@ public:
 
     const Point3f& center() const { return center_; }
     float radius() const { return radius_; }
+    // Whether the normals point inward (then an area light emits inward).
+    bool flip_normals() const { return flip_normals_; }
 
     BoundingBox3f bbox() const override;
     float area() const override { return 4.0f * Pi * radius_ * radius_; }

@@ -4,10 +4,11 @@
   analytic sphere; <mesh type="sphere"> (center, radius) is Warpbench's
   extension so that both files hold the same exact spheres.
   As in Nori's own scenes, the camera toWorld starts with a mirror in x.
-  The integrator is `normals` until the light-transport issue adds `path_mis`.
+  The integrator is path_mis; cbox_nori_mats.xml and cbox_nori_ems.xml are
+  this file with path_mats and path_ems (Nori's three path tracers).
 -->
 <scene>
-    <integrator type="normals"/>
+    <integrator type="path_mis"/>
 
     <sampler type="independent">
         <integer name="sampleCount" value="16"/>

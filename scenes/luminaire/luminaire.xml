@@ -15,9 +15,9 @@
     <integrator type="path"/>
 
     <sensor type="perspective">
-        <float name="fov" value="50"/>
+        <float name="fov" value="55"/>
         <transform name="to_world">
-            <lookat origin="0.3, 2.4, 2.6" target="0, 0, -0.3" up="0, 1, 0"/>
+            <lookat origin="-0.1, 0.6, 0.1" target="-0.45, 0, -0.35" up="0, 1, 0"/>
         </transform>
         <sampler type="independent">
             <integer name="sample_count" value="$spp"/>

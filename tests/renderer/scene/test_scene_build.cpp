@@ -55,7 +55,11 @@ TEST(SceneBuild, BuildsCameraShapesMaterialsAndEmitters) {
     ASSERT_TRUE(scene->shapes()[0]->area_emitter().has_value());
     EXPECT_TRUE(scene->shapes()[0]->area_emitter()->radiance.isApprox(Color3f(1, 2, 3)));
     EXPECT_FALSE(scene->shapes()[1]->area_emitter().has_value());
-    EXPECT_EQ(scene->shapes()[0]->emitter(), nullptr);  // emitters are not built yet
+    // Area emitters come first, then the top-level ones in file order.
+    ASSERT_EQ(scene->emitters().size(), 2u);
+    EXPECT_EQ(scene->shapes()[0]->emitter(), scene->emitters()[0].get());
+    EXPECT_EQ(scene->shapes()[1]->emitter(), nullptr);
+    EXPECT_TRUE(scene->emitters()[1]->is_environment());
     ASSERT_EQ(scene->emitter_nodes().size(), 2u);
     EXPECT_EQ(scene->emitter_nodes()[0]->type, "area");
     EXPECT_EQ(scene->emitter_nodes()[1]->type, "constant");

@@ -14,7 +14,9 @@ namespace {
 class AmbientOcclusionIntegrator final : public Integrator {
 public:
     explicit AmbientOcclusionIntegrator(const Properties& props)
-        : distance_(props.get_float_in("occlusion_distance", Infinity, 0.0f, Infinity)),
+        : distance_(props.has("occlusion_distance")
+                        ? props.get_float_in("occlusion_distance", 0.0f, 0.0f, std::numeric_limits<float>::max())
+                        : Infinity),
           samples_(props.get_int("shading_samples", 1)) {
         if (samples_ < 1 || samples_ > 1024)
             props.fail("shading_samples", fmt::format("shading_samples {} is invalid: expected 1 to 1024", samples_));

@@ -2,6 +2,8 @@
 // power `energy` at `position`, no BSDF, radiance
 //   L = energy / (4 pi^2) * max(0, cos theta) / |x - p|^2 * V(x <-> p),
 // i.e. a white Lambertian surface (1 / pi) lit by intensity energy / (4 pi).
+// Without properties (--integrator simple) the light sits at the origin with
+// energy 4 pi^2, so that L = cos theta / d^2.
 #include "renderer/integrators/integrators.h"
 #include "renderer/scene/scene.h"
 
@@ -11,7 +13,8 @@ namespace {
 class SimpleIntegrator final : public Integrator {
 public:
     explicit SimpleIntegrator(const Properties& props)
-        : position_(props.get_vector("position")), energy_(props.get_color("energy")) {
+        : position_(props.get_vector("position", Point3f(0, 0, 0))),
+          energy_(props.get_color("energy", Color3f::Constant(4.0f * Pi * Pi))) {
         if (!position_.allFinite()) props.fail("position", "the light position must be finite");
         if (!energy_.allFinite() || (energy_ < 0.0f).any()) props.fail("energy", "the energy must be finite and non-negative");
     }

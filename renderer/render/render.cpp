@@ -51,6 +51,16 @@ private:
     std::mutex mutex_;
 };
 
+// In a time-limited render: about a quarter second of work, or what is left
+// of the budget, at the throughput measured so far (at least one sample).
+uint32_t timed_pass_size(const RenderOptions& options, uint32_t done, double elapsed, double pixels, uint32_t remaining) {
+    if (done == 0) return 1;
+    const double samples_per_second = pixels * done / std::max(elapsed, 1e-6);
+    const double seconds = std::min(0.25, options.time_budget - elapsed);
+    const double spp = std::floor(samples_per_second * seconds / pixels);
+    return static_cast<uint32_t>(std::clamp(spp, 1.0, static_cast<double>(remaining)));
+}
+
 bool cancelled(const RenderOptions& options) { return options.cancel && options.cancel->load(std::memory_order_relaxed); }
 
 // Samples [first, first + count) of every pixel of the tile, in pixel order.
@@ -128,14 +138,21 @@ RenderResult render(const RenderTask& task, const RenderOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     TiledRender tiled(task, options);
     RenderResult result;
+    const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    const bool timed = options.time_budget > 0;
+    const double pixels = static_cast<double>(task.resolution.prod());
     uint32_t count = 0;
     for (uint32_t first = 0; first < options.spp && !cancelled(options); first += count) {
-        count = next_pass_size(options, count, options.spp - first);
+        if (timed && elapsed() >= options.time_budget) break;
+        count = timed ? timed_pass_size(options, first, elapsed(), pixels, options.spp - first)
+                      : next_pass_size(options, count, options.spp - first);
         if (!tiled.render_pass(first, count, result.invalid_samples)) break;
         result.spp += count;
+        if (options.on_pass) options.on_pass({result.spp, elapsed(), tiled.film()});
     }
     result.image = tiled.film().develop(options.with_variance);
-    result.partial = result.spp < options.spp;
+    // A time-limited render is complete when its time is up, unless cancelled.
+    result.partial = timed ? cancelled(options) : result.spp < options.spp;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     result.samples_per_second =
         result.seconds > 0 ? static_cast<double>(task.resolution.prod()) * result.spp / result.seconds : 0;

@@ -22,6 +22,15 @@ namespace wb {
 
 class Scene;
 
+class Film;
+
+// What a render has after one of its passes.
+struct PassReport {
+    uint32_t spp = 0;  // samples per pixel in the film
+    double seconds = 0;
+    const Film& film;
+};
+
 struct RenderOptions {
     uint32_t spp = 16;
     uint64_t seed = 0;
@@ -33,6 +42,12 @@ struct RenderOptions {
     const std::atomic<bool>* cancel = nullptr;
     // Fraction of all samples done, called (serialised) after each tile.
     std::function<void(double)> progress;
+    // Seconds; when > 0, passes continue until this much time is spent (or
+    // spp is reached), each sized from the throughput measured so far. The
+    // image is valid after every pass.
+    double time_budget = 0;
+    // Called after each complete pass with the film so far.
+    std::function<void(const PassReport&)> on_pass;
 };
 
 struct RenderResult {

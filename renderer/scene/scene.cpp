@@ -155,8 +155,18 @@ private:
 Scene::Scene() = default;
 Scene::~Scene() = default;
 
-bool Scene::intersect(const Ray3f& ray, Intersection& its) const { return accel_->intersect(ray, its); }
-bool Scene::occluded(const Ray3f& ray) const { return accel_->occluded(ray); }
+bool Scene::intersect(const Ray3f& ray, Intersection& its) const {
+    ++rays_.local();
+    return accel_->intersect(ray, its);
+}
+bool Scene::occluded(const Ray3f& ray) const {
+    ++rays_.local();
+    return accel_->occluded(ray);
+}
+uint64_t Scene::rays_traced() const { return rays_.combine(std::plus<>()); }
+void Scene::reset_ray_count() {
+    for (uint64_t& count : rays_) count = 0;
+}
 
 void Scene::set_integrator(std::unique_ptr<Integrator> integrator) {
     integrator_ = std::move(integrator);

@@ -8,6 +8,8 @@
 #include "renderer/render/camera.h"
 #include "renderer/shapes/intersection.h"
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <map>
 #include <memory>
 #include <string>
@@ -33,6 +35,10 @@ public:
     bool intersect(const Ray3f& ray, Intersection& its) const;
     // Whether anything lies on the ray with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;
+    // Rays traced by intersect() and occluded() since the last reset, over
+    // all threads (for rays-per-second figures).
+    uint64_t rays_traced() const;
+    void reset_ray_count();
 
     const Camera& camera() const { return *camera_; }
     const Integrator& integrator() const { return *integrator_; }
@@ -60,6 +66,7 @@ public:
 private:
     friend class SceneBuilder;
     std::unique_ptr<Accel> accel_;
+    mutable tbb::enumerable_thread_specific<uint64_t> rays_{0};
     std::unique_ptr<Camera> camera_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Shape>> shapes_;

@@ -3,14 +3,18 @@
 #include "renderer/core/log.h"
 #include "renderer/image/exr.h"
 #include "renderer/image/png.h"
+#include "renderer/render/film.h"
 #include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
+#include "validation/cli/error_log.h"
 #include "validation/cli/progress_display.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <chrono>
 #include <csignal>
+#include <limits>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -30,6 +34,9 @@ struct RenderArguments {
     std::optional<uint64_t> seed;
     std::vector<std::string> defines;
     bool variance = false;
+    std::optional<double> time;
+    std::string reference;
+    std::string error_log;
 };
 
 // Set by SIGINT; the renderer polls it before each tile.
@@ -87,13 +94,28 @@ RenderOptions render_options(const RenderArguments& args, const Scene& scene) {
     options.threads = args.threads;
     options.with_variance = args.variance;
     options.cancel = &interrupt_requested;
+    if (args.time) {
+        options.time_budget = *args.time;
+        // Without --spp, time alone decides.
+        if (!args.spp) options.spp = std::numeric_limits<uint32_t>::max();
+    }
     return options;
 }
 
-RenderResult render_with_progress(const Scene& scene, RenderOptions options) {
+RenderResult render_with_progress(const Scene& scene, RenderOptions options, ErrorLog* error_log) {
     InterruptScope interrupt_scope;
     ProgressDisplay display("render");
-    options.progress = [&](double fraction) { display.update(fraction); };
+    const auto start = std::chrono::steady_clock::now();
+    if (options.time_budget > 0) {
+        // Progress is the fraction of the time budget spent.
+        options.progress = [&, budget = options.time_budget](double) {
+            display.update(std::min(1.0, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / budget));
+        };
+    } else {
+        options.progress = [&](double fraction) { display.update(fraction); };
+    }
+    if (error_log)
+        options.on_pass = [&](const PassReport& pass) { error_log->add(pass.seconds, pass.spp, pass.film.develop(false)); };
     return render(scene, options);
 }
 
@@ -113,7 +135,12 @@ int run_render(const RenderArguments& args) {
     std::unique_ptr<Scene> scene = load_scene(args.scene, parse_defines(args.defines));
     if (!args.integrator.empty()) scene->set_integrator(create_integrator(args.integrator));
     const RenderOptions options = render_options(args, *scene);
-    const RenderResult result = render_with_progress(*scene, options);
+    std::optional<ErrorLog> error_log;
+    if (!args.error_log.empty()) error_log.emplace(args.error_log, args.reference);
+    scene->reset_ray_count();
+    const RenderResult result = render_with_progress(*scene, options, error_log ? &*error_log : nullptr);
+    const double rays_per_second = result.seconds > 0 ? static_cast<double>(scene->rays_traced()) / result.seconds : 0;
+    if (error_log) error_log->finish();
 
     if (result.invalid_samples > 0)
         warn("{} samples were NaN or infinite and were left out of the image", result.invalid_samples);
@@ -123,9 +150,10 @@ int run_render(const RenderArguments& args) {
         return ExitInterrupted;
     }
     write_outputs(output, result, options, *scene);
-    std::printf("%dx%d, %u spp%s, %.2f s, %.3g M samples/s -> %s\n", size.x(), size.y(), result.spp,
-                result.partial ? fmt::format(" (interrupted, of {})", options.spp).c_str() : "", result.seconds,
-                result.samples_per_second * 1e-6, output.string().c_str());
+    std::printf("%dx%d, %u spp%s, %.2f s, %.3g M samples/s, %.3g M rays/s, %llu NaN/Inf -> %s\n", size.x(),
+                size.y(), result.spp, result.partial ? fmt::format(" (interrupted, of {})", options.spp).c_str() : "",
+                result.seconds, result.samples_per_second * 1e-6, rays_per_second * 1e-6,
+                static_cast<unsigned long long>(result.invalid_samples), output.string().c_str());
     return result.partial ? ExitInterrupted : ExitOk;
 }
 
@@ -152,6 +180,14 @@ Subcommand add_render_command(CLI::App& app) {
     cmd->add_flag("--variance", args->variance,
                   "Also write variance.R/G/B (variance of each pixel's mean estimate) and n_eff (effective "
                   "sample count) channels");
+    cmd->add_option("--time", args->time,
+                    "Render progressively for this many seconds (with --spp: at most that many samples)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--reference", args->reference, "Reference .exr for --error-log")->check(CLI::ExistingFile);
+    cmd->add_option("--error-log", args->error_log,
+                    "After every pass append 'seconds,spp,relmse,mse,mae' against --reference to this CSV "
+                    "(relmse: mean over pixels and channels of (x - ref)^2 / (ref + 0.01)^2, as pbrt)")
+        ->needs("--reference");
     return {cmd, [args] { return run_render(*args); }};
 }
 

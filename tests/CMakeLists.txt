@@ -42,3 +42,5 @@ endif()
 
 # The whole validation suite at its quick level (warps, BSDFs, bug zoo).
 add_test(NAME check_quick COMMAND warpbench check --quick --seed 1)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/validation/regress/suite_cases.cmake)

@@ -4,6 +4,9 @@
 #include "validation/cli/check_command.h"
 #include "validation/cli/chi2_command.h"
 #include "validation/cli/command.h"
+#include "validation/cli/diff_command.h"
+#include "validation/cli/merge_command.h"
+#include "validation/cli/regress_command.h"
 #include "validation/cli/render_command.h"
 #include "validation/cli/test_command.h"
 
@@ -19,6 +22,9 @@ int main(int argc, char** argv) {
         add_check_command(app),
         add_test_command(app),
         add_bench_command(app),
+        add_regress_command(app),
+        add_diff_command(app),
+        add_merge_command(app),
     };
     try {
         app.parse(argc, argv);

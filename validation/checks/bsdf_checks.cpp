@@ -96,7 +96,7 @@ Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t see
         BSDFQuery rec(wi);
         const BSDFSample r = draw(*bsdf, rec, s);
         if (!(r.pdf > 0) || rec.measure == Measure::Discrete) return stats::Sample::absorbed_sample();
-        return stats::Sample{rec.wo.cast<double>()};
+        return stats::Sample{rec.wo.cast<double>(), 1, false, int(rec.lobe)};
     };
     c.pdf = [bsdf, wi](const Vec3& d) {
         const BSDFQuery rec(wi, d.cast<float>().normalized());

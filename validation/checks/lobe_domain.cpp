@@ -1,12 +1,22 @@
 #include "validation/checks/lobe_domain.h"
 
 #include <algorithm>
+#include <map>
 #include <vector>
 
 namespace wb::checks {
 namespace {
 
 constexpr int PilotSamples = 4096;
+// A component with fewer pilot samples in the hemisphere has a median too
+// noisy to rely on (and carries too little of the density to matter).
+constexpr size_t MinComponentSamples = 64;
+
+double median(std::vector<double>& v) {
+    auto middle = v.begin() + v.size() / 2;
+    std::nth_element(v.begin(), middle, v.end());
+    return *middle;
+}
 // Pilot streams start far above any stream index a test uses.
 constexpr uint64_t PilotStream = uint64_t(1) << 40;
 
@@ -18,17 +28,22 @@ std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, cons
     const auto unit_chart = stats::make_hemisphere_domain(centre, 1.0, upper);
     IndependentSampler sampler(1, seed);
     sampler.start_stream(PilotStream);
-    std::vector<double> widths;
+    std::map<int, std::vector<double>> widths;  // ordered: the result does not depend on hashing
+    std::vector<double> all;
     for (int i = 0; i < PilotSamples; ++i) {
         const stats::Sample s = sample(sampler);
         if (s.absorbed || !s.point.allFinite()) continue;
-        if (const auto p = unit_chart->to_param(s.point)) widths.push_back(p->y() / (2 - p->y()));
+        if (const auto p = unit_chart->to_param(s.point)) {
+            widths[s.component].push_back(p->y() / (2 - p->y()));
+            all.push_back(widths[s.component].back());
+        }
     }
-    if (widths.empty()) return std::nullopt;
-    auto middle = widths.begin() + widths.size() / 2;
-    std::nth_element(widths.begin(), middle, widths.end());
+    if (all.empty()) return std::nullopt;
+    double width = median(all);
+    for (auto& [component, w] : widths)
+        if (w.size() >= MinComponentSamples) width = std::min(width, median(w));
     // Narrower than float can resolve is pointless; wider than the disk too.
-    return std::clamp(*middle, 1e-12, 1.0);
+    return std::clamp(width, 1e-12, 1.0);
 }
 
 std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleFunction& sample, const stats::Vec3& upper_centre,

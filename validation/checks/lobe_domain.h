@@ -18,9 +18,14 @@ namespace wb::checks {
 // ones in the plain (phi, cos theta) sphere.
 inline constexpr double SharpLobeAlpha = 0.05;
 
-// Median over pilot samples of |w|^2 in the chart centred on `centre` (the
-// chart's natural width), or nothing when no pilot sample fell in that
-// hemisphere.
+// Width k of the chart centred on `centre`: the median over pilot samples of
+// |w|^2 (the chart's natural width), taken per mixture component (Sample::
+// component) and the narrowest of the components that drew enough pilot
+// samples to have a stable median. A single median over a mixture lands on
+// the wide lobe whenever it drew more than half the samples (Nori's
+// microfacet: diffuse plus a lobe of alpha 0.001), and the sharp lobe then
+// falls between the integration points of the first row. Nothing when no
+// pilot sample fell in that hemisphere.
 std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, const stats::Vec3& centre, bool upper,
                                        uint64_t seed);
 

@@ -31,6 +31,9 @@ struct Sample {
     Vec3 point = Vec3::Zero();
     double weight = 1;
     bool absorbed = false;
+    // Which component of a mixture drew the sample (a BSDF's lobe), 0 when
+    // the routine has one. Only the lobe domain's pilot run reads it.
+    int component = 0;
 
     static Sample absorbed_sample() { return {Vec3::Zero(), 0, true}; }
 };

@@ -3,6 +3,7 @@
 #include "renderer/scene/scene.h"
 
 #include "renderer/bsdfs/factory.h"
+#include "renderer/emitters/factory.h"
 #include "renderer/shapes/accel.h"
 #include "renderer/shapes/factory.h"
 
@@ -32,6 +33,7 @@ public:
             shapes.push_back(shape.get());
         }
         scene_.accel_ = std::make_unique<Accel>(std::move(shapes));
+        scene_.emitters_ = create_emitters(scene_.shapes_, scene_.emitter_nodes_, scene_.bbox_);
         scene_.integrator_->preprocess(scene_);
         warn_unused_properties(root);
     }
@@ -153,8 +155,18 @@ private:
 Scene::Scene() = default;
 Scene::~Scene() = default;
 
-bool Scene::intersect(const Ray3f& ray, Intersection& its) const { return accel_->intersect(ray, its); }
-bool Scene::occluded(const Ray3f& ray) const { return accel_->occluded(ray); }
+bool Scene::intersect(const Ray3f& ray, Intersection& its) const {
+    ++rays_.local();
+    return accel_->intersect(ray, its);
+}
+bool Scene::occluded(const Ray3f& ray) const {
+    ++rays_.local();
+    return accel_->occluded(ray);
+}
+uint64_t Scene::rays_traced() const { return rays_.combine(std::plus<>()); }
+void Scene::reset_ray_count() {
+    for (uint64_t& count : rays_) count = 0;
+}
 
 void Scene::set_integrator(std::unique_ptr<Integrator> integrator) {
     integrator_ = std::move(integrator);

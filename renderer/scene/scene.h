@@ -3,9 +3,12 @@
 
 #include "renderer/bsdfs/bsdf.h"
 #include "renderer/core/bbox.h"
+#include "renderer/emitters/emitter.h"
 #include "renderer/integrators/integrator.h"
 #include "renderer/render/camera.h"
 #include "renderer/shapes/intersection.h"
+
+#include <tbb/enumerable_thread_specific.h>
 
 #include <map>
 #include <memory>
@@ -32,6 +35,10 @@ public:
     bool intersect(const Ray3f& ray, Intersection& its) const;
     // Whether anything lies on the ray with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;
+    // Rays traced by intersect() and occluded() since the last reset, over
+    // all threads (for rays-per-second figures).
+    uint64_t rays_traced() const;
+    void reset_ray_count();
 
     const Camera& camera() const { return *camera_; }
     const Integrator& integrator() const { return *integrator_; }
@@ -44,6 +51,9 @@ public:
     // reachable through Shape::area_emitter) and top-level ones. They are
     // parsed and validated but not built yet.
     const std::vector<std::shared_ptr<const SceneNode>>& emitter_nodes() const { return emitter_nodes_; }
+    // The emitters built from emitter_nodes(): area lights first (in shape
+    // order), then the top-level ones; emitters()[i]->index() == i.
+    const std::vector<std::unique_ptr<Emitter>>& emitters() const { return emitters_; }
     const BoundingBox3f& bbox() const { return bbox_; }
     const std::string& source_file() const { return source_file_; }
 
@@ -56,11 +66,13 @@ public:
 private:
     friend class SceneBuilder;
     std::unique_ptr<Accel> accel_;
+    mutable tbb::enumerable_thread_specific<uint64_t> rays_{0};
     std::unique_ptr<Camera> camera_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Shape>> shapes_;
     std::vector<std::unique_ptr<BSDF>> bsdfs_;
     std::vector<std::shared_ptr<const SceneNode>> emitter_nodes_;
+    std::vector<std::unique_ptr<Emitter>> emitters_;
     RenderSettings settings_;
     BoundingBox3f bbox_;
     std::string source_file_;

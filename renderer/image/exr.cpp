@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <exception>
@@ -86,12 +87,16 @@ void check_pixel_count(int64_t width, int64_t height, int64_t max_pixels, const 
 }
 
 // OpenEXR allocates what a header declares before reading it (an attribute
-// of 2 GB, offsets for 2^31 scan lines), so a few corrupt bytes could make
-// it allocate gigabytes. This walks the header(s) first -- magic and
-// version (8 bytes), then attributes `name\0 type\0 int32 size, value`,
-// ended by an empty name; multi-part files have several headers ended by
-// an empty one -- and rejects sizes beyond the end of the file and data
-// windows above `max_pixels`. Anything else malformed is left to OpenEXR.
+// of 2 GB, offsets for 2^31 scan lines, one tile of 2^31 pixels), so a few
+// corrupt bytes could make it allocate gigabytes. This walks the header(s)
+// first -- magic and version (8 bytes), then attributes `name\0 type\0
+// int32 size, value`, ended by an empty name; multi-part files have several
+// headers ended by an empty one -- and rejects sizes beyond the end of the
+// file, data windows and tiles above `max_pixels`, and values of a known
+// type whose declared size is not the size OpenEXR will read (it reads a
+// known type's own layout, whatever the size says, so the two walks would
+// part ways and the rest of the header would go unchecked). Anything else
+// malformed is left to OpenEXR.
 class HeaderScan {
 public:
     HeaderScan(const char* data, size_t size, const std::string& path) : data_(data), size_(size), path_(path) {}
@@ -102,9 +107,9 @@ public:
         if (read_int32(0) != 20000630) return;
         const int32_t flags = read_int32(4);
         const bool multipart = flags & 0x1000;
-        // Names and type names are read as OpenEXR reads them: at most 31
-        // characters (255 with the long-names flag) and the terminator.
-        max_name_length_ = (flags & 0x400) ? 255 : 31;
+        // Names and type names are read as OpenEXR 3.1 reads them: at most
+        // Imf::Name::MAX_LENGTH (255) characters and the terminator, whether
+        // or not the long-names flag is set (it only limits writing).
         position_ = 8;
         // Each header consumes at least its terminating NUL, so this ends.
         while (check_attributes(max_pixels) && multipart && position_ < size_ && data_[position_] != '\0') {
@@ -126,28 +131,96 @@ private:
                 throw InputError(path_, 0, fmt::format("not a readable OpenEXR file: header attribute '{}' "
                                                        "declares {} bytes where {} remain (truncated or corrupt)", *name, bytes,
                                                        size_ - position_));
-            if (*name == "dataWindow" && *type == "box2i" && bytes == 16)
-                check_pixel_count(int64_t(read_int32(position_ + 8)) - read_int32(position_) + 1,
-                                  int64_t(read_int32(position_ + 12)) - read_int32(position_ + 4) + 1, max_pixels,
-                                  path_);
+            check_size(*name, *type, static_cast<size_t>(bytes));
+            check_value(*name, *type, static_cast<size_t>(bytes), max_pixels);
             position_ += static_cast<size_t>(bytes);
         }
     }
 
+    // The bytes OpenEXR 3.1 reads for a value of `type` at position_ (with
+    // `bytes` declared), or nothing for the types it reads `bytes` of.
+    std::optional<size_t> natural_size(const std::string& type, size_t bytes) const {
+        static const std::map<std::string, size_t> fixed{
+            {"box2i", 16},   {"box2f", 16}, {"chromaticities", 32}, {"compression", 1}, {"deepImageState", 1},
+            {"double", 8},   {"envmap", 1}, {"float", 4},           {"int", 4},         {"keycode", 28},
+            {"lineOrder", 1}, {"m33d", 72}, {"m33f", 36},           {"m44d", 128},      {"m44f", 64},
+            {"rational", 8}, {"tiledesc", 9}, {"timecode", 8},      {"v2d", 16},        {"v2f", 8},
+            {"v2i", 8},      {"v3d", 24},   {"v3f", 12},            {"v3i", 12}};
+        if (const auto it = fixed.find(type); it != fixed.end()) return it->second;
+        if (type == "chlist") return channel_list_size();
+        // Width and height, then 4 bytes per preview pixel.
+        if (type == "preview") return bytes < 8 ? 8 : 8 + 4 * uint64_t(read_uint32(position_)) * read_uint32(position_ + 4);
+        if (type == "floatvector") return bytes - bytes % 4;
+        if (type == "stringvector") return string_vector_size(bytes);
+        return std::nullopt;
+    }
+
+    // Channels `name\0` + 16 bytes each, up to an empty name; SIZE_MAX when
+    // the file ends first.
+    size_t channel_list_size() const {
+        size_t at = position_;
+        while (true) {
+            const size_t limit = std::min(size_ - at, MaxNameLength + 1);
+            const void* end = std::memchr(data_ + at, '\0', limit);
+            if (!end) return SIZE_MAX;
+            const size_t length = static_cast<size_t>(static_cast<const char*>(end) - (data_ + at));
+            at += length + 1;
+            if (length == 0) return at - position_;
+            at += 16;
+            if (at > size_) return SIZE_MAX;
+        }
+    }
+
+    // Strings `int32 length, bytes` filling the value exactly; SIZE_MAX otherwise.
+    size_t string_vector_size(size_t bytes) const {
+        size_t read = 0;
+        while (read < bytes) {
+            if (bytes - read < 4) return SIZE_MAX;
+            const int32_t length = read_int32(position_ + read);
+            read += 4;
+            if (length < 0 || static_cast<size_t>(length) > bytes - read) return SIZE_MAX;
+            read += static_cast<size_t>(length);
+        }
+        return read;
+    }
+
+    void check_size(const std::string& name, const std::string& type, size_t bytes) const {
+        const std::optional<size_t> natural = natural_size(type, bytes);
+        if (natural && *natural != bytes)
+            throw InputError(path_, 0, fmt::format("not a readable OpenEXR file: header attribute '{}' of type {} "
+                                                   "declares {} bytes, which do not hold one value (corrupt)",
+                                                   name, type, bytes));
+    }
+
+    // The attribute values OpenEXR sizes its buffers by, at position_.
+    void check_value(const std::string& name, const std::string& type, size_t bytes, int64_t max_pixels) const {
+        if (name == "dataWindow" && type == "box2i" && bytes == 16)
+            check_pixel_count(int64_t(read_int32(position_ + 8)) - read_int32(position_) + 1,
+                              int64_t(read_int32(position_ + 12)) - read_int32(position_ + 4) + 1, max_pixels, path_);
+        // One tile's buffers are allocated up front, whatever the image size.
+        if (type == "tiledesc" && bytes >= 8) {
+            const int64_t x = read_uint32(position_), y = read_uint32(position_ + 4);
+            if (x == 0 || y == 0 || x > max_pixels || y > max_pixels || x * y > max_pixels)
+                throw InputError(path_, 0, fmt::format("not a readable OpenEXR file: tiles of {} x {} pixels: expected "
+                                                       "at most {} pixels per tile", x, y, max_pixels));
+        }
+    }
+
+    uint32_t read_uint32(size_t at) const { return static_cast<uint32_t>(read_int32(at)); }
     int32_t read_int32(size_t at) const {
         uint32_t value = 0;  // little endian in the file
         for (int i = 3; i >= 0; --i) value = (value << 8) | static_cast<unsigned char>(data_[at + i]);
         return static_cast<int32_t>(value);
     }
-    // A NUL-terminated string of at most max_name_length_ characters, read
+    // A NUL-terminated string of at most MaxNameLength characters, read
     // like OpenEXR's Xdr::read (which stops after max + 1 bytes, terminator
     // or not); nothing when the file ends first.
     std::optional<std::string> read_string() {
-        const size_t limit = std::min(size_ - position_, max_name_length_ + 1);
+        const size_t limit = std::min(size_ - position_, MaxNameLength + 1);
         const void* end = std::memchr(data_ + position_, '\0', limit);
-        if (!end && limit <= max_name_length_) return std::nullopt;
+        if (!end && limit <= MaxNameLength) return std::nullopt;
         const size_t length = end ? static_cast<size_t>(static_cast<const char*>(end) - (data_ + position_)) : limit;
-        std::string text(data_ + position_, std::min(length, max_name_length_));
+        std::string text(data_ + position_, std::min(length, MaxNameLength));
         position_ += end ? length + 1 : limit;
         return text;
     }
@@ -155,7 +228,7 @@ private:
     const char* data_;
     size_t size_;
     size_t position_ = 0;
-    size_t max_name_length_ = 31;
+    static constexpr size_t MaxNameLength = 255;
     const std::string& path_;
 };
 

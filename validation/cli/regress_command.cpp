@@ -1,5 +1,6 @@
 #include "validation/cli/regress_command.h"
 
+#include "validation/cli/interrupt.h"
 #include "validation/cli/results_output.h"
 #include "validation/regress/selection.h"
 
@@ -50,12 +51,23 @@ int run_regress(const RegressArguments& args) {
     options.renders_directory = renders_directory(args);
     options.update_references = args.update_references;
     if (!args.quiet) options.log = [](const std::string& what) { std::fprintf(stderr, "  %s\n", what.c_str()); };
+    // Ctrl-C drops the case in flight; the finished ones are still published.
+    InterruptScope interrupt_scope;
+    options.cancel = &interrupt_requested;
     regress::SuiteResult results{args.suite, {}};
-    for (const regress::SuiteCase& c : cases) {
-        results.cases.push_back(regress::run_case(c, regress::prepare_scene_render, options));
-        print_case(results.cases.back());
+    try {
+        for (const regress::SuiteCase& c : cases) {
+            results.cases.push_back(regress::run_case(c, regress::prepare_scene_render, options));
+            print_case(results.cases.back());
+            if (interrupt_requested) break;
+        }
+    } catch (const regress::Interrupted&) {
     }
-    return publish_results(results, args.outputs);
+    const int exit_code = publish_results(results, args.outputs);
+    if (!interrupt_requested) return exit_code;
+    std::fprintf(stderr, "interrupted: %zu of %zu cases finished; their results are written, no reference changed\n",
+                 results.cases.size(), cases.size());
+    return ExitInterrupted;
 }
 
 }  // namespace

@@ -8,13 +8,13 @@
 #include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 #include "validation/cli/error_log.h"
+#include "validation/cli/interrupt.h"
 #include "validation/cli/progress_display.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include <chrono>
-#include <csignal>
 #include <limits>
 #include <cstdio>
 #include <filesystem>
@@ -38,32 +38,6 @@ struct RenderArguments {
     std::optional<double> time;
     std::string reference;
     std::string error_log;
-};
-
-// Set by SIGINT; the renderer polls it before each tile.
-std::atomic<bool> interrupt_requested{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "a signal handler may only touch lock-free atomics");
-
-extern "C" void request_interrupt(int) { interrupt_requested.store(true); }
-
-// Routes the first Ctrl-C to a clean stop while alive; a second one (the
-// handler resets itself) kills the process as usual.
-class InterruptScope {
-public:
-    InterruptScope() {
-        interrupt_requested = false;
-        struct sigaction action {};
-        action.sa_handler = request_interrupt;
-        sigemptyset(&action.sa_mask);
-        action.sa_flags = SA_RESETHAND;
-        sigaction(SIGINT, &action, &previous_);
-    }
-    ~InterruptScope() { sigaction(SIGINT, &previous_, nullptr); }
-    InterruptScope(const InterruptScope&) = delete;
-    InterruptScope& operator=(const InterruptScope&) = delete;
-
-private:
-    struct sigaction previous_ {};
 };
 
 SceneDefines parse_defines(const std::vector<std::string>& defines) {

@@ -17,14 +17,21 @@ RenderFunction prepare_scene_render(const SuiteCase& c, const RenderSpec& spec) 
 
 namespace {
 
-// Sets `flag` after `seconds` unless destroyed first.
+// Sets `flag` after `seconds`, or as soon as `cancel` is set (checked every
+// 20 ms), unless destroyed first.
 class Deadline {
 public:
-    Deadline(double seconds, std::atomic<bool>& flag)
-        : thread_([this, seconds, &flag] {
+    Deadline(double seconds, std::atomic<bool>& flag, const std::atomic<bool>* cancel)
+        : thread_([this, seconds, &flag, cancel] {
+              const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
               std::unique_lock lock(mutex_);
-              if (!done_.wait_for(lock, std::chrono::duration<double>(seconds), [this] { return finished_; }))
-                  flag.store(true);
+              while (!finished_) {
+                  if (std::chrono::steady_clock::now() >= end || (cancel && cancel->load())) {
+                      flag.store(true);
+                      return;
+                  }
+                  done_.wait_for(lock, std::chrono::milliseconds(20));
+              }
           }) {}
     ~Deadline() {
         {
@@ -44,21 +51,27 @@ private:
 
 }  // namespace
 
-RenderResult render_within(const RenderFunction& render, const Budget& budget, uint64_t seed) {
+RenderResult render_within(const RenderFunction& render, const Budget& budget, uint64_t seed,
+                           const std::atomic<bool>* cancel) {
     RenderOptions options;
     options.seed = seed;
     options.with_variance = true;
     if (budget.spp > 0) {
         options.spp = budget.spp;
+        options.cancel = cancel;
         return render(options);
     }
     std::atomic<bool> out_of_time{false};
     options.spp = std::numeric_limits<uint32_t>::max() / 2;
     options.spp_per_pass = 1;
     options.cancel = &out_of_time;
-    Deadline deadline(budget.seconds, out_of_time);
-    RenderResult result = render(options);
-    result.partial = false;  // stopping at the deadline is the plan, not an interruption
+    RenderResult result;
+    {
+        Deadline deadline(budget.seconds, out_of_time, cancel);
+        result = render(options);
+    }
+    // Stopping at the deadline is the plan, not an interruption.
+    result.partial = cancel && cancel->load();
     return result;
 }
 

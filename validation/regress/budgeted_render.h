@@ -4,6 +4,7 @@
 #include "renderer/render/render.h"
 #include "validation/regress/suite.h"
 
+#include <atomic>
 #include <functional>
 
 namespace wb::regress {
@@ -20,6 +21,8 @@ RenderFunction prepare_scene_render(const SuiteCase& c, const RenderSpec& spec);
 
 // Renders `budget.spp` samples, or as many one-sample passes as fit in
 // `budget.seconds` (the pass in flight when time runs out is dropped).
-RenderResult render_within(const RenderFunction& render, const Budget& budget, uint64_t seed);
+// Setting `cancel` stops it early too; the result is then marked partial.
+RenderResult render_within(const RenderFunction& render, const Budget& budget, uint64_t seed,
+                           const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace wb::regress

@@ -98,6 +98,13 @@ public:
     }
 
 private:
+    // A render of the case; cancelled ones end the case before anything is written.
+    RenderResult render(const RenderFunction& function, const Budget& budget, uint64_t seed) const {
+        RenderResult result = render_within(function, budget, seed, options_.cancel);
+        if (options_.cancel && options_.cancel->load()) throw Interrupted();
+        return result;
+    }
+
     void log(const std::string& what) const {
         if (options_.log) options_.log(fmt::format("{}: {}", case_.name, what));
     }
@@ -108,28 +115,28 @@ private:
         if (case_.is_cross()) {
             log(fmt::format("render {} ({})", case_.against->integrator, case_.against->budget.to_string()));
             const RenderResult other =
-                render_within(renderer_(case_, *case_.against), case_.against->budget, case_.against->seed);
+                render(renderer_(case_, *case_.against), case_.against->budget, case_.against->seed);
             result_.reference_image = save_render(options_, case_.name + ".against.exr", other, *case_.against);
             return other.image;
         }
         if (options_.update_references) {
             log(fmt::format("update reference ({})", case_.reference_render.budget.to_string()));
-            write_reference(case_, render_within(renderer_(case_, case_.reference_render),
-                                                 case_.reference_render.budget, case_.reference_render.seed));
+            write_reference(case_, render(renderer_(case_, case_.reference_render), case_.reference_render.budget,
+                                          case_.reference_render.seed));
         }
         result_.reference_image = *case_.reference;
         return load_reference(case_).image;
     }
 
     RenderResult render_test(const Image& reference) {
-        const RenderFunction render = renderer_(case_, case_.test);
+        const RenderFunction scene_render = renderer_(case_, case_.test);
         log(fmt::format("render {} ({}{})", result_.integrator, case_.test.budget.to_string(),
                         case_.progressive ? ", progressive" : ""));
-        if (!case_.progressive) return render_within(render, case_.test.budget, case_.test.seed);
+        if (!case_.progressive) return render(scene_render, case_.test.budget, case_.test.seed);
         const std::vector<Budget> ladder = progressive_ladder(case_.test.budget);
         RenderResult rung;
         for (size_t k = 0; k < ladder.size(); ++k) {
-            rung = render_within(render, ladder[k], rung_seed(case_.test.seed, k, ladder.size()));
+            rung = render(scene_render, ladder[k], rung_seed(case_.test.seed, k, ladder.size()));
             const compare::ImagePair images(rung.image, reference, "render", result_.reference_image);
             result_.convergence.push_back({rung.seconds, rung.spp, compare::compute_metrics(images).relmse});
         }

@@ -6,6 +6,8 @@
 #include "validation/regress/convergence.h"
 #include "validation/regress/suite.h"
 
+#include <atomic>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,14 @@ struct RunOptions {
     bool update_references = false;
     // Called before each render with a short description, for progress output.
     std::function<void(const std::string&)> log;
+    // When set (Ctrl-C), the render in flight stops and run_case throws
+    // Interrupted before writing anything of the unfinished case.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+// The case was cancelled: it has no result, and nothing of it was written.
+struct Interrupted : std::exception {
+    const char* what() const noexcept override { return "interrupted"; }
 };
 
 CaseResult run_case(const SuiteCase& c, const SceneRenderer& renderer, const RunOptions& options);

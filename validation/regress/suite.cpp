@@ -2,9 +2,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace wb::regress {
 
@@ -39,7 +42,7 @@ public:
 
     SuiteCase read(const json& entry) const {
         if (!entry.is_object()) fail("", "each case must be an object");
-        const std::string name = entry.value("name", "");
+        const std::string name = entry.contains("name") && entry["name"].is_string() ? entry["name"].get<std::string>() : "";
         if (!is_valid_case_name(name)) fail(name, "needs a \"name\" of letters, digits, '.', '_' or '-'");
         require_known_keys(entry, CaseKeys, name);
         const json merged = with_defaults(entry);
@@ -48,11 +51,12 @@ public:
         c.name = name;
         c.scene = resolve(string_of(merged, "scene", name, true));
         c.test = render_spec(merged, name);
-        c.progressive = merged.value("progressive", false);
+        c.progressive = boolean_of(merged, "progressive", name);
         c.thresholds.alpha = number_of(merged, "alpha", name, c.thresholds.alpha);
         c.thresholds.required_pass_fraction = number_of(merged, "pass_fraction", name, c.thresholds.required_pass_fraction);
         if (merged.contains("max_relmse")) c.max_relmse = number_of(merged, "max_relmse", name, 0);
         if (merged.contains("defines")) {
+            if (!merged["defines"].is_object()) fail(name, "\"defines\" must be an object of strings");
             for (const auto& [key, value] : merged["defines"].items()) {
                 if (!value.is_string()) fail(name, "\"defines\" values must be strings");
                 c.defines[key] = value.get<std::string>();
@@ -63,7 +67,7 @@ public:
         if (has_reference) {
             c.reference = resolve(string_of(merged, "reference", name, true));
             c.reference_render = c.test;
-            c.reference_render.budget = {static_cast<uint32_t>(number_of(merged, "reference_spp", name, 1024)), 0};
+            c.reference_render.budget = {count_of(merged, "reference_spp", name, 1024), 0};
             c.reference_render.seed = c.test.seed + 1000003;  // independent of the test render
         } else {
             const json& against = merged["against"];
@@ -108,11 +112,26 @@ private:
         return o[key].get<double>();
     }
 
+    // A non-negative whole number below 2^32 (sample counts, seeds).
+    uint32_t count_of(const json& o, const std::string& key, const std::string& name, uint32_t fallback) const {
+        if (!o.contains(key)) return fallback;
+        const double value = number_of(o, key, name, fallback);
+        if (value != std::floor(value) || value > 4294967295.0)
+            fail(name, fmt::format("\"{}\" must be a whole number below 2^32", key));
+        return static_cast<uint32_t>(value);
+    }
+
+    bool boolean_of(const json& o, const std::string& key, const std::string& name) const {
+        if (!o.contains(key)) return false;
+        if (!o[key].is_boolean()) fail(name, fmt::format("\"{}\" must be true or false", key));
+        return o[key].get<bool>();
+    }
+
     RenderSpec render_spec(const json& o, const std::string& name) const {
         RenderSpec spec;
         spec.integrator = string_of(o, "integrator", name, false);
-        spec.seed = static_cast<uint64_t>(number_of(o, "seed", name, 1));
-        spec.budget.spp = static_cast<uint32_t>(number_of(o, "spp", name, 0));
+        spec.seed = count_of(o, "seed", name, 1);
+        spec.budget.spp = count_of(o, "spp", name, 0);
         spec.budget.seconds = number_of(o, "seconds", name, 0);
         if ((spec.budget.spp > 0) == (spec.budget.seconds > 0))
             fail(name, "needs exactly one positive budget: \"spp\" or \"seconds\"");
@@ -127,20 +146,36 @@ private:
     json defaults_;
 };
 
+// The line of byte `offset` (nlohmann counts bytes read, one past the error).
+int line_of(const std::string& text, size_t offset) {
+    const size_t end = std::min(offset == 0 ? 0 : offset - 1, text.size());
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(end), '\n'));
+}
+
 }  // namespace
 
 Suite load_suite(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw InputError(path, 0, "cannot open the suite file");
+    std::ifstream in(path, std::ios::binary);
+    if (!in || fs::is_directory(path)) throw InputError(path, 0, "cannot open the suite file");
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parse_suite(text.str(), path);
+}
+
+Suite parse_suite(const std::string& text, const std::string& path) {
     json document;
     try {
-        document = json::parse(in);
+        document = json::parse(text);
     } catch (const json::parse_error& e) {
+        throw InputError(path, line_of(text, e.byte), fmt::format("not valid JSON: {}", e.what()));
+    } catch (const json::exception& e) {
+        // Numbers out of range (1e400) are not parse errors to nlohmann.
         throw InputError(path, 0, fmt::format("not valid JSON: {}", e.what()));
     }
     if (!document.is_object() || !document.contains("cases") || !document["cases"].is_array())
         throw InputError(path, 0, "expected an object with a \"cases\" array");
     const json defaults = document.value("defaults", json::object());
+    if (!defaults.is_object()) throw InputError(path, 0, "\"defaults\" must be an object");
     for (const auto& [key, value] : defaults.items())
         if (key == "name" || !CaseKeys.count(key))
             throw InputError(path, 0, fmt::format("\"defaults\" cannot set \"{}\"", key));

@@ -65,6 +65,8 @@ struct Suite {
 
 // Throws InputError naming the file and the offending case or key.
 Suite load_suite(const std::string& path);
+// The same from the file's text; `path` names it in errors and anchors its paths.
+Suite parse_suite(const std::string& text, const std::string& path);
 
 // Case names become file and CTest names: letters, digits, '.', '_', '-'.
 bool is_valid_case_name(const std::string& name);

@@ -47,6 +47,17 @@ std::string with_data_window_max(std::string bytes, int32_t max_x, int32_t max_y
     return bytes;
 }
 
+// The bytes with one attribute `name\0 type\0 int32 size, value` inserted
+// first in the header (right after the 8-byte signature).
+std::string with_attribute_first(std::string bytes, const std::string& name, const std::string& type, int32_t size,
+                                 const std::string& value) {
+    std::string attribute = name + '\0' + type + '\0' + std::string(4, '\0') + value;
+    std::memcpy(&attribute[name.size() + type.size() + 2], &size, 4);
+    return bytes.insert(8, attribute);
+}
+
+std::string int32_bytes(int32_t value) { return {reinterpret_cast<const char*>(&value), 4}; }
+
 std::string case_file(const std::string& name, const std::string& bytes) {
     const std::string path = test::temp_dir() / name;
     write_bytes(path, bytes);
@@ -92,6 +103,36 @@ TEST(ExrCatalogue, HugeDataWindowIsRejectedBeforeAllocating) {
 TEST(ExrCatalogue, EmptyDataWindow) {
     // max < min: a 0 x 0 image.
     expect_read_error(case_file("zero.exr", with_data_window_max(small_exr(), -1, -1)), "0 x 0 pixels");
+}
+
+// Found by fuzz_exr: OpenEXR allocates one tile's buffers from the tile
+// description alone (402 MB for a 4 KB file).
+TEST(ExrCatalogue, HugeTilesAreRejectedBeforeAllocating) {
+    const std::string tiles = int32_bytes(1 << 16) + int32_bytes(1 << 16) + std::string(1, '\0');
+    expect_read_error(case_file("tiles.exr", with_attribute_first(small_exr(), "tiles", "tiledesc", 9, tiles)),
+                      "tiles of 65536 x 65536 pixels");
+}
+
+// Found by fuzz_exr: OpenEXR reads a channel list up to its terminator,
+// whatever size it declares, so a wrong size made the pre-scan lose its
+// place and miss a 20 MB string attribute behind it.
+TEST(ExrCatalogue, AttributeSizeThatDoesNotHoldItsValue) {
+    std::string bytes = small_exr();
+    const size_t at = bytes.find(std::string("channels\0chlist\0", 16));
+    ASSERT_NE(at, std::string::npos);
+    const int32_t wrong = 18;
+    std::memcpy(&bytes[at + 16], &wrong, 4);
+    expect_read_error(case_file("chlist.exr", bytes), "'channels' of type chlist declares 18 bytes");
+    expect_read_error(case_file("int.exr", with_attribute_first(small_exr(), "spp", "int", 3, "abc")),
+                      "'spp' of type int declares 3 bytes");
+}
+
+// Found by fuzz_exr: OpenEXR 3.1 reads names of up to 255 characters even
+// without the long-names flag; the pre-scan stopped at 31 and lost its place.
+TEST(ExrCatalogue, LongAttributeNameWithAHugeSize) {
+    const std::string name(40, 'n');
+    expect_read_error(case_file("long_name.exr", with_attribute_first(small_exr(), name, "opaque", 1 << 30, "")),
+                      "declares 1073741824 bytes where");
 }
 
 TEST(ExrCatalogue, WritingAnEmptyImageWritesNothing) {

@@ -1,5 +1,6 @@
 // End-to-end tests of `warpbench render`: runs the real executable.
 #include "renderer/image/exr.h"
+#include "tests/validation/regress/cli_process.h"
 
 #include <gtest/gtest.h>
 
@@ -194,33 +195,13 @@ TEST_F(RenderCommand, BadInputExitsWithTwoAndWritesNothing) {
 
 // Ctrl-C: the complete passes are written, marked partial, exit code 130.
 TEST_F(RenderCommand, InterruptWritesPartialImage) {
-    const pid_t pid = fork();
+    // Far more samples than the test waits for: only Ctrl-C ends it in time.
+    const pid_t pid = testing::spawn_warpbench(dir_, {"render", "sphere.xml", "-o", "p.exr", "--spp", "100000000"},
+                                               "/dev/null");
     ASSERT_GE(pid, 0);
-    if (pid == 0) {
-        const int null_fd = ::open("/dev/null", O_WRONLY);
-        dup2(null_fd, STDOUT_FILENO);
-        dup2(null_fd, STDERR_FILENO);
-        if (chdir(dir_.c_str()) != 0) _exit(99);
-        // Far more samples than the test waits for: only Ctrl-C ends it in time.
-        execl(WARPBENCH_CLI, WARPBENCH_CLI, "render", "sphere.xml", "-o", "p.exr", "--spp", "100000000",
-              static_cast<char*>(nullptr));
-        _exit(98);
-    }
     // Passes start at 1 spp and double, so some are complete by now.
     std::this_thread::sleep_for(std::chrono::milliseconds(1500));
-    kill(pid, SIGINT);
-    int status = 0;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-    while (waitpid(pid, &status, WNOHANG) == 0) {
-        if (std::chrono::steady_clock::now() > deadline) {
-            kill(pid, SIGKILL);
-            waitpid(pid, &status, 0);
-            FAIL() << "SIGINT did not stop the render within 30 s";
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    ASSERT_TRUE(WIFEXITED(status));
-    EXPECT_EQ(WEXITSTATUS(status), 130);
+    ASSERT_EQ(testing::interrupt_and_wait(pid, 30), 130) << "SIGINT must stop the render within 30 s with code 130";
     const ExrFile file = read_exr(path("p.exr"));
     EXPECT_EQ(file.attributes.partial, true);
     ASSERT_TRUE(file.attributes.spp.has_value());

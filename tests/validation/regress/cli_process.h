@@ -1,14 +1,20 @@
 // Running the `warpbench` executable (or another tool) from a test.
 #pragma once
 
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
+#include <vector>
 
 namespace wb::testing {
 
@@ -31,6 +37,47 @@ inline ProcessResult run_process(const std::string& command) {
 
 inline ProcessResult run_warpbench(const std::string& arguments) {
     return run_process(std::string("'") + WARPBENCH_CLI + "' " + arguments);
+}
+
+// `warpbench arguments...` started in `directory`, stdout and stderr going
+// to `log`; returns its pid (or -1).
+inline pid_t spawn_warpbench(const std::filesystem::path& directory, const std::vector<std::string>& arguments,
+                             const std::filesystem::path& log) {
+    const pid_t pid = fork();
+    if (pid != 0) return pid;
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fd, STDOUT_FILENO);
+    dup2(fd, STDERR_FILENO);
+    if (chdir(directory.c_str()) != 0) _exit(99);
+    std::vector<char*> argv{const_cast<char*>(WARPBENCH_CLI)};
+    for (const std::string& a : arguments) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    execv(WARPBENCH_CLI, argv.data());
+    _exit(98);
+}
+
+// Polls until `done()` holds or `seconds` pass; returns whether it held.
+template <typename Condition>
+bool wait_until(Condition&& done, double seconds) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    while (!done()) {
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return true;
+}
+
+// Sends SIGINT and waits up to `seconds` for the exit; returns the exit
+// code, or -1 when it had to be killed or died of a signal.
+inline int interrupt_and_wait(pid_t pid, double seconds) {
+    kill(pid, SIGINT);
+    int status = 0;
+    if (!wait_until([&] { return waitpid(pid, &status, WNOHANG) != 0; }, seconds)) {
+        kill(pid, SIGKILL);
+        waitpid(pid, &status, 0);
+        return -1;
+    }
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 inline std::string quoted(const std::filesystem::path& p) { return "'" + p.string() + "'"; }

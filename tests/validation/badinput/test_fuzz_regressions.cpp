@@ -4,6 +4,7 @@
 #include "renderer/image/exr.h"
 #include "renderer/scene/scene.h"
 #include "renderer/shapes/obj.h"
+#include "validation/regress/suite.h"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ void load_by_extension(const fs::path& path) {
     if (ext == ".exr") read_exr(path.string());
     else if (ext == ".obj") load_obj(path.string(), {"fuzz.xml", 1});
     else if (ext == ".xml") load_scene(path.string());
+    else if (ext == ".json") regress::load_suite(path.string());
     else FAIL() << "no loader for " << path;
 }
 

@@ -2,6 +2,7 @@
 
 #include "renderer/bsdfs/bsdf_params.h"
 #include "renderer/bsdfs/fresnel.h"
+#include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/ior.h"
 #include "renderer/bsdfs/shading.h"
 #include "renderer/warps/warps.h"
@@ -25,7 +26,7 @@ float NoriMicrofacet::coating_fresnel(const Vector3f& wi, const Vector3f&, const
 
 Color3f NoriMicrofacet::eval(const BSDFQuery& rec) const {
     if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
-    const Vector3f h = (rec.wi + rec.wo).normalized();
+    const Vector3f h = half_vector(rec.wi, rec.wo).h;
     const float specular = ks_ * dist_.D(h) * coating_fresnel(rec.wi, rec.wo, h) * dist_.G(rec.wi, rec.wo, h) /
                            (4.0f * rec.wi.z() * rec.wo.z());
     return kd_ * InvPi + specular;
@@ -33,9 +34,9 @@ Color3f NoriMicrofacet::eval(const BSDFQuery& rec) const {
 
 float NoriMicrofacet::pdf(const BSDFQuery& rec) const {
     if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
-    const Vector3f h = (rec.wi + rec.wo).normalized();
+    const HalfVector hv = half_vector(rec.wi, rec.wo);
     // Reflection Jacobian J_h = 1 / (4 h.wo) (Walter et al. 2007, eq. 14)
-    const float specular = ks_ * dist_.pdf(h) / (4.0f * h.dot(rec.wo));
+    const float specular = hv.wo_h > 0.0f ? ks_ * dist_.pdf(hv.h) / (4.0f * hv.wo_h) : 0.0f;
     return specular + (1.0f - ks_) * warp::square_to_cosine_hemisphere_pdf(rec.wo);
 }
 

@@ -1,6 +1,7 @@
 #include "renderer/bsdfs/roughconductor.h"
 
 #include "renderer/bsdfs/bsdf_params.h"
+#include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/shading.h"
 
 namespace wb {
@@ -17,7 +18,7 @@ RoughConductor::RoughConductor(const SceneNode& node)
 
 Color3f RoughConductor::eval(const BSDFQuery& rec) const {
     if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
-    const Vector3f h = (rec.wi + rec.wo).normalized();
+    const Vector3f h = half_vector(rec.wi, rec.wo).h;
     // Walter et al. 2007, eq. 20 with F = 1
     const float value = dist_.D(h) * dist_.G(rec.wi, rec.wo, h) / (4.0f * rec.wi.z() * rec.wo.z());
     return reflectance_ * value;
@@ -25,11 +26,10 @@ Color3f RoughConductor::eval(const BSDFQuery& rec) const {
 
 float RoughConductor::pdf(const BSDFQuery& rec) const {
     if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
-    const Vector3f h = (rec.wi + rec.wo).normalized();
-    const float wo_h = rec.wo.dot(h);
-    if (wo_h <= 0.0f) return 0.0f;
+    const HalfVector hv = half_vector(rec.wi, rec.wo);
+    if (!(hv.wo_h > 0.0f)) return 0.0f;
     // Reflection Jacobian dω_h / dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)
-    return normal_pdf(rec.wi, h) / (4.0f * wo_h);
+    return normal_pdf(rec.wi, hv.h) / (4.0f * hv.wo_h);
 }
 
 BSDFSample RoughConductor::sample(BSDFQuery& rec, float, const Point2f& u) const {
@@ -41,8 +41,9 @@ BSDFSample RoughConductor::sample(BSDFQuery& rec, float, const Point2f& u) const
     if (rec.wo.z() <= 0.0f) return no_sample(rec);
     // Evaluated at the half-vector of the float wo and with wo.h, exactly as
     // pdf() does, so that sample and pdf agree even for grazing facets.
-    const Vector3f h = (wi + rec.wo).normalized();
-    const float wo_h = rec.wo.dot(h);
+    const HalfVector hv = half_vector(wi, rec.wo);
+    const Vector3f& h = hv.h;
+    const float wo_h = hv.wo_h;
     const float pdf_h = normal_pdf(wi, h);
     if (!(wo_h > 0.0f) || !(pdf_h > 0.0f)) return no_sample(rec);
     rec.measure = Measure::SolidAngle;

@@ -2,19 +2,12 @@
 
 #include "renderer/bsdfs/bsdf_params.h"
 #include "renderer/bsdfs/fresnel.h"
+#include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/ior.h"
 #include "renderer/bsdfs/shading.h"
 
 namespace wb {
 namespace {
-
-// Walter et al. 2007, eq. 16: h ∝ wi + eta wo, oriented to the +z side.
-Vector3f generalized_half_vector(const Vector3f& wi, const Vector3f& wo, float eta) {
-    const Vector3f h = wi + eta * wo;
-    const float norm = h.norm();
-    if (!(norm > 0.0f)) return Vector3f::Zero();
-    return (h.z() < 0.0f ? -h : h) / norm;
-}
 
 Vector3f upper(const Vector3f& w) { return w.z() < 0.0f ? Vector3f(-w) : w; }
 
@@ -23,9 +16,9 @@ Vector3f upper(const Vector3f& w) { return w.z() < 0.0f ? Vector3f(-w) : w; }
 // What eval(), pdf() and sample() share for one (wi, wo) pair.
 struct RoughDielectric::Geometry {
     bool reflection;
-    float eta;   // relative eta along the path (1 for reflection)
-    Vector3f h;  // generalised half-vector, +z side
-    float wi_h, wo_h;
+    float eta;      // relative eta along the path (1 for reflection)
+    HalfVector hv;  // generalised half-vector (+z side) and its cosines
+    // The lobe's Fresnel factor: F for reflection, 1 - F for refraction.
     float fresnel;
 };
 
@@ -38,12 +31,12 @@ RoughDielectric::RoughDielectric(const SceneNode& node)
 
 float RoughDielectric::relative_eta(float cos_theta_i) const { return cos_theta_i > 0.0f ? eta_ : 1.0f / eta_; }
 
-Vector3f RoughDielectric::half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const {
-    return generalized_half_vector(wi, wo, eta);
+HalfVector RoughDielectric::half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const {
+    return wb::half_vector(wi, wo, eta);
 }
 
-float RoughDielectric::refraction_jacobian(float wi_h, float wo_h, float eta) const {
-    return eta * eta * std::abs(wo_h) / sqr(wi_h + eta * wo_h);
+float RoughDielectric::refraction_jacobian(const HalfVector& hv, float eta) const {
+    return eta * eta * std::abs(hv.wo_h) / sqr(hv.projected_sum);
 }
 
 MicrofacetDistribution RoughDielectric::sampling_distribution(const Vector3f& wi) const {
@@ -65,16 +58,17 @@ float RoughDielectric::normal_pdf(const Vector3f& wi, const Vector3f& m) const {
 // Valid configurations only: wi and wo off the horizon, a proper half-vector
 // and both directions on the sides of h that Walter's chi+ terms require
 // (wi.h has the sign of cos_i, wo.h that of cos_o).
-bool RoughDielectric::geometry(const BSDFQuery& rec, float eta, const Vector3f& h, Geometry& g) const {
+bool RoughDielectric::geometry(const BSDFQuery& rec, float eta, const HalfVector& hv, Geometry& g) const {
     const float cos_i = rec.wi.z(), cos_o = rec.wo.z();
-    if (rec.measure != Measure::SolidAngle || cos_i == 0.0f || cos_o == 0.0f || h.z() <= 0.0f) return false;
+    if (rec.measure != Measure::SolidAngle || cos_i == 0.0f || cos_o == 0.0f || hv.h.z() <= 0.0f) return false;
     g.reflection = cos_i * cos_o > 0.0f;
     g.eta = eta;
-    g.h = h;
-    g.wi_h = rec.wi.dot(h);
-    g.wo_h = rec.wo.dot(h);
-    if (g.wi_h * cos_i <= 0.0f || g.wo_h * cos_o <= 0.0f) return false;
-    g.fresnel = fresnel_dielectric(g.wi_h, eta_).reflectance;
+    g.hv = hv;
+    if (hv.wi_h * cos_i <= 0.0f || hv.wo_h * cos_o <= 0.0f) return false;
+    // Refraction: 1 - F from both cosines, reciprocal and free of cancellation
+    // (fresnel.h); reflection: wo.h = wi.h, Snell is fine.
+    g.fresnel = g.reflection ? fresnel_dielectric(hv.wi_h, eta_).reflectance
+                             : fresnel_transmittance_pair(hv.wi_h, hv.wo_h, eta);
     return true;
 }
 
@@ -85,7 +79,8 @@ bool RoughDielectric::geometry(const BSDFQuery& rec, Geometry& g) const {
 }
 
 Color3f RoughDielectric::value(const BSDFQuery& rec, const Geometry& g) const {
-    const float dg = dist_.D(g.h) * dist_.G(rec.wi, rec.wo, g.h);
+    const Vector3f& h = g.hv.h;
+    const float dg = dist_.D(h) * dist_.G(rec.wi, rec.wo, h);
     const float cos_io = std::abs(rec.wi.z() * rec.wo.z());
     if (g.reflection) {
         // Walter et al. 2007, eq. 20: F D G / (4 |cos_i cos_o|)
@@ -93,15 +88,15 @@ Color3f RoughDielectric::value(const BSDFQuery& rec, const Geometry& g) const {
     }
     // Walter et al. 2007, eq. 21 divided by eta_i^2, times 1/eta^2 for radiance:
     //   (1 - F) D G |wi.h| |wo.h| / (|cos_i cos_o| (wi.h + eta wo.h)^2)
-    const float t = (1.0f - g.fresnel) * dg * std::abs(g.wi_h * g.wo_h) / (cos_io * sqr(g.wi_h + g.eta * g.wo_h));
+    const float t = g.fresnel * dg * std::abs(g.hv.wi_h * g.hv.wo_h) / (cos_io * sqr(g.hv.projected_sum));
     return transmittance_ * t;
 }
 
 float RoughDielectric::density(const BSDFQuery& rec, const Geometry& g) const {
-    const float pdf_m = normal_pdf(upper(rec.wi), g.h);
+    const float pdf_m = normal_pdf(upper(rec.wi), g.hv.h);
     // Reflection: dω_h/dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)
-    if (g.reflection) return g.fresnel * pdf_m / (4.0f * std::abs(g.wo_h));
-    return (1.0f - g.fresnel) * pdf_m * refraction_jacobian(g.wi_h, g.wo_h, g.eta);
+    if (g.reflection) return g.fresnel * pdf_m / (4.0f * std::abs(g.hv.wo_h));
+    return g.fresnel * pdf_m * refraction_jacobian(g.hv, g.eta);
 }
 
 Color3f RoughDielectric::pass_through_eval(const BSDFQuery& rec) const {
@@ -147,9 +142,9 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
     // one pdf() will see, so that sample and pdf agree to round-off.
     const float eta = reflection ? 1.0f : fr.eta_it;
     Geometry g;
-    if (!right_side || !geometry(rec, eta, generalized_half_vector(wi, rec.wo, eta), g)) return no_sample(rec);
+    if (!right_side || !geometry(rec, eta, wb::half_vector(wi, rec.wo, eta), g)) return no_sample(rec);
     const float pdf = density(rec, g);
-    const float pdf_m = normal_pdf(upper(wi), g.h);
+    const float pdf_m = normal_pdf(upper(wi), g.hv.h);
     if (!(pdf > 0.0f) || !(pdf_m > 0.0f)) return no_sample(rec);
 
     rec.lobe = reflection ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
@@ -158,9 +153,9 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
     //   reflection: |wo.h| D G / (|cos_i| pdf_m)
     //   refraction: |wi.h| D G / (|cos_i| pdf_m) / eta^2 (radiance)
     // (wo.h = wi.h for reflection up to round-off; this form matches eval/pdf.)
-    const float dg = dist_.D(g.h) * dist_.G(wi, rec.wo, g.h) / (std::abs(cos_i) * pdf_m);
-    if (reflection) return {reflectance_ * (std::abs(g.wo_h) * dg), pdf};
-    return {transmittance_ * (std::abs(g.wi_h) * dg / (eta * eta)), pdf};
+    const float dg = dist_.D(g.hv.h) * dist_.G(wi, rec.wo, g.hv.h) / (std::abs(cos_i) * pdf_m);
+    if (reflection) return {reflectance_ * (std::abs(g.hv.wo_h) * dg), pdf};
+    return {transmittance_ * (std::abs(g.hv.wi_h) * dg / (eta * eta)), pdf};
 }
 
 std::string RoughDielectric::to_string() const {

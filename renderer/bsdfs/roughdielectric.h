@@ -12,6 +12,7 @@
 // (Dirac transmission wo = -wi with weight 1).
 #pragma once
 
+#include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/rough_bsdf.h"
 
 namespace wb {
@@ -37,11 +38,12 @@ protected:
     // (cos_theta_i < 0: from inside, so 1/eta).
     virtual float relative_eta(float cos_theta_i) const;
     // Generalised half-vector, Walter et al. 2007 eq. 16: h ∝ wi + eta wo
-    // (eta = 1 for reflection), on the +z side. Zero when degenerate.
-    virtual Vector3f half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const;
+    // (eta = 1 for reflection), on the +z side, with its cosines. What
+    // eval() and pdf() use; sample() always takes wb::half_vector.
+    virtual HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const;
     // dω_h / dω_o of refraction, Walter et al. 2007 eq. 17 divided by eta_i^2:
     // eta^2 |wo.h| / (wi.h + eta wo.h)^2.
-    virtual float refraction_jacobian(float wi_h, float wo_h, float eta) const;
+    virtual float refraction_jacobian(const HalfVector& hv, float eta) const;
 
 private:
     // The sampling distribution of m: alpha widened unless visible normals are used.
@@ -49,7 +51,7 @@ private:
     struct Geometry;
     // The configuration of (wi, wo) for a given path eta and half-vector;
     // false when no microfacet can connect them.
-    bool geometry(const BSDFQuery& rec, float eta, const Vector3f& h, Geometry& g) const;
+    bool geometry(const BSDFQuery& rec, float eta, const HalfVector& hv, Geometry& g) const;
     // Same, with eta and h from the (overridable) formulas eval and pdf use.
     bool geometry(const BSDFQuery& rec, Geometry& g) const;
     Color3f value(const BSDFQuery& rec, const Geometry& g) const;

@@ -11,6 +11,10 @@ constexpr double Pi = std::numbers::pi;
 // Float samplers produce unit vectors to about 1e-6; a larger deviation means
 // the sample is not on the sphere.
 constexpr double UnitLengthTolerance = 1e-4;
+// A float point on the unit circle, r (cos phi, sin phi), has |p|^2 = 1 only
+// to a few ulps (1.2e-7 each): the concentric map puts ~1 in 10^5 samples at
+// |p|^2 = 1 + 1.2e-7. Such points are on the boundary, not outside.
+constexpr double DiskBoundaryTolerance = 1e-6;
 
 bool in_unit_interval(double v) { return v >= 0.0 && v <= 1.0; }
 
@@ -55,8 +59,8 @@ public:
     }
     std::optional<Vec2> to_param(const Vec3& x) const override {
         const double r2 = x.head<2>().squaredNorm();
-        if (x.z() != 0.0 || !(r2 <= 1.0)) return std::nullopt;
-        return Vec2(r2, std::min(wrapped_azimuth(x.y(), x.x()) / (2 * Pi), 1.0));
+        if (x.z() != 0.0 || !(r2 <= 1.0 + DiskBoundaryTolerance)) return std::nullopt;
+        return Vec2(std::min(r2, 1.0), std::min(wrapped_azimuth(x.y(), x.x()) / (2 * Pi), 1.0));
     }
     double measure() const override { return Pi; }
     bool spherical() const override { return false; }

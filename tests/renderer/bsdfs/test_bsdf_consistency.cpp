@@ -58,15 +58,15 @@ TEST(BSDFConsistency, EvalIsReciprocal) {
     for (const BSDFCase& c : correct_cases()) {
         const auto bsdf = c.create();
         if (bsdf->is_delta()) continue;
-        for (float theta : {30.0f, 70.0f, 140.0f}) {
+        for (float theta : {30.0f, 70.0f, 89.0f, 140.0f, 179.0f}) {
             for_samples(*bsdf, incident(theta), 500, [&](const Drawn& d) {
                 if (d.s.pdf == 0.0f || d.rec.measure != Measure::SolidAngle) return;
                 const BSDFQuery reverse(d.rec.wo, d.rec.wi);
                 // Radiance-mode refraction: f(wi, wo) eta^2 = f(wo, wi) (Veach 1997, eq. 5.14).
-                // Refraction near grazing microfacets amplifies the round-off of h
-                // through the steep Fresnel term: a looser tolerance there.
+                // 1e-3: near grazing microfacets the float rounding of h alone
+                // moves D and 1 - F by ~5e-5 (test_half_vector.cpp).
                 const Color3f forward = bsdf->eval(d.rec) * sqr(d.rec.eta);
-                const float tolerance = d.rec.eta == 1.0f ? 1e-3f : 5e-3f;
+                const float tolerance = 1e-3f;
                 EXPECT_LT(relative_difference(forward, bsdf->eval(reverse)), tolerance)
                     << c.name() << " theta " << theta << " wo " << d.rec.wo.transpose();
             });

@@ -115,6 +115,27 @@ TEST(Domain, RejectsPointsOutsideIt) {
     EXPECT_TRUE(make_sphere_domain()->to_param(Vec3(0, 0, 1 + 1e-6)));
 }
 
+// A float point r (cos phi, sin phi) on the unit circle can have |p|^2 a
+// few ulps above 1 (`check --seed 1` met one among 10^6 concentric-disk
+// samples): it lies on the boundary and must land in the outermost ring, while a
+// point 1e-4 outside stays outside.
+TEST(Domain, DiskAcceptsFloatRoundOffOnItsBoundary) {
+    const auto disk = make_disk_domain();
+    int above_one = 0;
+    for (int i = 0; i < 4096; ++i) {
+        const float phi = 2.0f * 3.14159265f * float(i) / 4096.0f;
+        const Vec3 x(std::cos(phi), std::sin(phi), 0.0f);
+        if (x.squaredNorm() <= 1.0) continue;
+        ++above_one;
+        const auto p = disk->to_param(x);
+        ASSERT_TRUE(p) << "phi " << phi;
+        EXPECT_EQ(p->x(), 1.0);
+        EXPECT_EQ(cell_index(*p, 20, 20) % 20, 19);  // the outermost ring
+    }
+    EXPECT_GT(above_one, 100);  // the case is common, not hypothetical
+    EXPECT_FALSE(disk->to_param(Vec3(0, 1.0001, 0)));
+}
+
 TEST(Domain, WarpedDomainSpreadsANarrowLobeOverHalfTheRows) {
     const Vec3 c = Vec3(1, 2, 3).normalized();
     const double k = 1e-6;

@@ -1,0 +1,35 @@
+#include "renderer/bsdfs/half_vector.h"
+
+namespace wb {
+namespace {
+
+using Vector3d = Eigen::Vector3d;
+
+Vector3d unit_double(const Vector3f& v) { return v.cast<double>().normalized(); }
+
+HalfVector cosines(const Vector3d& wi, const Vector3d& wo, const Vector3d& h, double eta) {
+    HalfVector out;
+    out.h = h.cast<float>();
+    out.wi_h = static_cast<float>(wi.dot(h));
+    out.wo_h = static_cast<float>(wo.dot(h));
+    out.projected_sum = static_cast<float>(wi.dot(h) + eta * wo.dot(h));
+    return out;
+}
+
+}  // namespace
+
+HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta) {
+    const Vector3d a = unit_double(wi), b = unit_double(wo);
+    const Vector3d sum = a + double(eta) * b;
+    const double norm = sum.norm();
+    if (!(norm > 0.0) || !std::isfinite(norm)) return {};
+    const Vector3d h = (sum.z() < 0.0 ? -sum : sum) / norm;
+    return cosines(a, b, h, eta);
+}
+
+HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, float eta) {
+    if (!(h.squaredNorm() > 0.0f)) return {};
+    return cosines(unit_double(wi), unit_double(wo), unit_double(h), eta);
+}
+
+}  // namespace wb

@@ -1,0 +1,34 @@
+// The half vector of a pair of directions, computed so that float round-off
+// in the directions does not bias the density at grazing angles.
+//
+// At grazing incidence the specular pair has wi + wo ≈ 2 cos(theta_d) z with
+// cos(theta_d) small, so h is the direction of a short sum of two nearly
+// opposite unit vectors. A float direction is unit only to ~6e-8, and a
+// fixed length error δ of wi tilts h by δ / |wi + wo| and changes the
+// Jacobian 1 / (4 wo.h) by ~δ / cos^2 theta_d: at 89 degrees that is a bias
+// of 1e-4 in the integral of the pdf (measured 0.99979 with the plain float
+// formula for Beckmann alpha 1e-3, docs/validation.md). Normalising both
+// directions and summing in double removes it; D and G stay in float.
+#pragma once
+
+#include "renderer/core/math.h"
+
+namespace wb {
+
+struct HalfVector {
+    Vector3f h = Vector3f::Zero();  // unit, on the +z side; zero when degenerate
+    float wi_h = 0, wo_h = 0;       // cosines of the unit directions with h
+    // wi.h + eta wo.h = |wi + eta wo| up to sign, free of cancellation.
+    float projected_sum = 0;
+
+    bool valid() const { return h.z() > 0.0f; }
+};
+
+// Walter et al. 2007, eq. 16: h ∝ wi + eta wo (eta = 1: reflection), flipped
+// to the +z side, with the cosines, from the normalised directions in double.
+HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta = 1.0f);
+
+// The cosines of the normalised wi and wo with a given unit h, in double.
+HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, float eta = 1.0f);
+
+}  // namespace wb

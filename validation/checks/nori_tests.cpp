@@ -1,6 +1,7 @@
 #include "validation/checks/nori_tests.h"
 
 #include "renderer/bsdfs/factory.h"
+#include "renderer/scene/scene.h"
 #include "renderer/warps/warps.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/stats/special_functions.h"
@@ -8,8 +9,11 @@
 
 #include <fmt/format.h>
 
+#include <tbb/parallel_for.h>
+
 #include <charconv>
 #include <chrono>
+#include <functional>
 
 namespace wb::checks {
 namespace {
@@ -78,9 +82,47 @@ std::vector<CheckRecord> run_chi2test(const SceneNode& test, uint64_t seed) {
     return records;
 }
 
+// The moments of `estimate` over sample_count draws, in chunks of 4096 that
+// use sampler streams stream_base + chunk and are merged in chunk order: the
+// same numbers whatever the thread count.
+using Estimator = std::function<double(IndependentSampler&)>;
+stats::OnlineMoments estimate_moments(int64_t sample_count, uint64_t seed, uint64_t stream_base, const Estimator& estimate) {
+    constexpr int64_t Chunk = 4096;
+    const int64_t chunks = (sample_count + Chunk - 1) / Chunk;
+    std::vector<stats::OnlineMoments> partial(static_cast<size_t>(chunks));
+    tbb::parallel_for(int64_t(0), chunks, [&](int64_t k) {
+        IndependentSampler sampler(1, seed);
+        sampler.start_stream(stream_base + uint64_t(k));
+        for (int64_t i = k * Chunk; i < std::min(sample_count, (k + 1) * Chunk); ++i) partial[k].add(estimate(sampler));
+    });
+    stats::OnlineMoments total;
+    for (const stats::OnlineMoments& m : partial) total.merge(m);
+    return total;
+}
+
+CheckRecord ttest_record(std::string name, const stats::OnlineMoments& moments, double reference, double significance,
+                         std::chrono::steady_clock::time_point t0) {
+    const stats::TTestResult t = stats::t_test(moments, reference, significance);
+    CheckRecord r;
+    r.name = std::move(name);
+    r.kind = "ttest";
+    r.passed = t.accepted;
+    r.p_value = t.p_value;
+    r.statistic = t.statistic;
+    r.dof = int(std::min(t.dof, 2e9));
+    r.samples = t.samples;
+    r.reason = t.reason;
+    r.seconds = seconds_since(t0);
+    return r;
+}
+
+// Streams of test i start at i << 32, far apart for any sample count.
+uint64_t stream_base(size_t test_index) { return uint64_t(test_index) << 32; }
+
 std::vector<CheckRecord> run_ttest(const SceneNode& test, uint64_t seed) {
     const double alpha = test.props.get_float("significance_level", 0.01f);
     const int64_t sample_count = test.props.get_int("sample_count", 100000);
+    if (sample_count < 2) test.props.fail("sample_count", "a t-test needs at least 2 samples");
     const std::vector<float> references = parse_list(test, "references");
     const auto bsdfs = test.children_of("bsdf");
     const auto scenes = test.children_of("scene");
@@ -98,37 +140,34 @@ std::vector<CheckRecord> run_ttest(const SceneNode& test, uint64_t seed) {
         for (float angle : angles) {
             const auto t0 = std::chrono::steady_clock::now();
             const Vector3f wi = spherical_direction(deg_to_rad(angle), 0);
-            IndependentSampler sampler(1, seed);
-            sampler.start_stream(records.size());
-            stats::OnlineMoments moments;
-            for (int64_t i = 0; i < sample_count; ++i) {
-                BSDFQuery rec(wi);
-                const float u_lobe = sampler.next_1d();
-                const BSDFSample s = bsdf->sample(rec, u_lobe, sampler.next_2d());
-                moments.add(s.pdf > 0 ? luminance(s.weight) : 0.0);
-            }
-            const stats::TTestResult t = stats::t_test(moments, references[next_reference++], significance);
-            CheckRecord r;
-            r.name = fmt::format("ttest {} ({}) angle={:g}", node->type, bsdf->to_string(), angle);
-            r.kind = "ttest";
-            r.passed = t.accepted;
-            r.p_value = t.p_value;
-            r.statistic = t.statistic;
-            r.dof = int(std::min(t.dof, 2e9));
-            r.samples = t.samples;
-            r.reason = t.reason;
-            r.seconds = seconds_since(t0);
-            records.push_back(std::move(r));
+            // The luminance of the sample weight f cos / pdf (0 when nothing was sampled).
+            const stats::OnlineMoments moments =
+                estimate_moments(sample_count, seed, stream_base(records.size()), [&](IndependentSampler& sampler) {
+                    BSDFQuery rec(wi);
+                    const float u_lobe = sampler.next_1d();
+                    const BSDFSample s = bsdf->sample(rec, u_lobe, sampler.next_2d());
+                    return s.pdf > 0 ? double(luminance(s.weight)) : 0.0;
+                });
+            records.push_back(ttest_record(fmt::format("ttest {} ({}) angle={:g}", node->type, bsdf->to_string(), angle),
+                                           moments, references[next_reference++], significance, t0));
         }
     }
-    for (const auto& scene : scenes) {
-        CheckRecord r;
-        r.name = fmt::format("ttest scene (reference {})", references[next_reference++]);
-        r.kind = "ttest";
-        const auto integrators = scene->children_of("integrator");
-        r.reason = fmt::format("needs integrator '{}' (light transport for scene ttests is not available yet)",
-                               integrators.empty() ? std::string("?") : integrators.front()->type);
-        records.push_back(std::move(r));
+    for (const auto& node : scenes) {
+        const auto t0 = std::chrono::steady_clock::now();
+        const std::unique_ptr<Scene> scene = Scene::build(*node);
+        const Camera& camera = scene->camera();
+        const Vector2f film_size = camera.resolution().cast<float>();
+        // Nori's estimator: the luminance of the radiance along a ray through
+        // a uniformly random point of the film (Nori's test cameras are 1 x 1).
+        const stats::OnlineMoments moments =
+            estimate_moments(sample_count, seed, stream_base(records.size()), [&](IndependentSampler& sampler) {
+                const Ray3f ray = camera.generate_ray(sampler.next_2d().cwiseProduct(film_size));
+                return double(luminance(scene->integrator().Li(*scene, sampler, ray)));
+            });
+        const float reference = references[next_reference++];
+        records.push_back(ttest_record(fmt::format("ttest scene at line {} ({}) reference={:g}", node->location().line,
+                                                   scene->integrator().to_string(), reference),
+                                       moments, reference, significance, t0));
     }
     return records;
 }

@@ -9,8 +9,10 @@
 // the estimator is the luminance of the sample weight at
 // wi = spherical(angle, 0), sampleCount (100 000) samples; references are
 // consumed in order, BSDF by BSDF and angle by angle; Sidak over all tests.
-// Scene children need light transport: they are reported as failures
-// saying which integrator is needed until one is available.
+// For scene children the estimator is the luminance of the radiance the
+// scene's integrator returns along a ray through a uniformly random point of
+// the film (Nori's test cameras are 1 x 1), sampleCount rays per scene;
+// scene references follow the BSDF ones.
 #pragma once
 
 #include "renderer/scene/scene_node.h"

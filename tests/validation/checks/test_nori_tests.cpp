@@ -5,6 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
+
 using namespace wb;
 using namespace wb::checks;
 
@@ -43,4 +47,47 @@ TEST(NoriTests, TTestFileComparesMeansWithReferences) {
     root->props.remove("references");
     root->props.set("references", std::string("0.5, 0.5"));
     EXPECT_THROW(run_nori_test(*root, 1), InputError);
+}
+
+// Scene ttests: four integrators on an analytic scene whose pixel radiance is
+// 0.5 (tests/validation/checks/data/ttest-scene.xml explains why).
+TEST(NoriTests, SceneTTestRendersRaysThroughTheCamera) {
+    const auto root = parse_scene_file(data("ttest-scene.xml"));
+    const std::vector<CheckRecord> records = run_nori_test(*root, 1);
+    ASSERT_EQ(records.size(), 4u);
+    for (const CheckRecord& r : records) {
+        EXPECT_EQ(r.kind, "ttest");
+        EXPECT_EQ(r.samples, 20000u);
+        EXPECT_TRUE(r.passed) << r.name << ": " << r.reason;
+        EXPECT_GT(r.dof, 0) << r.name;  // the estimators have variance: a real test
+    }
+    EXPECT_NE(records[0].name.find("path_mis"), std::string::npos) << records[0].name;
+    EXPECT_NE(records[3].name.find("Whitted"), std::string::npos) << records[3].name;
+
+    // 20 % off is caught for every integrator (path_mats, BSDF sampling only,
+    // has a standard error of 0.02 at 20 000 rays).
+    root->props.remove("references");
+    root->props.set("references", std::string("0.6, 0.6, 0.6, 0.6"));
+    for (const CheckRecord& r : run_nori_test(*root, 1)) EXPECT_FALSE(r.passed) << r.name;
+}
+
+TEST(NoriTests, SceneTTestIsDeterministicPerSeed) {
+    const auto root = parse_scene_file(data("ttest-scene-wrong.xml"));
+    const std::vector<CheckRecord> a = run_nori_test(*root, 7), b = run_nori_test(*root, 7), c = run_nori_test(*root, 8);
+    ASSERT_EQ(a.size(), 1u);
+    EXPECT_FALSE(a[0].passed);
+    EXPECT_EQ(a[0].statistic, b[0].statistic);
+    EXPECT_NE(a[0].statistic, c[0].statistic);
+}
+
+// `warpbench test` exits 0 when every test passes and 1 when one fails.
+TEST(NoriTests, TestCommandExitCodes) {
+    auto run = [](const std::string& file) {
+        const std::string command = std::string("'") + WARPBENCH_CLI + "' test '" + data(file) + "' > /dev/null 2>&1";
+        const int status = std::system(command.c_str());
+        return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    };
+    EXPECT_EQ(run("ttest-scene.xml"), 0);
+    EXPECT_EQ(run("ttest-bsdf.xml"), 0);
+    EXPECT_EQ(run("ttest-scene-wrong.xml"), 1);
 }

@@ -107,9 +107,11 @@ void write_outputs(const fs::path& exr, const RenderResult& result, const Render
 }
 
 int run_render(const RenderArguments& args) {
-    const fs::path output = output_path(args);
+    // The scene first: a bad one must not leave an output directory behind.
     std::unique_ptr<Scene> scene = load_scene(args.scene, parse_defines(args.defines));
     if (!args.integrator.empty()) scene->set_integrator(create_integrator(args.integrator));
+    // Then the output, before the render: an unwritable place fails early.
+    const fs::path output = output_path(args);
     const RenderOptions options = render_options(args, *scene);
     std::optional<ErrorLog> error_log;
     if (!args.error_log.empty()) error_log.emplace(args.error_log, args.reference);

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "renderer/core/log.h"
+#include "renderer/scene/scene.h"
 
 #include <gtest/gtest.h>
 
@@ -36,16 +37,36 @@ inline std::string write_file(const std::string& name, const std::string& conten
 inline std::string source_path(const std::string& relative) { return std::string(WARPBENCH_SOURCE_DIR) + "/" + relative; }
 
 // Runs f, expecting an InputError whose message contains `substring` and
-// whose line is `line` (0: any line).
+// whose line is `line` (0: any line); returns the file it names.
 template <typename F>
-void expect_input_error(F&& f, const std::string& substring, int line = 0) {
+std::string expect_input_error(F&& f, const std::string& substring, int line = 0) {
     try {
         f();
         ADD_FAILURE() << "expected an InputError containing '" << substring << "'";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find(substring), std::string::npos) << "message: " << e.what();
         if (line > 0) EXPECT_EQ(e.line(), line) << "message: " << e.what();
+        return e.file();
     }
+    return {};
+}
+
+// How far expect_scene_error takes a scene file.
+enum class SceneStage { Parse, Build };
+
+// Writes `xml` to `name` in the temporary directory, parses it (and builds
+// the scene), and expects an InputError naming that file, containing
+// `substring`, on line `line` (0: any line).
+inline void expect_scene_error(const std::string& name, const std::string& xml, const std::string& substring, int line,
+                               SceneStage stage = SceneStage::Build, const SceneDefines& defines = {}) {
+    const std::string path = write_file(name, xml);
+    const std::string named = expect_input_error(
+        [&] {
+            if (stage == SceneStage::Parse) parse_scene_file(path, defines);
+            else load_scene(path, defines);
+        },
+        substring, line);
+    EXPECT_EQ(named, path) << "the error must name the scene file";
 }
 
 // Collects warnings for the lifetime of the object.

@@ -176,73 +176,77 @@ TEST(LoadMitsuba, PropertyTypesAndVectorForms) {
 }
 
 TEST(LoadMitsuba, RejectsMalformedXmlWithItsLine) {
-    expect_input_error([] { parse("bad_xml.xml", mitsuba("<integrator type=\"depth\">\n</sensor>")); }, "malformed XML", 3);
+    expect_scene_error("bad_xml.xml", mitsuba("<integrator type=\"depth\">\n</sensor>"),
+                       "malformed XML", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsUnknownTagsAndTypes) {
-    expect_input_error([] { parse("tag.xml", mitsuba("<integrator type=\"depth\"/>\n<medium type=\"x\"/>")); },
-                       "unknown element <medium>", 3);
-    expect_input_error([] { parse("stype.xml", mitsuba("<shape type=\"disk\"/>")); },
-                       "unknown <shape> type 'disk': expected obj, rectangle, cube or sphere", 2);
-    expect_input_error([] { parse("itype.xml", mitsuba("<integrator type=\"bdpt\"/>")); }, "unknown <integrator> type 'bdpt'", 2);
-    expect_input_error([] { parse("spectrum.xml", mitsuba("<shape type=\"cube\">\n<spectrum name=\"x\" value=\"1\"/>\n</shape>")); },
-                       "unknown element <spectrum>", 3);
-    expect_input_error([] { parse("ttag.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<shear/></transform></shape>")); },
-                       "unknown transform element <shear>", 3);
+    expect_scene_error("tag.xml", mitsuba("<integrator type=\"depth\"/>\n<medium type=\"x\"/>"),
+                       "unknown element <medium>", 3, SceneStage::Parse);
+    expect_scene_error("stype.xml", mitsuba("<shape type=\"disk\"/>"),
+                       "unknown <shape> type 'disk': expected obj, rectangle, cube or sphere", 2, SceneStage::Parse);
+    expect_scene_error("itype.xml", mitsuba("<integrator type=\"bdpt\"/>"),
+                       "unknown <integrator> type 'bdpt'", 2, SceneStage::Parse);
+    expect_scene_error("spectrum.xml", mitsuba("<shape type=\"cube\">\n<spectrum name=\"x\" value=\"1\"/>\n</shape>"),
+                       "unknown element <spectrum>", 3, SceneStage::Parse);
+    expect_scene_error("ttag.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<shear/></transform></shape>"),
+                       "unknown transform element <shear>", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsMisplacedObjects) {
-    expect_input_error([] { parse("film.xml", mitsuba("<film type=\"hdrfilm\"/>")); }, "<film> is not allowed inside <scene>", 2);
-    expect_input_error([] { parse("area.xml", mitsuba("<emitter type=\"area\"/>")); }, "area emitter belongs inside a <shape>", 2);
-    expect_input_error([] { parse("point.xml", mitsuba("<shape type=\"cube\">\n  <emitter type=\"point\"/></shape>")); },
-                       "point and constant emitters directly inside <scene>", 3);
-    expect_input_error([] { parse("default.xml", mitsuba("<shape type=\"cube\">\n<default name=\"a\" value=\"1\"/></shape>")); },
-                       "<default> belongs directly inside <scene>", 3);
+    expect_scene_error("film.xml", mitsuba("<film type=\"hdrfilm\"/>"),
+                       "<film> is not allowed inside <scene>", 2, SceneStage::Parse);
+    expect_scene_error("area.xml", mitsuba("<emitter type=\"area\"/>"),
+                       "area emitter belongs inside a <shape>", 2, SceneStage::Parse);
+    expect_scene_error("point.xml", mitsuba("<shape type=\"cube\">\n  <emitter type=\"point\"/></shape>"),
+                       "point and constant emitters directly inside <scene>", 3, SceneStage::Parse);
+    expect_scene_error("default.xml", mitsuba("<shape type=\"cube\">\n<default name=\"a\" value=\"1\"/></shape>"),
+                       "<default> belongs directly inside <scene>", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsBadReferencesAndIds) {
-    expect_input_error([] { parse("ref.xml", mitsuba("<shape type=\"cube\">\n    <ref id=\"nothing\"/>\n</shape>")); },
-                       "<ref id=\"nothing\"/> refers to an unknown id", 3);
-    expect_input_error([] { parse("dup.xml", mitsuba("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>")); },
-                       "the id 'a' is used twice", 3);
-    expect_input_error([] { parse("badref.xml", mitsuba("<shape type=\"cube\" id=\"c\"/>\n<shape type=\"cube\"><ref id=\"c\"/></shape>")); },
-                       "<ref> is not allowed inside <shape>", 3);
+    expect_scene_error("ref.xml", mitsuba("<shape type=\"cube\">\n    <ref id=\"nothing\"/>\n</shape>"),
+                       "<ref id=\"nothing\"/> refers to an unknown id", 3, SceneStage::Parse);
+    expect_scene_error("dup.xml", mitsuba("<bsdf type=\"diffuse\" id=\"a\"/>\n<bsdf type=\"diffuse\" id=\"a\"/>"),
+                       "the id 'a' is used twice", 3, SceneStage::Parse);
+    expect_scene_error("badref.xml", mitsuba("<shape type=\"cube\" id=\"c\"/>\n<shape type=\"cube\"><ref id=\"c\"/></shape>"),
+                       "<ref> is not allowed inside <shape>", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsBadValues) {
-    expect_input_error([] { parse("int.xml", mitsuba("<integrator type=\"path\">\n<integer name=\"max_depth\" value=\"2.5\"/></integrator>")); },
-                       "cannot parse '2.5' in <integer>: expected an integer", 3);
-    expect_input_error([] { parse("float.xml", mitsuba("<shape type=\"sphere\">\n<float name=\"radius\" value=\"abc\"/></shape>")); },
-                       "expected numbers separated by commas or spaces", 3);
-    expect_input_error([] { parse("nan.xml", mitsuba("<shape type=\"sphere\">\n\n<float name=\"radius\" value=\"nan\"/></shape>")); },
-                       "cannot parse 'nan'", 4);
-    expect_input_error([] { parse("bool.xml", mitsuba("<shape type=\"cube\">\n<boolean name=\"flip_normals\" value=\"yes\"/></shape>")); },
-                       "expected true or false", 3);
-    expect_input_error([] { parse("rgb.xml", mitsuba("<bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" value=\"1 2\"/></bsdf>")); },
-                       "expected three numbers (r, g, b) or one", 3);
-    expect_input_error([] { parse("vec.xml", mitsuba("<emitter type=\"point\">\n<point name=\"position\"/></emitter>")); },
-                       "<point> needs value=\"x, y, z\" or x=, y=, z= attributes", 3);
-    expect_input_error([] { parse("matrix.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<matrix value=\"1 2 3\"/></transform></shape>")); },
-                       "expected 16 numbers", 3);
-    expect_input_error([] { parse("scale0.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<scale value=\"0\"/></transform></shape>")); },
-                       "factors must be non-zero", 3);
-    expect_input_error([] { parse("lookat.xml", mitsuba("<sensor type=\"perspective\"><transform name=\"to_world\">\n<lookat origin=\"0,0,0\" target=\"0,0,0\"/></transform></sensor>")); },
-                       "<lookat> needs a target different from its origin", 3);
-    expect_input_error([] { parse("rotate.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<rotate x=\"1\"/></transform></shape>")); },
-                       "<rotate> needs the attribute 'angle'", 3);
+    expect_scene_error("int.xml", mitsuba("<integrator type=\"path\">\n<integer name=\"max_depth\" value=\"2.5\"/></integrator>"),
+                       "cannot parse '2.5' in <integer>: expected an integer", 3, SceneStage::Parse);
+    expect_scene_error("float.xml", mitsuba("<shape type=\"sphere\">\n<float name=\"radius\" value=\"abc\"/></shape>"),
+                       "expected numbers separated by commas or spaces", 3, SceneStage::Parse);
+    expect_scene_error("nan.xml", mitsuba("<shape type=\"sphere\">\n\n<float name=\"radius\" value=\"nan\"/></shape>"),
+                       "cannot parse 'nan'", 4, SceneStage::Parse);
+    expect_scene_error("bool.xml", mitsuba("<shape type=\"cube\">\n<boolean name=\"flip_normals\" value=\"yes\"/></shape>"),
+                       "expected true or false", 3, SceneStage::Parse);
+    expect_scene_error("rgb.xml", mitsuba("<bsdf type=\"diffuse\">\n<rgb name=\"reflectance\" value=\"1 2\"/></bsdf>"),
+                       "expected three numbers (r, g, b) or one", 3, SceneStage::Parse);
+    expect_scene_error("vec.xml", mitsuba("<emitter type=\"point\">\n<point name=\"position\"/></emitter>"),
+                       "<point> needs value=\"x, y, z\" or x=, y=, z= attributes", 3, SceneStage::Parse);
+    expect_scene_error("matrix.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<matrix value=\"1 2 3\"/></transform></shape>"),
+                       "expected 16 numbers", 3, SceneStage::Parse);
+    expect_scene_error("scale0.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<scale value=\"0\"/></transform></shape>"),
+                       "factors must be non-zero", 3, SceneStage::Parse);
+    expect_scene_error("lookat.xml", mitsuba("<sensor type=\"perspective\"><transform name=\"to_world\">\n<lookat origin=\"0,0,0\" target=\"0,0,0\"/></transform></sensor>"),
+                       "<lookat> needs a target different from its origin", 3, SceneStage::Parse);
+    expect_scene_error("rotate.xml", mitsuba("<shape type=\"cube\"><transform name=\"to_world\">\n<rotate x=\"1\"/></transform></shape>"),
+                       "<rotate> needs the attribute 'angle'", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsMissingAttributesAndDuplicateProperties) {
-    expect_input_error([] { parse("type.xml", mitsuba("<shape/>")); }, "<shape> needs the attribute 'type'", 2);
-    expect_input_error([] { parse("name.xml", mitsuba("<shape type=\"cube\">\n<float value=\"1\"/></shape>")); },
-                       "<float> needs the attribute 'name'", 3);
-    expect_input_error([] { parse("twice.xml", mitsuba("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\"/>\n<float name=\"radius\" value=\"2\"/></shape>")); },
-                       "property 'radius' is specified twice", 4);
+    expect_scene_error("type.xml", mitsuba("<shape/>"), "<shape> needs the attribute 'type'", 2, SceneStage::Parse);
+    expect_scene_error("name.xml", mitsuba("<shape type=\"cube\">\n<float value=\"1\"/></shape>"),
+                       "<float> needs the attribute 'name'", 3, SceneStage::Parse);
+    expect_scene_error("twice.xml", mitsuba("<shape type=\"sphere\">\n<float name=\"radius\" value=\"1\"/>\n<float name=\"radius\" value=\"2\"/></shape>"),
+                       "property 'radius' is specified twice", 4, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, RejectsUndefinedParameters) {
-    expect_input_error([] { parse("param.xml", mitsuba("<integrator type=\"path\">\n<integer name=\"max_depth\" value=\"$depth\"/></integrator>")); },
-                       "undefined parameter '$depth'", 3);
+    expect_scene_error("param.xml", mitsuba("<integrator type=\"path\">\n<integer name=\"max_depth\" value=\"$depth\"/></integrator>"),
+                       "undefined parameter '$depth'", 3, SceneStage::Parse);
 }
 
 TEST(LoadMitsuba, SubstitutesParametersInAnyAttribute) {
@@ -255,7 +259,7 @@ TEST(LoadMitsuba, SubstitutesParametersInAnyAttribute) {
 }
 
 TEST(ParseScene, RejectsUnknownRootAndMissingFile) {
-    expect_input_error([] { parse("root.xml", "<world/>\n"); }, "unknown root element <world>", 1);
+    expect_scene_error("root.xml", "<world/>\n", "unknown root element <world>", 1, SceneStage::Parse);
     expect_input_error([] { parse_scene_file((temp_dir() / "does_not_exist.xml").string()); }, "cannot open the scene file");
 }
 

@@ -198,21 +198,25 @@ TEST(LoadNori, ConvertsCamelCaseNames) {
 }
 
 TEST(LoadNori, RejectsBadInput) {
-    expect_input_error([] { parse("n_xml.xml", nori("<mesh type=\"obj\">\n<mesh>")); }, "malformed XML");
-    expect_input_error([] { parse("n_tag.xml", nori("<mesh type=\"obj\">\n<texture type=\"x\"/></mesh>")); },
-                       "unknown element <texture>", 3);
-    expect_input_error([] { parse("n_type.xml", nori("\n<mesh type=\"ply\"/>")); }, "unknown <mesh> type 'ply': expected obj or sphere", 3);
-    expect_input_error([] { parse("n_itype.xml", nori("<integrator type=\"photon\"/>")); }, "unknown <integrator> type 'photon'", 2);
-    expect_input_error([] { parse("n_emit.xml", nori("<emitter type=\"area\"/>")); }, "<emitter> is not allowed inside <scene>", 2);
-    expect_input_error([] { parse("n_etype.xml", nori("<mesh type=\"obj\">\n<emitter type=\"point\"/></mesh>")); },
-                       "unknown <emitter> type 'point'", 3);
-    expect_input_error([] { parse("n_rgb.xml", nori("<mesh type=\"obj\">\n<rgb name=\"a\" value=\"1\"/></mesh>")); },
-                       "unknown element <rgb>", 3);
-    expect_input_error([] { parse("n_color.xml", nori("<mesh type=\"obj\"><bsdf type=\"diffuse\">\n<color name=\"albedo\" value=\"0.5, x, 0.5\"/></bsdf></mesh>")); },
-                       "cannot parse '0.5, x, 0.5' in <color>", 3);
-    expect_input_error([] { parse("n_test.xml", "<test type=\"ztest\"/>"); }, "unknown <test> type 'ztest': expected chi2test or ttest", 1);
-    expect_input_error([] { parse("n_twice.xml", nori("<camera type=\"perspective\">\n<integer name=\"width\" value=\"1\"/>\n<integer name=\"width\" value=\"2\"/></camera>")); },
-                       "property 'width' is specified twice", 4);
-    expect_input_error([] { parse("n_rot.xml", nori("<mesh type=\"obj\"><transform name=\"toWorld\">\n<rotate axis=\"0,0,0\" angle=\"3\"/></transform></mesh>")); },
-                       "<rotate> needs a non-zero axis", 3);
+    expect_scene_error("n_xml.xml", nori("<mesh type=\"obj\">\n<mesh>"), "malformed XML", 0, SceneStage::Parse);
+    expect_scene_error("n_tag.xml", nori("<mesh type=\"obj\">\n<texture type=\"x\"/></mesh>"),
+                       "unknown element <texture>", 3, SceneStage::Parse);
+    expect_scene_error("n_type.xml", nori("\n<mesh type=\"ply\"/>"),
+                       "unknown <mesh> type 'ply': expected obj or sphere", 3, SceneStage::Parse);
+    expect_scene_error("n_itype.xml", nori("<integrator type=\"photon\"/>"),
+                       "unknown <integrator> type 'photon'", 2, SceneStage::Parse);
+    expect_scene_error("n_emit.xml", nori("<emitter type=\"area\"/>"),
+                       "<emitter> is not allowed inside <scene>", 2, SceneStage::Parse);
+    expect_scene_error("n_etype.xml", nori("<mesh type=\"obj\">\n<emitter type=\"point\"/></mesh>"),
+                       "unknown <emitter> type 'point'", 3, SceneStage::Parse);
+    expect_scene_error("n_rgb.xml", nori("<mesh type=\"obj\">\n<rgb name=\"a\" value=\"1\"/></mesh>"),
+                       "unknown element <rgb>", 3, SceneStage::Parse);
+    expect_scene_error("n_color.xml", nori("<mesh type=\"obj\"><bsdf type=\"diffuse\">\n<color name=\"albedo\" value=\"0.5, x, 0.5\"/></bsdf></mesh>"),
+                       "cannot parse '0.5, x, 0.5' in <color>", 3, SceneStage::Parse);
+    expect_scene_error("n_test.xml", "<test type=\"ztest\"/>",
+                       "unknown <test> type 'ztest': expected chi2test or ttest", 1, SceneStage::Parse);
+    expect_scene_error("n_twice.xml", nori("<camera type=\"perspective\">\n<integer name=\"width\" value=\"1\"/>\n<integer name=\"width\" value=\"2\"/></camera>"),
+                       "property 'width' is specified twice", 4, SceneStage::Parse);
+    expect_scene_error("n_rot.xml", nori("<mesh type=\"obj\"><transform name=\"toWorld\">\n<rotate axis=\"0,0,0\" angle=\"3\"/></transform></mesh>"),
+                       "<rotate> needs a non-zero axis", 3, SceneStage::Parse);
 }

@@ -101,60 +101,59 @@ TEST(SceneBuild, WarnsAboutUnusedProperties) {
 
 TEST(SceneBuild, RejectsBadCameras) {
     const std::string shapes = "<shape type=\"cube\"/>";
-    expect_input_error([&] { load("fov0.xml", scene_with(shapes, "", "<float name=\"fov\" value=\"0\"/>")); },
+    expect_scene_error("fov0.xml", scene_with(shapes, "", "<float name=\"fov\" value=\"0\"/>"),
                        "fov 0 is invalid: expected degrees strictly between 0 and 180", 4);
-    expect_input_error([&] { load("fov180.xml", scene_with(shapes, "", "<float name=\"fov\" value=\"180\"/>")); },
+    expect_scene_error("fov180.xml", scene_with(shapes, "", "<float name=\"fov\" value=\"180\"/>"),
                        "fov 180 is invalid", 4);
-    expect_input_error([&] { load("near.xml", scene_with(shapes, "", "<float name=\"near_clip\" value=\"-1\"/>")); },
+    expect_scene_error("near.xml", scene_with(shapes, "", "<float name=\"near_clip\" value=\"-1\"/>"),
                        "near_clip -1 is invalid", 4);
-    expect_input_error([&] { load("far.xml", scene_with(shapes, "", "<float name=\"far_clip\" value=\"0.001\"/>")); },
+    expect_scene_error("far.xml", scene_with(shapes, "", "<float name=\"far_clip\" value=\"0.001\"/>"),
                        "far_clip 0.001 is invalid", 4);
-    expect_input_error([&] { load("axis.xml", scene_with(shapes, "", "<string name=\"fov_axis\" value=\"z\"/>")); },
+    expect_scene_error("axis.xml", scene_with(shapes, "", "<string name=\"fov_axis\" value=\"z\"/>"),
                        "unknown fov_axis 'z'", 4);
-    expect_input_error([&] { load("fovtype.xml", scene_with(shapes, "", "<string name=\"fov\" value=\"wide\"/>")); },
+    expect_scene_error("fovtype.xml", scene_with(shapes, "", "<string name=\"fov\" value=\"wide\"/>"),
                        "property 'fov' has type string, expected float", 4);
-    expect_input_error([&] { load("res0.xml", scene_with(shapes, "<integer name=\"width\" value=\"0\"/>")); },
+    expect_scene_error("res0.xml", scene_with(shapes, "<integer name=\"width\" value=\"0\"/>"),
                        "film width 0 is invalid: expected 1 to 16384 pixels", 7);
-    expect_input_error([&] { load("reshuge.xml", scene_with(shapes, "<integer name=\"width\" value=\"20000\"/>")); },
+    expect_scene_error("reshuge.xml", scene_with(shapes, "<integer name=\"width\" value=\"20000\"/>"),
                        "film width 20000 is invalid", 7);
-    expect_input_error([&] { load("restype.xml", scene_with(shapes, "<float name=\"width\" value=\"20.5\"/>")); },
+    expect_scene_error("restype.xml", scene_with(shapes, "<float name=\"width\" value=\"20.5\"/>"),
                        "property 'width' has type float, expected integer", 7);
 }
 
 TEST(SceneBuild, RejectsBadSampler) {
     std::string xml = scene_with("<shape type=\"cube\"/>");
     xml.replace(xml.find("value=\"3\""), 9, "value=\"0\"");
-    expect_input_error([&] { load("spp0.xml", xml); }, "sample_count 0 is invalid", 6);
+    expect_scene_error("spp0.xml", xml, "sample_count 0 is invalid", 6);
 }
 
 TEST(SceneBuild, RejectsBadShapes) {
-    expect_input_error([] { load("radius.xml", scene_with("<shape type=\"sphere\">\n<float name=\"radius\" value=\"-2\"/></shape>")); },
+    expect_scene_error("radius.xml", scene_with("<shape type=\"sphere\">\n<float name=\"radius\" value=\"-2\"/></shape>"),
                        "sphere radius -2 is invalid: expected a positive finite number", 12);
-    expect_input_error([] { load("nofile.xml", scene_with("<shape type=\"obj\"/>")); },
-                       "missing required property 'filename'", 11);
-    expect_input_error([] { load("missing.xml", scene_with("<shape type=\"obj\">\n<string name=\"filename\" value=\"nope.obj\"/></shape>")); },
+    expect_scene_error("nofile.xml", scene_with("<shape type=\"obj\"/>"), "missing required property 'filename'", 11);
+    expect_scene_error("missing.xml", scene_with("<shape type=\"obj\">\n<string name=\"filename\" value=\"nope.obj\"/></shape>"),
                        "cannot open the mesh file", 12);
-    expect_input_error([] { load("skew.xml", scene_with("<shape type=\"sphere\"><transform name=\"to_world\">\n<scale x=\"2\"/></transform></shape>")); },
+    expect_scene_error("skew.xml", scene_with("<shape type=\"sphere\"><transform name=\"to_world\">\n<scale x=\"2\"/></transform></shape>"),
                        "may only translate, rotate and scale uniformly", 11);
-    expect_input_error([] { load("twobsdf.xml", scene_with("<shape type=\"cube\"><bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/></shape>")); },
+    expect_scene_error("twobsdf.xml", scene_with("<shape type=\"cube\"><bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/></shape>"),
                        "a second bsdf", 12);
-    expect_input_error([] { load("badbsdf.xml", scene_with("<shape type=\"cube\">\n<bsdf type=\"velvet\"/></shape>")); },
+    expect_scene_error("badbsdf.xml", scene_with("<shape type=\"cube\">\n<bsdf type=\"velvet\"/></shape>"),
                        "unknown bsdf type 'velvet'", 12);
 }
 
 TEST(SceneBuild, RejectsBadEmitters) {
-    expect_input_error([] { load("norad.xml", scene_with("<shape type=\"cube\">\n<emitter type=\"area\"/></shape>")); },
+    expect_scene_error("norad.xml", scene_with("<shape type=\"cube\">\n<emitter type=\"area\"/></shape>"),
                        "missing required property 'radiance'", 12);
-    expect_input_error([] { load("negrad.xml", scene_with("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" value=\"1, -1, 1\"/></emitter></shape>")); },
+    expect_scene_error("negrad.xml", scene_with("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" value=\"1, -1, 1\"/></emitter></shape>"),
                        "emitter 'radiance' must be finite and non-negative", 12);
 }
 
 TEST(SceneBuild, RejectsScenesWithoutOrWithTwoSensors) {
-    expect_input_error([] { load("nosensor.xml", "<scene version=\"3.0.0\">\n<integrator type=\"normals\"/>\n</scene>\n"); },
+    expect_scene_error("nosensor.xml", "<scene version=\"3.0.0\">\n<integrator type=\"normals\"/>\n</scene>\n",
                        "the scene has no sensor: expected exactly one", 1);
     std::string two = scene_with("<sensor type=\"perspective\"/>");
-    expect_input_error([&] { load("twosensors.xml", two); }, "a second sensor", 11);
-    expect_input_error([] { load("test.xml", "<test type=\"chi2test\"><bsdf type=\"diffuse\"/></test>\n"); },
+    expect_scene_error("twosensors.xml", two, "a second sensor", 11);
+    expect_scene_error("test.xml", "<test type=\"chi2test\"><bsdf type=\"diffuse\"/></test>\n",
                        "expected a scene, but the root is a test", 1);
 }
 

@@ -197,6 +197,14 @@ private:
         if (name == "dataWindow" && type == "box2i" && bytes == 16)
             check_pixel_count(int64_t(read_int32(position_ + 8)) - read_int32(position_) + 1,
                               int64_t(read_int32(position_ + 12)) - read_int32(position_ + 4) + 1, max_pixels, path_);
+        // Multi-part files size their offset tables by it; every chunk holds
+        // at least one pixel.
+        if (name == "chunkCount" && type == "int" && bytes == 4) {
+            const int64_t chunks = read_int32(position_);
+            if (chunks < 0 || chunks > max_pixels)
+                throw InputError(path_, 0, fmt::format("not a readable OpenEXR file: {} chunks: expected at most one "
+                                                       "per pixel, {}", chunks, max_pixels));
+        }
         // One tile's buffers are allocated up front, whatever the image size.
         if (type == "tiledesc" && bytes >= 8) {
             const int64_t x = read_uint32(position_), y = read_uint32(position_ + 4);

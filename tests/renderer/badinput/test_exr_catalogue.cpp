@@ -113,6 +113,13 @@ TEST(ExrCatalogue, HugeTilesAreRejectedBeforeAllocating) {
                       "tiles of 65536 x 65536 pixels");
 }
 
+// Multi-part files size their chunk offset tables by "chunkCount" (16 GB
+// for 2^31 chunks); there cannot be more chunks than pixels.
+TEST(ExrCatalogue, HugeChunkCountIsRejectedBeforeAllocating) {
+    expect_read_error(case_file("chunks.exr", with_attribute_first(small_exr(), "chunkCount", "int", 4, int32_bytes(1 << 30))),
+                      "1073741824 chunks");
+}
+
 // Found by fuzz_exr: OpenEXR reads a channel list up to its terminator,
 // whatever size it declares, so a wrong size made the pre-scan lose its
 // place and miss a 20 MB string attribute behind it.

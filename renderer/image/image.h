@@ -36,6 +36,7 @@ public:
     void set_color(int x, int y, const Color3f& c, int first = 0);
 
     float* data() { return data_.data(); }
+    size_t buffer_bytes() const { return data_.size() * sizeof(float); }
     const float* data() const { return data_.data(); }
 
     // A copy holding only the named channels, in the given order; throws

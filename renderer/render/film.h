@@ -23,6 +23,8 @@ public:
     void merge(const std::vector<const ImageBlock*>& blocks);
 
     const WeightedWelford& at(int x, int y) const { return pixels_[index(x, y)]; }
+    // Memory held by the per-pixel statistics.
+    size_t buffer_bytes() const { return pixels_.size() * sizeof(WeightedWelford); }
 
     // Channels R, G, B (the weighted means), then variance.R/G/B (variance of
     // each mean) and n_eff (effective sample count) when with_variance.

@@ -32,6 +32,8 @@ public:
     void clear();
 
     const WeightedWelford& at(int x, int y) const { return pixels_[index(x, y)]; }
+    // Memory held by the per-pixel statistics.
+    size_t buffer_bytes() const { return pixels_.size() * sizeof(WeightedWelford); }
 
 private:
     size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(size_.x()) + static_cast<size_t>(x); }

@@ -121,6 +121,11 @@ public:
     }
 
     const Film& film() const { return film_; }
+    size_t buffer_bytes() const {
+        size_t bytes = film_.buffer_bytes();
+        for (const ImageBlock& block : blocks_) bytes += block.buffer_bytes();
+        return bytes;
+    }
 
 private:
     const RenderTask& task_;
@@ -152,6 +157,7 @@ RenderResult render(const RenderTask& task, const RenderOptions& options) {
         if (options.on_pass) options.on_pass({result.spp, elapsed(), tiled.film()});
     }
     result.image = tiled.film().develop(options.with_variance);
+    result.buffer_bytes = tiled.buffer_bytes() + result.image.buffer_bytes();
     // A time-limited render is complete when its time is up, unless cancelled.
     result.partial = timed ? cancelled(options) : result.spp < options.spp;
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -57,6 +57,8 @@ struct RenderResult {
     double samples_per_second = 0;
     bool partial = false;  // cancelled before all requested samples were taken
     uint64_t invalid_samples = 0;  // NaN or infinite radiance, left out of the image
+    // Bytes of the image buffers the render held: film, tile blocks, `image`.
+    uint64_t buffer_bytes = 0;
 };
 
 // What is rendered: the film size, the reconstruction filter, and an

@@ -39,6 +39,8 @@ public:
     // all threads (for rays-per-second figures).
     uint64_t rays_traced() const;
     void reset_ray_count();
+    // The ray-query structure itself: queries through it are not counted.
+    const Accel& accel() const { return *accel_; }
 
     const Camera& camera() const { return *camera_; }
     const Integrator& integrator() const { return *integrator_; }

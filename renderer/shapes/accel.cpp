@@ -48,7 +48,7 @@ Accel::~Accel() {
     if (device_) rtcReleaseDevice(device_);
 }
 
-bool Accel::intersect(const Ray3f& ray, Intersection& its) const {
+RTCRayHit Accel::nearest_hit(const Ray3f& ray) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRayHit rayhit;
@@ -56,6 +56,16 @@ bool Accel::intersect(const Ray3f& ray, Intersection& its) const {
     rayhit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rayhit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(scene_, &context, &rayhit);
+    return rayhit;
+}
+
+float Accel::nearest_distance(const Ray3f& ray) const {
+    const RTCRayHit rayhit = nearest_hit(ray);
+    return rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID ? Infinity : rayhit.ray.tfar;
+}
+
+bool Accel::intersect(const Ray3f& ray, Intersection& its) const {
+    const RTCRayHit rayhit = nearest_hit(ray);
     if (rayhit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
     shapes_[rayhit.hit.geomID]->fill_intersection(ray, rayhit.ray.tfar, rayhit.hit.primID,
                                                   Point2f(rayhit.hit.u, rayhit.hit.v), its);

@@ -19,8 +19,13 @@ public:
     bool intersect(const Ray3f& ray, Intersection& its) const;
     // Any hit with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;
+    // Distance to the nearest hit (Infinity for none): the traversal alone,
+    // without the surface interaction, for `warpbench bench`'s ceiling.
+    float nearest_distance(const Ray3f& ray) const;
 
 private:
+    RTCRayHit nearest_hit(const Ray3f& ray) const;
+
     std::vector<const Shape*> shapes_;
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;

@@ -1,5 +1,7 @@
 #include "validation/cli/bench_command.h"
 
+#include "validation/cli/bench_render_command.h"
+
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/suite.h"
 #include "validation/checks/warp_checks.h"
@@ -12,7 +14,6 @@ namespace wb::cli {
 namespace {
 
 struct BenchOptions {
-    std::string what;
     bool skip_check = false;
     int repeats = 3;
 };
@@ -71,11 +72,13 @@ int run_bench(const BenchOptions& o) {
 
 Subcommand add_bench_command(CLI::App& app) {
     auto o = std::make_shared<BenchOptions>();
-    CLI::App* sub = app.add_subcommand("bench", "benchmarks (bench chi2)");
-    sub->add_option("what", o->what, "what to benchmark")->required()->check(CLI::IsMember({"chi2"}));
-    sub->add_flag("--skip-check", o->skip_check, "do not time `check`");
-    sub->add_option("--repeats", o->repeats, "repetitions per test (the best is printed)")->check(CLI::PositiveNumber);
-    return {sub, [o] { return run_bench(*o); }};
+    CLI::App* bench = app.add_subcommand("bench", "benchmarks: bench chi2, bench render");
+    bench->require_subcommand(1);
+    CLI::App* chi2 = bench->add_subcommand("chi2", "seconds per chi2 test and the wall time of `check`");
+    chi2->add_flag("--skip-check", o->skip_check, "do not time `check`");
+    chi2->add_option("--repeats", o->repeats, "repetitions per test (the best is printed)")->check(CLI::PositiveNumber);
+    const Subcommand render = add_bench_render_command(*bench);
+    return {bench, [o, chi2, render] { return chi2->parsed() ? run_bench(*o) : render.run(); }};
 }
 
 }  // namespace wb::cli

@@ -1,0 +1,98 @@
+// `warpbench bench render` plumbing: the rows, the skipped Mitsuba rows and
+// the memory line are printed and the exit code is right. Timing targets
+// are never checked here: they belong to the benchmark's output.
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace wb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Runs `warpbench bench render <args>` on the shipped scenes with a tiny budget.
+CliResult bench_render(const std::vector<std::string>& args) {
+    const fs::path dir = fs::temp_directory_path() / fmt::format("wb_bench_render_{}", ::getpid());
+    fs::create_directories(dir);
+    std::string command = fmt::format("'{}' bench render --seconds 0.2 --threads 2 --scenes-dir '{}/scenes'",
+                                      WARPBENCH_CLI, WARPBENCH_SOURCE_DIR);
+    for (const auto& a : args) command += fmt::format(" '{}'", a);
+    command += fmt::format(" >'{}/out.txt' 2>'{}/err.txt'", dir.string(), dir.string());
+    const int status = std::system(command.c_str());
+    CliResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir / "out.txt"), read_text(dir / "err.txt")};
+    fs::remove_all(dir);
+    return result;
+}
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+int count(const std::string& text, const std::string& part) {
+    int n = 0;
+    for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+    return n;
+}
+
+TEST(BenchRenderCommand, PrintsOurRowsTheCeilingAndMemoryWithoutMitsuba) {
+    const CliResult r = bench_render({"--no-mitsuba"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "Mitsuba rows skipped: --no-mitsuba")) << r.out;
+    EXPECT_TRUE(contains(r.out, "cbox   warpbench path")) << r.out;
+    EXPECT_TRUE(contains(r.out, "veach  warpbench path")) << r.out;
+    EXPECT_EQ(count(r.out, "ceiling: Embree rtcIntersect1"), 2) << r.out;
+    EXPECT_EQ(count(r.out, "of it (target >= 70%"), 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "peak RSS: ")) << r.out;
+    EXPECT_TRUE(contains(r.out, "image buffers + 64 MiB")) << r.out;
+    EXPECT_FALSE(contains(r.out, "llvm_ad_rgb")) << r.out;
+    EXPECT_FALSE(contains(r.out, "Mitsuba's processes")) << r.out;
+}
+
+TEST(BenchRenderCommand, MitsubaMissingSkipsOnlyItsRows) {
+    const CliResult r = bench_render({"--scenes", "cbox", "--python", "/nonexistent/python3"});
+    ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+    EXPECT_TRUE(contains(r.out, "cbox   warpbench path")) << r.out;
+    EXPECT_TRUE(contains(r.out, "mitsuba llvm_ad_rgb")) << r.out;
+    EXPECT_TRUE(contains(r.out, "mitsuba scalar_rgb")) << r.out;
+    EXPECT_EQ(count(r.out, "skipped: /nonexistent/python3 not found"), 2) << r.out;
+    EXPECT_FALSE(contains(r.out, "relMSE llvm_ad_rgb / ours")) << r.out;
+    EXPECT_EQ(count(r.out, "ceiling: Embree rtcIntersect1"), 1) << r.out;
+    EXPECT_FALSE(contains(r.out, "veach")) << r.out;
+}
+
+TEST(BenchRenderCommand, UnknownSceneIsBadInput) {
+    const CliResult r = bench_render({"--scenes", "nosuchscene", "--no-mitsuba"});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(contains(r.err, "no scene named 'nosuchscene'")) << r.err;
+}
+
+TEST(BenchCommand, ChiSquareAndRenderAreSubcommands) {
+    const fs::path out = fs::temp_directory_path() / fmt::format("wb_bench_help_{}.txt", ::getpid());
+    const int status = std::system(fmt::format("'{}' bench --help >'{}' 2>&1", WARPBENCH_CLI, out.string()).c_str());
+    const std::string help = read_text(out);
+    fs::remove(out);
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    EXPECT_TRUE(contains(help, "chi2")) << help;
+    EXPECT_TRUE(contains(help, "render")) << help;
+}
+
+}  // namespace
+}  // namespace wb

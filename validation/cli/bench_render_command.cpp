@@ -184,7 +184,7 @@ void print_memory(uint64_t image_bytes, bool ran_mitsuba) {
     fmt::print("{}: {} image buffers + 64 MiB ({:.1f} MiB)\n", peak_rss_line(image_bytes),
                within ? "within" : "EXCEEDS", budget / MiB);
     rusage children{};
-    if (ran_mitsuba && getrusage(RUSAGE_CHILDREN, &children) == 0)
+    if (ran_mitsuba && getrusage(RUSAGE_CHILDREN, &children) == 0 && children.ru_maxrss > 0)
         fmt::print("Mitsuba's processes (not included above): peak RSS {:.1f} MiB\n", children.ru_maxrss * 1024 / MiB);
 }
 

@@ -34,8 +34,9 @@ std::string read_text(const fs::path& path) {
 CliResult bench_render(const std::vector<std::string>& args) {
     const fs::path dir = fs::temp_directory_path() / fmt::format("wb_bench_render_{}", ::getpid());
     fs::create_directories(dir);
-    std::string command = fmt::format("'{}' bench render --seconds 0.2 --threads 2 --scenes-dir '{}/scenes'",
-                                      WARPBENCH_CLI, WARPBENCH_SOURCE_DIR);
+    std::string command = fmt::format(
+        "'{0}' bench render --seconds 0.2 --threads 2 --scenes-dir '{1}/scenes' --mitsuba-script '{1}/scripts/mitsuba-bench'",
+        WARPBENCH_CLI, WARPBENCH_SOURCE_DIR);
     for (const auto& a : args) command += fmt::format(" '{}'", a);
     command += fmt::format(" >'{}/out.txt' 2>'{}/err.txt'", dir.string(), dir.string());
     const int status = std::system(command.c_str());

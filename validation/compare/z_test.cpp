@@ -31,6 +31,45 @@ double difference_variance(double x, double reference, double variance_x, double
     return std::max(variance_x + variance_reference, options.absolute_variance_floor + noise_floor * noise_floor);
 }
 
+// The block means of both images: colour and n_eff averaged and summed over
+// the pixels of each block (clipped at the image border); the variance of a
+// mean of m independent pixel means is the sum of their variances over m^2.
+struct BlockImages {
+    Image test, reference, test_variance, reference_variance, test_samples, reference_samples;
+};
+
+// Mean: the block's mean value; VarianceOfMean: the variance of that mean
+// from the pixels' variances; Sum: e.g. sample counts.
+enum class Reduce { Mean, VarianceOfMean, Sum };
+
+Image reduce_blocks(const Image& image, int block, Reduce reduce) {
+    const int width = (image.width() + block - 1) / block, height = (image.height() + block - 1) / block;
+    Image out(width, height, image.channels());
+    for (int by = 0; by < height; ++by)
+        for (int bx = 0; bx < width; ++bx) {
+            const int x0 = bx * block, y0 = by * block;
+            const int x1 = std::min(x0 + block, image.width()), y1 = std::min(y0 + block, image.height());
+            const double m = double((x1 - x0) * (y1 - y0));
+            for (int c = 0; c < image.channel_count(); ++c) {
+                double total = 0;
+                for (int y = y0; y < y1; ++y)
+                    for (int x = x0; x < x1; ++x) total += image.at(x, y, c);
+                const double divisor = reduce == Reduce::Sum ? 1.0 : reduce == Reduce::Mean ? m : m * m;
+                out.at(bx, by, c) = float(total / divisor);
+            }
+        }
+    return out;
+}
+
+BlockImages block_images(const ImagePair& images, int block) {
+    return {reduce_blocks(images.test, block, Reduce::Mean),
+            reduce_blocks(images.reference, block, Reduce::Mean),
+            reduce_blocks(images.test_variance, block, Reduce::VarianceOfMean),
+            reduce_blocks(images.reference_variance, block, Reduce::VarianceOfMean),
+            reduce_blocks(images.test_samples, block, Reduce::Sum),
+            reduce_blocks(images.reference_samples, block, Reduce::Sum)};
+}
+
 std::string failure_reason(const ZTestResult& r, const ZTestOptions& options) {
     if (r.nonfinite > 0) return fmt::format("{} pixel-channels are NaN or infinite", r.nonfinite);
     return fmt::format("only {:.3f} % of pixel-channels pass (need {:.2f} %): {} rejected at p < {:.3g}",
@@ -40,21 +79,26 @@ std::string failure_reason(const ZTestResult& r, const ZTestOptions& options) {
 }  // namespace
 
 ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
+    const int block = std::max(options.block_size, 1);
+    const BlockImages b = block == 1 ? BlockImages{images.test, images.reference, images.test_variance,
+                                                   images.reference_variance, images.test_samples,
+                                                   images.reference_samples}
+                                     : block_images(images, block);
     ZTestResult r;
-    r.pixel_channels = 3 * images.pixel_count();
+    r.pixel_channels = 3 * size_t(b.test.width()) * size_t(b.test.height());
     r.significance = sidak_level(options.alpha, double(r.pixel_channels));
     r.p_values = Image(images.width(), images.height(), RgbChannels);
     r.z = Image(images.width(), images.height(), RgbChannels);
-    for (int y = 0; y < images.height(); ++y)
-        for (int x = 0; x < images.width(); ++x)
+    for (int y = 0; y < b.test.height(); ++y)
+        for (int x = 0; x < b.test.width(); ++x)
             for (int c = 0; c < 3; ++c) {
-                const double test = images.test.at(x, y, c), reference = images.reference.at(x, y, c);
+                const double test = b.test.at(x, y, c), reference = b.reference.at(x, y, c);
                 double z = std::numeric_limits<double>::quiet_NaN();
                 if (std::isfinite(test)) {
-                    double variance_test = images.test_variance.at(x, y, c);
-                    double variance_reference = images.reference_variance.at(x, y, c);
-                    share_sample_variance(variance_test, images.test_samples.at(x, y, 0), variance_reference,
-                                          images.reference_samples.at(x, y, 0));
+                    double variance_test = b.test_variance.at(x, y, c);
+                    double variance_reference = b.reference_variance.at(x, y, c);
+                    share_sample_variance(variance_test, b.test_samples.at(x, y, 0), variance_reference,
+                                          b.reference_samples.at(x, y, 0));
                     const double variance =
                         difference_variance(test, reference, variance_test, variance_reference, options);
                     z = (test - reference) / std::sqrt(variance);
@@ -62,8 +106,11 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                     ++r.nonfinite;
                 }
                 const double p = stats::normal_two_sided(z);
-                r.p_values.at(x, y, c) = float(p);
-                r.z.at(x, y, c) = float(z);
+                for (int py = y * block; py < std::min((y + 1) * block, images.height()); ++py)
+                    for (int px = x * block; px < std::min((x + 1) * block, images.width()); ++px) {
+                        r.p_values.at(px, py, c) = float(p);
+                        r.z.at(px, py, c) = float(z);
+                    }
                 r.min_p_value = std::min(r.min_p_value, p);
                 if (p < r.significance) ++r.rejected;
             }

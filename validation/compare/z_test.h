@@ -30,6 +30,15 @@ struct ZTestOptions {
     // integrator) compare to float round-off instead of dividing by zero.
     double absolute_variance_floor = 1e-10;
     double relative_noise_floor = 1e-4;
+    // Compare the means of block_size x block_size pixel blocks instead of
+    // single pixels (1: per pixel). For estimators whose pixel values rest on
+    // a handful of rare samples (BSDF sampling of a small light), neither the
+    // pixel mean is near normal nor its variance estimate usable -- a pixel
+    // whose samples all missed reports 0 +- 0. The mean of a block holds
+    // block_size^2 times as many samples, so the central limit theorem
+    // applies again; see docs/validation.md, "Heavy-tailed pixels". Blocks
+    // of at most 8 still locate a 16x16 defect.
+    int block_size = 1;
 };
 
 struct ZTestResult {
@@ -41,7 +50,8 @@ struct ZTestResult {
     double min_p_value = 1;
     bool passed = true;
     std::string reason;  // empty when passed
-    // Per pixel and channel (R, G, B): the p-value, and z itself.
+    // Per pixel and channel (R, G, B): the p-value, and z itself (with
+    // blocks, every pixel shows its block's).
     Image p_values, z;
 };
 

@@ -29,7 +29,8 @@ namespace {
 
 const std::set<std::string> CaseKeys{"name",          "scene",      "integrator", "spp",        "seconds",
                                      "seed",          "reference",  "reference_spp", "against", "alpha",
-                                     "pass_fraction", "max_relmse", "progressive", "defines"};
+                                     "pass_fraction", "max_relmse", "progressive", "defines",
+                                     "block"};
 const std::set<std::string> AgainstKeys{"integrator", "spp", "seconds", "seed"};
 
 // Reads one suite entry, reporting errors against the suite file.
@@ -51,6 +52,8 @@ public:
         c.progressive = merged.value("progressive", false);
         c.thresholds.alpha = number_of(merged, "alpha", name, c.thresholds.alpha);
         c.thresholds.required_pass_fraction = number_of(merged, "pass_fraction", name, c.thresholds.required_pass_fraction);
+        c.thresholds.block_size = static_cast<int>(number_of(merged, "block", name, 1));
+        if (c.thresholds.block_size < 1) fail(name, "\"block\" must be at least 1");
         if (merged.contains("max_relmse")) c.max_relmse = number_of(merged, "max_relmse", name, 0);
         if (merged.contains("defines")) {
             for (const auto& [key, value] : merged["defines"].items()) {

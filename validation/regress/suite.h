@@ -13,7 +13,9 @@
 // A case either has a reference image or is a cross-integrator case
 // ("against"): two renders of one scene compared with the same test. Paths
 // are relative to the suite file. Any case key may also appear in
-// "defaults" (seed, alpha, pass_fraction, max_relmse, progressive, defines).
+// "defaults" (seed, alpha, pass_fraction, max_relmse, progressive, defines,
+// block: compare the means of block x block pixel blocks, see
+// compare::ZTestOptions::block_size).
 #pragma once
 
 #include "renderer/scene/scene.h"

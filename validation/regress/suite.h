@@ -13,7 +13,9 @@
 // A case either has a reference image or is a cross-integrator case
 // ("against"): two renders of one scene compared with the same test. Paths
 // are relative to the suite file. Any case key may also appear in
-// "defaults" (seed, alpha, pass_fraction, max_relmse, progressive, defines).
+// "defaults" (seed, alpha, pass_fraction, max_relmse, progressive, defines,
+// block: compare the means of block x block pixel blocks, see
+// compare::ZTestOptions::block_size).
 #pragma once
 
 #include "renderer/scene/scene.h"
@@ -65,6 +67,8 @@ struct Suite {
 
 // Throws InputError naming the file and the offending case or key.
 Suite load_suite(const std::string& path);
+// The same from the file's text; `path` names it in errors and anchors its paths.
+Suite parse_suite(const std::string& text, const std::string& path);
 
 // Case names become file and CTest names: letters, digits, '.', '_', '-'.
 bool is_valid_case_name(const std::string& name);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -55,8 +56,9 @@ public:
         c.progressive = boolean_of(merged, "progressive", name);
         c.thresholds.alpha = number_of(merged, "alpha", name, c.thresholds.alpha);
         c.thresholds.required_pass_fraction = number_of(merged, "pass_fraction", name, c.thresholds.required_pass_fraction);
-        c.thresholds.block_size = static_cast<int>(number_of(merged, "block", name, 1));
-        if (c.thresholds.block_size < 1) fail(name, "\"block\" must be at least 1");
+        const uint32_t block = count_of(merged, "block", name, 1);
+        if (block < 1 || block > uint32_t(std::numeric_limits<int>::max())) fail(name, "\"block\" must be at least 1");
+        c.thresholds.block_size = static_cast<int>(block);
         if (merged.contains("max_relmse")) c.max_relmse = number_of(merged, "max_relmse", name, 0);
         if (merged.contains("defines")) {
             if (!merged["defines"].is_object()) fail(name, "\"defines\" must be an object of strings");

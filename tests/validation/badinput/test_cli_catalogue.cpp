@@ -155,6 +155,8 @@ std::vector<SuiteCase> suite_cases() {
         {"string_alpha", one_case(base + R"("spp": 4, "alpha": "0.01")"), 0, "case 'a': \"alpha\" must be a non-negative number"},
         {"progressive_not_bool", one_case(base + R"("spp": 4, "progressive": "yes")"), 0,
          "case 'a': \"progressive\" must be true or false"},
+        {"huge_block", one_case(base + R"("spp": 4, "block": 1e12)"), 0, "case 'a': \"block\" must be a whole number below 2^32"},
+        {"zero_block", one_case(base + R"("spp": 4, "block": 0)"), 0, "case 'a': \"block\" must be at least 1"},
         {"defines_not_object", one_case(base + R"("spp": 4, "defines": [1])"), 0, "case 'a': \"defines\" must be an object"},
         {"defaults_not_object", R"({"defaults": 5, "cases": []})", 0, "\"defaults\" must be an object"},
         {"defaults_name", R"({"defaults": {"name": "x"}, "cases": []})", 0, "\"defaults\" cannot set \"name\""},

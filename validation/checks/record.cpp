@@ -26,6 +26,25 @@ std::string xml_escape(const std::string& s) {
     return out;
 }
 
+// Four significant digits, whole numbers without a decimal point: the
+// heatmaps need no more, and the JSON of a full run stays a few MB.
+nlohmann::json rounded(const std::vector<double>& values) {
+    nlohmann::json out = nlohmann::json::array();
+    for (double v : values) {
+        if (!std::isfinite(v)) {
+            out.push_back(nullptr);
+            continue;
+        }
+        const double scale = v == 0 ? 1.0 : std::pow(10.0, 3 - std::floor(std::log10(std::abs(v))));
+        const double r = std::round(v * scale) / scale;
+        if (r == std::trunc(r) && std::abs(r) < 1e15)
+            out.push_back(static_cast<int64_t>(r));
+        else
+            out.push_back(r);
+    }
+    return out;
+}
+
 }  // namespace
 
 CheckRecord chi2_record(const std::string& name, const stats::Chi2Result& r) {
@@ -39,6 +58,7 @@ CheckRecord chi2_record(const std::string& name, const stats::Chi2Result& r) {
     c.samples = r.samples;
     c.seconds = r.seconds;
     c.reason = r.reason;
+    c.histogram = {r.res_x, r.res_y, r.observed, r.expected, r.domain};
     return c;
 }
 
@@ -53,7 +73,7 @@ RunSummary summarize(const std::vector<CheckRecord>& records) {
 }
 
 nlohmann::json to_json(const CheckRecord& r) {
-    return {{"name", r.name},
+    nlohmann::json j{{"name", r.name},
             {"kind", r.kind},
             {"expected", r.expected},
             {"passed", r.passed},
@@ -63,6 +83,12 @@ nlohmann::json to_json(const CheckRecord& r) {
             {"samples", r.samples},
             {"seconds", r.seconds},
             {"reason", r.reason}};
+    if (r.histogram.complete())
+        j["histogram"] = {{"res", {r.histogram.res_x, r.histogram.res_y}},
+                          {"observed", rounded(r.histogram.observed)},
+                          {"expected", rounded(r.histogram.expected)},
+                          {"domain", r.histogram.domain}};
+    return j;
 }
 
 nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary) {

@@ -12,6 +12,18 @@
 
 namespace wb::checks {
 
+// A chi2 test's histograms, row-major (res_y rows of res_x cells), in
+// counts; reports draw them as observed/expected/difference heatmaps.
+struct Chi2Histogram {
+    int res_x = 0, res_y = 0;
+    std::vector<double> observed, expected;
+    std::string domain;  // what the grid covers (Domain::name)
+    // Both grids present (a test that failed early may lack the expected).
+    bool complete() const {
+        return !observed.empty() && observed.size() == size_t(res_x) * size_t(res_y) && expected.size() == observed.size();
+    }
+};
+
 struct CheckRecord {
     std::string name;
     std::string kind;               // "chi2", "ttest", "consistency", "stability"
@@ -23,6 +35,7 @@ struct CheckRecord {
     uint64_t samples = 0;
     double seconds = 0;
     std::string reason;
+    Chi2Histogram histogram;  // chi2 records only
 
     bool as_expected() const { return passed == (expected == "pass"); }
 };

@@ -1,6 +1,5 @@
 #include "validation/cli/diff_command.h"
 
-#include "renderer/image/exr.h"
 #include "validation/compare/comparison.h"
 #include "validation/regress/results_json.h"
 #include "validation/report/html_report.h"
@@ -20,11 +19,6 @@ struct DiffArguments {
     std::string test, reference, test_variance, reference_variance, metric, out;
     std::optional<double> fail, warn;
 };
-
-Image read_with_variance(const std::string& image, const std::string& variance) {
-    const Image color = read_exr(image).image;
-    return variance.empty() ? color : compare::with_variance(color, read_exr(variance).image, variance);
-}
 
 double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
     if (metric == "mse") return m.mse;
@@ -61,6 +55,8 @@ void write_outputs(const DiffArguments& args, const compare::ImagePair& images, 
     result.reference_label = std::filesystem::path(args.reference).filename().string();
     result.test_image = args.test;
     result.reference_image = args.reference;
+    result.test_variance_image = args.test_variance;
+    result.reference_variance_image = args.reference_variance;
     result.kind = "diff";
     regress::judge(images, result);
     const std::string index = report::write_html_report(args.out, {"", {result}}, nullptr);
@@ -70,8 +66,8 @@ void write_outputs(const DiffArguments& args, const compare::ImagePair& images, 
 int run_diff(DiffArguments args) {
     Image test, reference;
     try {
-        test = read_with_variance(args.test, args.test_variance);
-        reference = read_with_variance(args.reference, args.reference_variance);
+        test = compare::read_with_variance(args.test, args.test_variance);
+        reference = compare::read_with_variance(args.reference, args.reference_variance);
     } catch (const compare::SizeMismatch& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return DiffSizeMismatch;
@@ -106,9 +102,9 @@ Subcommand add_diff_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("diff", "Compare a test EXR with a reference EXR");
     cmd->add_option("test", args->test, "test image (EXR)")->required();
     cmd->add_option("reference", args->reference, "reference image (EXR)")->required();
-    auto* tv = cmd->add_option("--test-variance", args->test_variance, "EXR with the variance of each test pixel mean");
-    cmd->add_option("--ref-variance", args->reference_variance, "EXR with the variance of each reference pixel mean")
-        ->excludes(tv);
+    cmd->add_option("--test-variance", args->test_variance,
+                    "EXR with the variance of each test pixel mean (channels R, G, B or variance.R/G/B)");
+    cmd->add_option("--ref-variance", args->reference_variance, "EXR with the variance of each reference pixel mean");
     cmd->add_option("--metric", args->metric, "what decides: z (default with variance), relmse (default otherwise), mse, mae")
         ->check(CLI::IsMember({"relmse", "mse", "mae", "z"}));
     cmd->add_option("--out", args->out, "write the images (PNG) and a one-case report here");

@@ -1,5 +1,7 @@
 #include "validation/compare/image_pair.h"
 
+#include "renderer/image/exr.h"
+
 #include <algorithm>
 
 namespace wb::compare {
@@ -63,6 +65,11 @@ Image with_variance(const Image& color, const Image& variance, const std::string
             out.set_color(x, y, selected.color(x, y), 3);
         }
     return out;
+}
+
+Image read_with_variance(const std::string& image, const std::string& variance) {
+    const Image color = read_exr(image).image;
+    return variance.empty() ? color : with_variance(color, read_exr(variance).image, variance);
 }
 
 }  // namespace wb::compare

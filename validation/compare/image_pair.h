@@ -46,4 +46,10 @@ Image samples_of(const Image& image);
 // (for --test-variance / --ref-variance files).
 Image with_variance(const Image& color, const Image& variance, const std::string& variance_name);
 
+// An EXR, with the variance of its pixel means taken from a second EXR when
+// `variance` names one (channels R, G, B or variance.R/G/B); otherwise the
+// file as it is. Throws InputError, SizeMismatch for a variance file of
+// another size.
+Image read_with_variance(const std::string& image, const std::string& variance = "");
+
 }  // namespace wb::compare

@@ -1,14 +1,13 @@
 #include "validation/compare/z_test.h"
 
 #include "validation/stats/normal.h"
+#include "validation/stats/special_functions.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace wb::compare {
-
-double sidak_level(double alpha, double tests) { return -std::expm1(std::log1p(-alpha) / std::max(tests, 1.0)); }
 
 namespace {
 
@@ -42,7 +41,7 @@ std::string failure_reason(const ZTestResult& r, const ZTestOptions& options) {
 ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
     ZTestResult r;
     r.pixel_channels = 3 * images.pixel_count();
-    r.significance = sidak_level(options.alpha, double(r.pixel_channels));
+    r.significance = stats::sidak_significance(options.alpha, double(r.pixel_channels));
     r.p_values = Image(images.width(), images.height(), RgbChannels);
     r.z = Image(images.width(), images.height(), RgbChannels);
     for (int y = 0; y < images.height(); ++y)

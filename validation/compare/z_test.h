@@ -47,9 +47,4 @@ struct ZTestResult {
 
 ZTestResult z_test(const ImagePair& images, const ZTestOptions& options = {});
 
-// Per-test significance keeping the family-wise error rate at `alpha` over
-// `tests` independent tests: 1 - (1 - alpha)^(1/tests), written with
-// expm1/log1p so that it stays accurate for millions of tests.
-double sidak_level(double alpha, double tests);
-
 }  // namespace wb::compare

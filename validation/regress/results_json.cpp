@@ -63,7 +63,9 @@ json case_to_json(const CaseResult& c, const fs::path& base) {
             {"efficiency", number(c.efficiency)},
             {"convergence", convergence},
             {"test_image", relative_to(base, c.test_image)},
-            {"reference_image", relative_to(base, c.reference_image)}};
+            {"reference_image", relative_to(base, c.reference_image)},
+            {"test_variance_image", relative_to(base, c.test_variance_image)},
+            {"reference_variance_image", relative_to(base, c.reference_variance_image)}};
 }
 
 CaseResult case_from_json(const json& j, const fs::path& base) {
@@ -102,6 +104,8 @@ CaseResult case_from_json(const json& j, const fs::path& base) {
         c.convergence.push_back({p.at(0).get<double>(), p.at(1).get<uint32_t>(), number_from(p.at(2))});
     c.test_image = resolved_from(base, j.value("test_image", ""));
     c.reference_image = resolved_from(base, j.value("reference_image", ""));
+    c.test_variance_image = resolved_from(base, j.value("test_variance_image", ""));
+    c.reference_variance_image = resolved_from(base, j.value("reference_variance_image", ""));
     return c;
 }
 

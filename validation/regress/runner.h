@@ -34,8 +34,11 @@ struct CaseResult {
     double pass_fraction = 0, significance = 0, min_p_value = 1;
     double efficiency = 0;
     std::vector<ConvergencePoint> convergence;
-    // EXR files of the test render and of what it was compared against.
+    // EXR files of the test render and of what it was compared against, and
+    // separate variance EXRs of either (`diff --test-variance`); empty when
+    // the images carry their variance channels.
     std::string test_image, reference_image;
+    std::string test_variance_image, reference_variance_image;
 };
 
 struct RunOptions {

@@ -14,6 +14,8 @@ std::string p_value_color(double p) {
     return fmt::format("hsl({:.0f} 60% 55%)", 130.0 * (1.0 - t));
 }
 
+bool in_check_matrix(const CheckRecord& record) { return record.kind == "chi2" || record.expected == "fail"; }
+
 namespace {
 
 // Numbers sort numerically, anything else lexically.
@@ -26,17 +28,42 @@ bool value_less(const std::string& a, const std::string& b) {
 }
 using ValueSet = std::set<std::string, decltype(&value_less)>;
 
-// Records without parameters are listed one per row under this key.
-const std::string ListKey = "check";
-
 struct Entry {
     size_t index;
-    CheckName name;
+    std::map<std::string, std::string> parameters;
+    std::string label;  // the row label of a record listed on its own
 };
 
-std::string joined_except(const std::map<std::string, std::string>& parameters, const std::string& column) {
+using Groups = std::map<std::string, std::vector<Entry>>;
+
+std::string first_word(const std::string& s) { return s.substr(0, s.find(' ')); }
+
+// Matrix groups by name; a group of one record (a warp without parameters,
+// one zoo bug) joins a list under the group's first word ("warp", "zoo").
+Groups matrix_groups(const CheckResults& checks) {
+    Groups named;
+    for (size_t i = 0; i < checks.records.size(); ++i) {
+        if (!in_check_matrix(checks.records[i])) continue;
+        CheckName name = parse_check_name(checks.records[i].name);
+        named[name.group].push_back({i, std::move(name.parameters), {}});
+    }
+    Groups groups;
+    for (auto& [group, entries] : named) {
+        if (entries.size() > 1) {
+            groups[group] = std::move(entries);
+            continue;
+        }
+        const std::string list = first_word(group);
+        const std::string& full = checks.records[entries[0].index].name;
+        groups[list].push_back({entries[0].index, {}, full.size() > list.size() ? full.substr(list.size() + 1) : full});
+    }
+    return groups;
+}
+
+std::string row_label(const Entry& e, const std::string& column) {
+    if (!e.label.empty()) return e.label;
     std::string out;
-    for (const auto& [key, value] : parameters)
+    for (const auto& [key, value] : e.parameters)
         if (key != column) out += (out.empty() ? "" : " ") + key + "=" + value;
     return out.empty() ? "\u2014" : out;
 }
@@ -44,24 +71,36 @@ std::string joined_except(const std::map<std::string, std::string>& parameters, 
 std::string cell(const CheckRecord& r, size_t index) {
     const std::string text = r.p_value ? fmt::format("{:.2g}", *r.p_value) : (r.passed ? "pass" : "fail");
     const std::string color = r.p_value ? p_value_color(*r.p_value) : (r.passed ? "hsl(130 60% 55%)" : "hsl(0 60% 55%)");
-    return fmt::format("<td class='cell{}' data-check='{}' style='background:{}' title='{}'>{}</td>",
-                       r.as_expected() ? "" : " unexpected", index, color, xml_escape(r.name + ": " + r.reason), text);
+    std::string classes = "cell";
+    if (!r.as_expected()) classes += " unexpected";
+    if (r.expected == "fail") classes += " zoo";
+    const std::string title = r.name + (r.expected == "fail" ? " (a planted bug: must fail)" : "") +
+                              (r.reason.empty() ? "" : ": " + r.reason);
+    return fmt::format("<td class='{}' data-check='{}' style='background:{}' title='{}'>{}</td>", classes, index, color,
+                       xml_escape(title), text);
+}
+
+// The parameter along the columns: theta when it varies, else the first
+// varying parameter; empty when nothing varies.
+std::string column_key(const std::vector<Entry>& entries, ValueSet& columns) {
+    std::map<std::string, ValueSet> values;
+    for (const Entry& e : entries)
+        for (const auto& [key, value] : e.parameters) values.try_emplace(key, &value_less).first->second.insert(value);
+    std::string column;
+    for (const auto& [key, set] : values)
+        if (set.size() > 1 && (column.empty() || key == "theta")) column = key;
+    if (!column.empty()) columns = values[column];
+    return column;
 }
 
 std::string group_matrix(const std::string& group, const std::vector<Entry>& entries,
                          const std::vector<CheckRecord>& records) {
-    std::map<std::string, ValueSet> values;
-    for (const Entry& e : entries)
-        for (const auto& [key, value] : e.name.parameters) values.try_emplace(key, &value_less).first->second.insert(value);
-    std::string column;
-    for (const auto& [key, set] : values)
-        if (set.size() > 1 && key != ListKey && (column.empty() || key == "theta")) column = key;
     ValueSet columns(&value_less);
-    if (!column.empty()) columns = values[column];
-    std::map<std::string, std::map<std::string, size_t>> rows;
+    const std::string column = column_key(entries, columns);
+    std::map<std::string, std::map<std::string, size_t>> rows;  // row label -> column value -> record
     for (const Entry& e : entries) {
-        const auto found = e.name.parameters.find(column);
-        rows[joined_except(e.name.parameters, column)][found == e.name.parameters.end() ? "" : found->second] = e.index;
+        const auto found = e.parameters.find(column);
+        rows[row_label(e, column)][found == e.parameters.end() ? "" : found->second] = e.index;
     }
     size_t unexpected = 0;
     for (const Entry& e : entries) unexpected += records[e.index].as_expected() ? 0 : 1;
@@ -69,7 +108,7 @@ std::string group_matrix(const std::string& group, const std::vector<Entry>& ent
                                    "<table class='matrix'><tr><th class='name'>{}</th>",
                                    xml_escape(group), entries.size(),
                                    unexpected ? fmt::format(", <b style='color:var(--fail)'>{} unexpected</b>", unexpected) : "",
-                                   column.empty() ? "" : xml_escape("parameters \\ " + column));
+                                   column.empty() ? "" : xml_escape("parameters \u2193  " + column + " \u2192"));
     if (column.empty()) html += "<th>p</th>";
     for (const std::string& c : columns) html += fmt::format("<th>{}</th>", xml_escape(c));
     html += "</tr>";
@@ -88,18 +127,35 @@ std::string group_matrix(const std::string& group, const std::vector<Entry>& ent
 }  // namespace
 
 std::string check_matrices_html(const CheckResults& checks) {
-    std::map<std::string, std::vector<Entry>> groups;
-    for (size_t i = 0; i < checks.records.size(); ++i) {
-        CheckName name = parse_check_name(checks.records[i].name);
-        // Records without parameters (warps, one-off checks) share one table per kind.
-        if (name.parameters.empty()) {
-            name.parameters[ListKey] = name.group;
-            name.group = checks.records[i].kind.empty() ? "checks" : checks.records[i].kind;
-        }
-        groups[name.group].push_back({i, std::move(name)});
-    }
     std::string html = "<div class='check-groups'>";
-    for (const auto& [group, entries] : groups) html += group_matrix(group, entries, checks.records);
+    for (const auto& [group, entries] : matrix_groups(checks)) html += group_matrix(group, entries, checks.records);
+    return html + "</div>";
+}
+
+std::string check_counts_html(const CheckResults& checks) {
+    struct Count {
+        size_t total = 0, as_expected = 0;
+        double seconds = 0;
+    };
+    std::map<std::string, Count> groups;
+    std::string unexpected;
+    for (const CheckRecord& r : checks.records) {
+        if (in_check_matrix(r)) continue;
+        Count& c = groups[parse_check_name(r.name).group];
+        ++c.total;
+        c.as_expected += r.as_expected() ? 1 : 0;
+        c.seconds += r.seconds;
+        if (!r.as_expected())
+            unexpected += fmt::format("<li>{} <span class='reason'>{}</span></li>", xml_escape(r.name), xml_escape(r.reason));
+    }
+    if (groups.empty()) return "";
+    std::string html = "<div class='panel'><h3>Other checks <span class='muted'>(counted, not drawn)</span></h3>"
+                       "<table class='counts'><tr><th class='name'>group</th><th>checks</th><th>as expected</th><th>seconds</th></tr>";
+    for (const auto& [group, c] : groups)
+        html += fmt::format("<tr class='{}'><td class='name'>{}</td><td>{}</td><td>{}</td><td>{:.2f}</td></tr>",
+                            c.as_expected == c.total ? "" : "row-fail", xml_escape(group), c.total, c.as_expected, c.seconds);
+    html += "</table>";
+    if (!unexpected.empty()) html += "<h3>Unexpected</h3><ul>" + unexpected + "</ul>";
     return html + "</div>";
 }
 

@@ -4,6 +4,7 @@
 #include "validation/compare/comparison.h"
 #include "validation/compare/false_color.h"
 #include "validation/regress/text_file.h"
+#include "validation/report/check_data.h"
 #include "validation/report/check_matrix.h"
 #include "validation/report/junit.h"
 #include "validation/report/report_assets.h"
@@ -83,7 +84,8 @@ CaseFiles write_case_files(const fs::path& directory, const CaseResult& c) {
     if (c.test_image.empty() || c.reference_image.empty() || !fs::exists(c.test_image) || !fs::exists(c.reference_image))
         return files;
     try {
-        const Image test = read_exr(c.test_image).image, reference = read_exr(c.reference_image).image;
+        const Image test = compare::read_with_variance(c.test_image, c.test_variance_image);
+        const Image reference = compare::read_with_variance(c.reference_image, c.reference_variance_image);
         const compare::ImagePair images(test, reference, c.test_image, c.reference_image);
         const compare::Comparison comparison = compare::compare(images, c.thresholds);
         files.png_directory = "cases/" + c.name;
@@ -138,36 +140,53 @@ std::string check_summary(const CheckResults* checks) {
     return html + "<p><a href='#checks'>matrices \u2192</a></p></div>";
 }
 
-// Per scene: relMSE against time, efficiency bars and the equal-time table.
+// The speed of each integrator: 1 / (relMSE * seconds) and relMSE at equal time.
+std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
+    double equal_time = INFINITY;
+    for (const CaseResult* c : cases)
+        if (c->seconds > 0) equal_time = std::min(equal_time, c->seconds);
+    std::vector<double> at;
+    for (const CaseResult* c : cases) at.push_back(regress::relmse_at(c->convergence, equal_time));
+    double best = INFINITY;
+    for (double v : at)
+        if (v > 0) best = std::min(best, v);
+    std::string html = fmt::format("<div class='panel'><h3>Equal time: {:.3g} s</h3><table><tr><th class='name'>case</th>"
+                                   "<th class='name'>integrator</th><th>relMSE</th><th>\u00d7 best</th><th>efficiency</th></tr>",
+                                   equal_time);
+    for (size_t i = 0; i < cases.size(); ++i)
+        html += fmt::format("<tr><td class='name'><span style='color:{}'>\u25a0</span> {}</td><td class='name'>{}</td>"
+                            "<td>{}</td><td>{}</td><td>{}</td></tr>",
+                            series_color(i), xml_escape(cases[i]->name), xml_escape(cases[i]->integrator), number(at[i]),
+                            std::isfinite(best) && at[i] > 0 ? number(at[i] / best) : "n/a", number(cases[i]->efficiency));
+    return html + "</table><p class='muted'>relMSE each case reaches after the shortest render time, read off its "
+                  "log (log-log interpolation; beyond it along 1/t). Efficiency 1 / (relMSE \u00b7 s) of the full "
+                  "render: higher is better, and twice the efficiency reaches the same error in half the time.</p></div>";
+}
+
+// Per scene: relMSE against time, efficiency bars and the equal-time table,
+// over the cases with a reference (a cross case's relMSE includes the noise
+// of the other render, so it says nothing about speed).
 std::string speed_section(const regress::SuiteResult& results) {
     std::map<std::string, std::vector<const CaseResult*>> scenes;
     for (const CaseResult& c : results.cases)
-        if (c.verdict != Verdict::Error) scenes[fs::path(c.scene).filename().string()].push_back(&c);
+        if (c.verdict != Verdict::Error && c.kind != "cross") scenes[fs::path(c.scene).filename().string()].push_back(&c);
     std::string html;
     for (const auto& [scene, cases] : scenes) {
         std::vector<PlotSeries> series;
         std::vector<Bar> bars;
-        double equal_time = INFINITY;
         for (const CaseResult* c : cases) {
             series.push_back({c->name, c->convergence});
             bars.push_back({c->name, c->efficiency, c->verdict == Verdict::Pass});
-            if (c->seconds > 0) equal_time = std::min(equal_time, c->seconds);
         }
-        html += fmt::format("<h3>{}</h3><div class='scene-plots'>{}{}", xml_escape(scene),
+        html += fmt::format("<h3>{} <span class='muted'>({} case{})</span></h3><div class='scene-plots'>{}{}{}</div>",
+                            xml_escape(scene), cases.size(), cases.size() == 1 ? "" : "s",
                             convergence_plot_svg("relMSE against time (log-log)", series),
-                            bar_chart_svg("efficiency 1 / (relMSE \u00b7 s)", "1/s", bars));
-        html += fmt::format("<div class='panel'><h3>Equal time: {:.3g} s</h3><table><tr><th class='name'>case</th>"
-                            "<th>relMSE</th><th>\u00d7 best</th></tr>", equal_time);
-        std::vector<double> at;
-        for (const CaseResult* c : cases) at.push_back(regress::relmse_at(c->convergence, equal_time));
-        const double best = *std::min_element(at.begin(), at.end());
-        for (size_t i = 0; i < cases.size(); ++i)
-            html += fmt::format("<tr><td class='name'><span style='color:{}'>\u25a0</span> {}</td><td>{}</td><td>{}</td></tr>",
-                                series_color(i), xml_escape(cases[i]->name), number(at[i]),
-                                best > 0 ? number(at[i] / best) : "n/a");
-        html += "</table><p class='muted'>relMSE interpolated (log-log) at the shortest render time.</p></div></div>";
+                            bar_chart_svg("efficiency 1 / (relMSE \u00b7 s)", "1/s", bars), equal_time_table(cases));
     }
-    return html.empty() ? "<p class='muted'>No cases rendered.</p>" : html;
+    if (html.empty()) return "<p class='muted'>No case with a reference was rendered.</p>";
+    return "<p class='muted'>Cases with <code>\"progressive\": true</code> render 1, 2, 4, \u2026 spp (or 1/16 \u2026 1 "
+           "of their time) and log relMSE against seconds: an unbiased estimator follows the dashed 1/t slope; a "
+           "flattening curve means bias. Other cases give one point.</p>" + html;
 }
 
 std::string metrics_table(const CaseResult& c) {
@@ -210,7 +229,7 @@ std::string case_article(const CaseResult& c, const CaseFiles& files) {
     return html + "</div></div></article>";
 }
 
-std::string client_data(const regress::SuiteResult& results, const CheckResults* checks) {
+std::string client_data(const regress::SuiteResult& results, const nlohmann::json& check_cells) {
     nlohmann::json palettes;
     for (const auto& [key, palette] : {std::pair{"sequential", compare::Palette::Sequential}, std::pair{"diverging", compare::Palette::Diverging}}) {
         nlohmann::json stops = nlohmann::json::array();
@@ -221,17 +240,15 @@ std::string client_data(const regress::SuiteResult& results, const CheckResults*
     for (const CaseResult& c : results.cases)
         cases[c.name] = {{"verdict", regress::verdict_name(c.verdict)}, {"reference_label", c.reference_label},
                          {"significance", c.significance}};
-    nlohmann::json records = nlohmann::json::array();
-    if (checks)
-        for (const CheckRecord& r : checks->records)
-            records.push_back({{"name", r.name}, {"kind", r.kind}, {"expected", r.expected}, {"passed", r.passed},
-                               {"p_value", r.p_value ? nlohmann::json(*r.p_value) : nlohmann::json(nullptr)},
-                               {"statistic", r.statistic ? nlohmann::json(*r.statistic) : nlohmann::json(nullptr)},
-                               {"dof", r.dof}, {"samples", r.samples}, {"reason", r.reason}, {"histogram", r.histogram}});
-    std::string text = nlohmann::json{{"palettes", palettes}, {"cases", cases}, {"checks", records}}.dump();
-    // Keep "</script>" inside strings from closing the element.
-    for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 2)) text.replace(at, 2, "<\\/");
-    return text;
+    return script_safe(nlohmann::json{{"palettes", palettes}, {"cases", cases}, {"checks", check_cells}}.dump());
+}
+
+std::string checks_section(const CheckResults& checks) {
+    return "<p class='muted'>Each cell is one chi-square test of a sampling routine against its density, coloured by "
+           "its p-value <span class='legend-bar'></span> (\u2265 0.1 green \u2192 \u2264 1e-6 red). Outlined cells "
+           "are unexpected; dashed cells are planted bugs (the zoo), which must fail. Click a cell for its "
+           "observed, expected and difference histograms.</p>" +
+           check_matrices_html(checks) + check_counts_html(checks);
 }
 
 std::string timestamp() {
@@ -267,12 +284,11 @@ std::string write_html_report(const std::string& directory, const regress::Suite
     html += fmt::format("<h2 id='speed'>Speed against error</h2>{}", speed_section(results));
     html += fmt::format("<h2 id='cases'>Cases</h2>{}", articles);
     html += "<h2 id='checks'>Checks</h2>";
-    html += checks ? "<p class='muted'>p-value <span class='legend-bar'></span> 0.1 \u2192 1e-6; outlined cells are unexpected; "
-                     "click a cell for its histograms.</p>" + check_matrices_html(*checks)
-                   : "<p class='muted'>No check results.</p>";
+    html += checks ? checks_section(*checks) : "<p class='muted'>No check results (pass --check FILE from `warpbench check --json FILE`).</p>";
     html += "</main><div id='modal' hidden><div class='dialog'><button class='close' type='button'>close</button><div class='body'></div></div></div>\n";
     html += fmt::format("<script>window.WB_DATA = {{}}; window.WB = {};</script>\n{}<script>{}</script></body></html>\n",
-                        client_data(results, checks), scripts, ReportScript);
+                        client_data(results, checks ? write_check_data(dir, *checks) : nlohmann::json::object()), scripts,
+                        ReportScript);
     const std::string index = (dir / "index.html").string();
     regress::write_text_file(index, html);
     return index;

@@ -65,7 +65,11 @@ std::string check_suite(const CheckResults& checks) {
 }  // namespace
 
 std::string junit_xml(const regress::SuiteResult& regress, const CheckResults* checks) {
-    std::string xml = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"warpbench\">\n";
+    const size_t tests = regress.cases.size() + (checks ? checks->records.size() : 0);
+    const size_t failures = regress.count(regress::Verdict::Fail) + (checks ? checks->unexpected() : 0);
+    std::string xml = fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                                  "<testsuites name=\"warpbench\" tests=\"{}\" failures=\"{}\" errors=\"{}\">\n",
+                                  tests, failures, regress.count(regress::Verdict::Error));
     xml += regress_suite(regress);
     if (checks) xml += check_suite(*checks);
     return xml + "</testsuites>\n";

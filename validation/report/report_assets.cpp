@@ -2,6 +2,11 @@
 
 namespace wb::report {
 
+std::string script_safe(std::string text) {
+    for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 2)) text.replace(at, 2, "<\\/");
+    return text;
+}
+
 const char* const ReportStyle = R"CSS(
 :root { --bg:#15171c; --panel:#1e2129; --panel2:#262a34; --text:#e4e6eb; --muted:#9aa1ad; --line:#343947;
         --pass:#3fb950; --fail:#f85149; --error:#d29922; --accent:#4e9af1; }
@@ -66,8 +71,12 @@ table.metrics td { text-align:right; } table.metrics td:first-child { color:var(
 #modal { position:fixed; inset:0; background:rgba(0,0,0,.6); display:flex; align-items:center; justify-content:center; z-index:10; }
 #modal[hidden] { display:none; }
 #modal .dialog { background:var(--panel); border:1px solid var(--line); border-radius:10px; padding:16px 18px; max-width:94vw; max-height:92vh; overflow:auto; }
-#modal .heatmaps { display:flex; gap:14px; flex-wrap:wrap; margin-top:10px; }
-#modal .heatmaps canvas { image-rendering: pixelated; width:280px; border-radius:4px; display:block; }
+#modal .heatmaps { display:grid; grid-template-columns:repeat(2, auto); gap:14px 22px; margin-top:10px; }
+#modal figure { margin:0; } #modal figcaption { color:var(--muted); font-size:12px; margin-bottom:4px; }
+#modal canvas.heat { image-rendering: pixelated; border-radius:3px; display:block; cursor:crosshair; }
+#modal canvas.heat-bar { height:10px; display:block; margin-top:6px; border-radius:2px; }
+#modal .heat-ticks { display:flex; justify-content:space-between; width:300px; font-size:11px; color:var(--muted); }
+.matrix td.cell.zoo { border-style:dashed; border-color:var(--muted); }
 #modal button.close { float:right; }
 .muted { color:var(--muted); }
 )CSS";
@@ -270,31 +279,77 @@ class Viewer {
   }
 }
 
-function heatmap(title, values, w, h, stops, range) {
-  const canvas = el('canvas'), [lo, hi] = range;
+// One chi2 histogram as a heatmap (row 0 on top, as the grid is stored)
+// with its colour bar; hovering a cell shows every map's value there.
+function heatmap(title, values, w, h, stops, range, ticks, onHover) {
+  const canvas = el('canvas', {class: 'heat'}), [lo, hi] = range, width = 300;
   paint(canvas, w, h, (i) => paletteColor(stops, (values[i] - lo) / (hi - lo || 1)));
-  canvas.style.height = (280 * h / w) + 'px';
-  const bar = el('canvas'); paintBar(bar, stops); bar.style.width = '280px'; bar.style.height = '8px';
-  return el('div', {}, el('div', {class: 'muted'}, `${title}  [${fmt(lo)}, ${fmt(hi)}]`), canvas, bar);
+  canvas.style.width = width + 'px'; canvas.style.height = Math.round(width * h / w) + 'px';
+  canvas.addEventListener('mousemove', (e) => {
+    const r = canvas.getBoundingClientRect();
+    const x = Math.floor((e.clientX - r.left) / r.width * w), y = Math.floor((e.clientY - r.top) / r.height * h);
+    if (x >= 0 && y >= 0 && x < w && y < h) onHover(x, y);
+  });
+  const bar = el('canvas', {class: 'heat-bar'}); paintBar(bar, stops); bar.style.width = width + 'px';
+  const labels = el('div', {class: 'heat-ticks'}, ...ticks.map((t) => el('span', {}, t)));
+  return el('figure', {class: 'heat-figure'}, el('figcaption', {}, title), canvas, bar, labels);
+}
+
+function histogramMaps(hist, readout) {
+  const [w, h] = hist.res, obs = hist.observed, exp = hist.expected;
+  const diff = obs.map((o, i) => o - exp[i]);
+  // Pearson residuals: the terms whose squares sum to the chi2 statistic.
+  const residual = obs.map((o, i) => exp[i] > 0 ? (o - exp[i]) / Math.sqrt(exp[i]) : 0);
+  const top = Math.max(...obs, ...exp) || 1;
+  const span = (a) => Math.max(...a.map(Math.abs)) || 1;
+  const dmax = span(diff), rmax = span(residual);
+  const hover = (x, y) => {
+    const i = y * w + x;
+    readout.textContent = `cell (${x}, ${y}):  observed ${fmt(obs[i])}   expected ${fmt(exp[i])}   ` +
+      `difference ${fmt(diff[i])}   (o \u2212 e)/\u221ae ${fmt(residual[i])}`;
+  };
+  const seq = WB.palettes.sequential, div = WB.palettes.diverging;
+  return el('div', {class: 'heatmaps'},
+    heatmap('observed counts', obs, w, h, seq, [0, top], ['0', fmt(top)], hover),
+    heatmap('expected counts', exp, w, h, seq, [0, top], ['0', fmt(top)], hover),
+    heatmap('observed \u2212 expected', diff, w, h, div, [-dmax, dmax], [fmt(-dmax), '0', fmt(dmax)], hover),
+    heatmap('(observed \u2212 expected) / \u221aexpected', residual, w, h, div, [-rmax, rmax],
+            [fmt(-rmax), '0', fmt(rmax)], hover));
+}
+
+// Loads data/checks/<index>.js once (a <script>, which works from file://).
+function withHistogram(index, file, done, failed) {
+  const cache = window.WB_CHECK_DATA || {};
+  if (cache[index]) return done(cache[index]);
+  const script = el('script', {src: file});
+  script.addEventListener('load', () => (window.WB_CHECK_DATA || {})[index] ? done(window.WB_CHECK_DATA[index]) : failed());
+  script.addEventListener('error', failed);
+  document.head.append(script);
 }
 
 function openCheck(index) {
   const r = WB.checks[index], body = document.querySelector('#modal .body');
+  if (!r) return;
+  const verdict = r.expected === 'fail' ? (r.passed ? 'planted bug NOT caught' : 'planted bug caught')
+                                        : (r.passed ? 'passed' : 'FAILED');
   body.replaceChildren(el('h3', {}, r.name),
-    el('div', {}, `${r.kind} \u2014 expected ${r.expected}, ${r.passed ? 'passed' : 'failed'}; p = ${fmt(r.p_value)}, statistic ${fmt(r.statistic)}, dof ${r.dof}, ${r.samples} samples`),
+    el('div', {}, `${r.kind}: ${verdict}; p = ${fmt(r.p_value)}, statistic ${fmt(r.statistic)}, ${r.dof} degrees of freedom, ${r.samples} samples`),
     el('div', {class: 'reason'}, r.reason || ''));
-  const hist = r.histogram;
-  if (hist && hist.res && hist.observed && hist.expected) {
-    const [w, h] = hist.res, diff = hist.observed.map((o, i) => o - hist.expected[i]);
-    const top = Math.max(...hist.observed, ...hist.expected);
-    body.append(el('div', {class: 'heatmaps'},
-      heatmap('observed', hist.observed, w, h, WB.palettes.sequential, [0, top]),
-      heatmap('expected', hist.expected, w, h, WB.palettes.sequential, [0, top]),
-      heatmap('observed \u2212 expected', diff, w, h, WB.palettes.diverging, robustRange(diff, true))));
-  } else {
-    body.append(el('p', {class: 'muted'}, 'This record carries no histograms (run `warpbench check` with histogram output to see them).'));
+  const modal = document.getElementById('modal');
+  modal.hidden = false;
+  if (!r.histogram) {
+    body.append(el('p', {class: 'muted'}, 'This record carries no histograms (only chi2 tests that ran to the end have them).'));
+    return;
   }
-  document.getElementById('modal').hidden = false;
+  const status = el('p', {class: 'muted'}, 'loading histograms\u2026');
+  body.append(status);
+  withHistogram(index, r.histogram, (hist) => {
+    const readout = el('div', {class: 'readout'}, 'move the pointer over a map for the cell values');
+    status.textContent = `${hist.res[0]} \u00d7 ${hist.res[1]} cells over the ${hist.domain || 'domain'} ` +
+      '(columns: first coordinate, rows: second); the two maps on the right use a symmetric range around 0.';
+    body.append(histogramMaps(hist, readout), readout);
+    modal.setAttribute('data-histogram', String(index));
+  }, () => { status.textContent = 'could not load ' + r.histogram; console.error('missing ' + r.histogram); });
 }
 
 function start() {
@@ -303,10 +358,13 @@ function start() {
     if (!data) { root.append(el('p', {class: 'muted'}, 'no image data for this case')); continue; }
     new Viewer(root, data, WB.cases[name]);
   }
-  for (const cell of document.querySelectorAll('td.cell')) cell.addEventListener('click', () => openCheck(Number(cell.dataset.check)));
+  for (const cell of document.querySelectorAll('td.cell')) cell.addEventListener('click', () => openCheck(cell.dataset.check));
   const modal = document.getElementById('modal');
   modal.addEventListener('click', (e) => { if (e.target === modal || e.target.classList.contains('close')) modal.hidden = true; });
   document.addEventListener('keydown', (e) => { if (e.key === 'Escape') modal.hidden = true; });
+  // index.html#check-17 opens that record (links, and the headless tests).
+  const linked = /^#check-(\d+)$/.exec(location.hash);
+  if (linked) openCheck(linked[1]);
   document.body.setAttribute('data-wb-ready', '1');
 }
 start();

@@ -2,7 +2,12 @@
 // folder opens from disk with no network and no build step.
 #pragma once
 
+#include <string>
+
 namespace wb::report {
+
+// Keeps "</script>" inside strings from closing an inline script element.
+std::string script_safe(std::string text);
 
 extern const char* const ReportStyle;
 // Runs first: records script errors and console.error calls in the DOM

@@ -1,6 +1,7 @@
 #include "validation/compare/comparison.h"
 #include "validation/compare/error_maps.h"
 #include "validation/stats/normal.h"
+#include "validation/stats/special_functions.h"
 
 #include "synthetic_render.h"
 
@@ -30,10 +31,12 @@ TEST(Normal, TwoSidedTails) {
     EXPECT_EQ(stats::normal_two_sided(std::nan("")), 0.0);
 }
 
-TEST(ZTest, SidakLevelKeepsFamilyWiseRate) {
-    const double level = sidak_level(0.01, 1e6);
-    EXPECT_NEAR(1.0 - std::pow(1.0 - level, 1e6), 0.01, 1e-9);
-    EXPECT_DOUBLE_EQ(sidak_level(0.05, 1), 0.05);
+// The significance is the stats module's Sidak level over all pixel-channels.
+TEST(ZTest, SignificanceIsSidakOverPixelChannels) {
+    const ZTestResult r = z_test(ImagePair(constant_image(100, 50, 0.5f), constant_image(100, 50, 0.5f)));
+    EXPECT_EQ(r.pixel_channels, 15000u);
+    EXPECT_DOUBLE_EQ(r.significance, stats::sidak_significance(0.01, 15000));
+    EXPECT_NEAR(1.0 - std::pow(1.0 - r.significance, 15000), 0.01, 1e-12);
 }
 
 TEST(Metrics, MatchPbrtDefinitions) {

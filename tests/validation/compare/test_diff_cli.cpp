@@ -46,12 +46,79 @@ TEST(DiffCli, ExitCodesFollowIdiff) {
     EXPECT_NE(r.output.find("FAILURE"), std::string::npos);
     EXPECT_TRUE(fs::exists(f.dir / "out/index.html"));
 
+    // One wild pixel: rejected, but 99.75 % of pixel-channels pass -- a warning.
+    Image one_off = read_exr(f.test.string()).image;
+    one_off.at(5, 7, 0) *= 10.0f;
+    write_exr((f.dir / "one_off.exr").string(), one_off);
+    r = run_warpbench("diff " + quoted(f.dir / "one_off.exr") + " " + quoted(f.reference));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("WARNING (z)"), std::string::npos) << r.output;
+
     EXPECT_EQ(run_warpbench("diff " + quoted(f.test) + " " + quoted(f.small)).exit_code, 3);
     EXPECT_EQ(run_warpbench("diff " + quoted(f.test) + " " + quoted(f.dir / "nowhere.exr")).exit_code, 4);
 
     // Threshold metrics: relMSE of the noisy test is about 1e-5 here.
     EXPECT_EQ(run_warpbench("diff " + quoted(f.test) + " " + quoted(f.reference) + " --metric relmse --fail 1e-9").exit_code, 2);
     EXPECT_EQ(run_warpbench("diff " + quoted(f.test) + " " + quoted(f.reference) + " --metric mae --fail 1 --warn 1e-9").exit_code, 1);
+}
+
+// Mean of the (R + G + B) of a PNG's image rows, the colour bar excluded.
+double mean_brightness(const fs::path& png, int rows) {
+    int w = 0, h = 0, n = 0;
+    unsigned char* pixels = stbi_load(png.c_str(), &w, &h, &n, 3);
+    if (!pixels) return -1;
+    double sum = 0;
+    for (int i = 0; i < 3 * w * rows; ++i) sum += pixels[i];
+    stbi_image_free(pixels);
+    return sum / (w * rows);
+}
+
+// Colour and variance in separate files, as other renderers write them.
+void write_split(const Image& image, const fs::path& color, const fs::path& variance) {
+    write_exr(color.string(), image.select(RgbChannels));
+    const Image v = image.select(VarianceChannels);
+    Image renamed(v.width(), v.height(), RgbChannels);
+    for (int y = 0; y < v.height(); ++y)
+        for (int x = 0; x < v.width(); ++x) renamed.set_color(x, y, v.color(x, y));
+    write_exr(variance.string(), renamed);
+}
+
+// --test-variance / --ref-variance feed the z-test, its verdict and the
+// p-value map of the written report.
+TEST(DiffCli, SeparateVarianceFilesDriveTheZTest) {
+    const DiffFiles f = write_files();
+    write_split(read_exr(f.test.string()).image, f.dir / "t.exr", f.dir / "t_var.exr");
+    write_split(read_exr(f.reference.string()).image, f.dir / "r.exr", f.dir / "r_var.exr");
+    const std::string pair = quoted(f.dir / "t.exr") + " " + quoted(f.dir / "r.exr");
+
+    // Without variance only float round-off is allowed: two noisy renders differ.
+    ProcessResult r = run_warpbench("diff " + pair + " --metric z --out " + quoted(f.dir / "without"));
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("no variance channels"), std::string::npos) << r.output;
+
+    const std::string variances = " --test-variance " + quoted(f.dir / "t_var.exr") + " --ref-variance " + quoted(f.dir / "r_var.exr");
+    r = run_warpbench("diff " + pair + variances + " --out " + quoted(f.dir / "with"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("PASS (z)"), std::string::npos) << r.output;
+    // Same verdict as the files that carry their variance channels.
+    EXPECT_EQ(run_warpbench("diff " + quoted(f.test) + " " + quoted(f.reference) + " --metric z").exit_code, 0);
+
+    // Both p-value maps (the diff's own and the report's) show the difference.
+    for (const char* map : {"pvalues.png", "cases/diff/pvalues.png"}) {
+        const double with = mean_brightness(f.dir / "with" / map, 64), without = mean_brightness(f.dir / "without" / map, 64);
+        ASSERT_GE(with, 0) << map;
+        EXPECT_LT(with, 0.5 * without) << map << ": the variance files must calm the p-value map";
+    }
+
+    // Only the test's variance: the reference's noise (a fifth of the
+    // total) is missing, so a few pixel-channels are rejected, yet the image
+    // passes the 99.75 % rule: a warning.
+    r = run_warpbench("diff " + pair + " --test-variance " + quoted(f.dir / "t_var.exr"));
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("WARNING (z)"), std::string::npos) << r.output;
+    // A variance file of another size is a size mismatch, a missing one a file error.
+    EXPECT_EQ(run_warpbench("diff " + pair + " --ref-variance " + quoted(f.small)).exit_code, 3);
+    EXPECT_EQ(run_warpbench("diff " + pair + " --ref-variance " + quoted(f.dir / "nowhere.exr")).exit_code, 4);
 }
 
 // The written error map is brightest where the reference was perturbed.

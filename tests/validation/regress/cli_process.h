@@ -42,6 +42,12 @@ inline std::string read_text(const std::filesystem::path& p) {
     return s.str();
 }
 
+// xmllint against the JUnit subset warpbench writes (validation/report/junit.xsd).
+inline ProcessResult validate_junit(const std::filesystem::path& file) {
+    return run_process("xmllint --noout --schema '" + std::string(WARPBENCH_SOURCE_DIR) + "/validation/report/junit.xsd' " +
+                       quoted(file));
+}
+
 // A fresh, empty directory for one test.
 inline std::filesystem::path fresh_directory(const std::string& name) {
     const auto dir = std::filesystem::temp_directory_path() / ("warpbench-test-" + name + "-" + std::to_string(::getpid()));

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include <fstream>
 
 namespace wb::testing {
@@ -25,6 +27,11 @@ fs::path write_suite(const fs::path& dir, const std::string& res_of_b = "24") {
           {{"name", "c"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 4}, {"against", {{"integrator", "normals"}, {"spp", 32}}}}}}};
     std::ofstream(dir / "suite.json") << suite.dump(2);
     return dir / "suite.json";
+}
+
+ino_t inode(const fs::path& file) {
+    struct stat s {};
+    return ::stat(file.c_str(), &s) == 0 ? s.st_ino : 0;
 }
 
 TEST(RegressCli, MissingReferenceExitsTwoNamingIt) {
@@ -56,10 +63,21 @@ TEST(RegressCli, UpdateReferencesTouchesOnlySelectedCases) {
     EXPECT_EQ(read_text(dir / "refs/b.exr"), b_before);
     EXPECT_EQ(fs::last_write_time(dir / "refs/a.exr"), a_time);
 
-    // Updating b again leaves a alone.
+    // Updating b again leaves a alone, and replaces b's files by renaming
+    // complete temporaries over them (new inodes; an in-place rewrite would
+    // keep them and could leave a torn file).
+    const ino_t a_inode = inode(dir / "refs/a.exr"), b_inode = inode(dir / "refs/b.exr");
+    const ino_t b_sidecar_inode = inode(dir / "refs/b.json");
     r = run_warpbench("regress --quiet --update-references --only '^b$' --suite " + quoted(suite));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(fs::last_write_time(dir / "refs/a.exr"), a_time);
+    EXPECT_EQ(inode(dir / "refs/a.exr"), a_inode);
+    EXPECT_NE(inode(dir / "refs/b.exr"), b_inode);
+    EXPECT_NE(inode(dir / "refs/b.json"), b_sidecar_inode);
+    const auto sidecar = nlohmann::json::parse(read_text(dir / "refs/b.json"));
+    EXPECT_EQ(sidecar.at("case"), "b");
+    EXPECT_EQ(sidecar.at("spp"), 64);
+    EXPECT_EQ(sidecar.at("width"), 24);
     for (const auto& entry : fs::directory_iterator(dir / "refs"))
         EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "temporary left behind: " << entry.path();
 }
@@ -96,7 +114,7 @@ TEST(RegressCli, ShardsMergeIntoOneReportAndValidJUnit) {
     }
     const std::string junit = read_text(dir / "junit.xml");
     EXPECT_NE(junit.find("tests=\"3\" failures=\"0\" errors=\"0\""), std::string::npos) << junit;
-    const ProcessResult lint = run_process("xmllint --noout " + quoted(dir / "junit.xml"));
+    const ProcessResult lint = validate_junit(dir / "junit.xml");
     EXPECT_EQ(lint.exit_code, 0) << lint.output;
 
     // Merging a shard twice is bad input.
@@ -116,7 +134,7 @@ TEST(RegressCli, FailingCaseExitsOne) {
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("FAIL  a"), std::string::npos) << r.output;
     EXPECT_NE(read_text(dir / "junit.xml").find("<failure message="), std::string::npos);
-    EXPECT_EQ(run_process("xmllint --noout " + quoted(dir / "junit.xml")).exit_code, 0);
+    EXPECT_EQ(validate_junit(dir / "junit.xml").exit_code, 0);
 }
 
 TEST(RegressCli, BadSuiteExitsTwo) {

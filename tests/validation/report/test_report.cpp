@@ -1,6 +1,7 @@
 // The report folder: opens in headless Chromium without script errors and
 // draws something; its check matrices and JUnit output.
 #include "renderer/image/exr.h"
+#include "validation/checks/record.h"
 #include "validation/regress/runner.h"
 #include "validation/report/check_matrix.h"
 #include "validation/report/html_report.h"
@@ -57,7 +58,8 @@ CheckResults synthetic_checks() {
             r.passed = !(std::string(alpha) == "0.1" && std::string(theta) == "80");
             r.p_value = r.passed ? 0.4 : 1e-9;
             r.reason = r.passed ? "" : "chi2 rejects";
-            r.histogram = {{"res", {4, 2}}, {"observed", {1, 2, 3, 4, 5, 6, 7, 8}}, {"expected", {1, 2, 3, 4, 5, 6, 7, 7}}};
+            r.histogram = {{"res", {4, 2}}, {"observed", {1, 2, 3, 4, 5, 6, 7, 8}}, {"expected", {1, 2, 3, 4, 5, 6, 7, 7}},
+                           {"domain", "sphere"}};
             checks.records.push_back(r);
         }
     CheckRecord warp;
@@ -79,6 +81,12 @@ ReportFixture make_report(const std::string& name) {
     return f;
 }
 
+double xpath_number(const fs::path& file, const std::string& expression) {
+    const wb::testing::ProcessResult r =
+        wb::testing::run_process("xmllint --xpath \"" + expression + "\" " + quoted(file));
+    return r.exit_code == 0 ? std::stod(r.output) : -1;
+}
+
 std::string chromium(const fs::path& profile, const std::string& arguments) {
     return "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run --disable-background-networking "
            "--disable-component-update --disable-sync --user-data-dir=" + quoted(profile) + " " + arguments;
@@ -96,6 +104,46 @@ TEST(Report, FailuresComeFirstAndEveryPartIsThere) {
     EXPECT_EQ(html.find("https://"), std::string::npos);
     EXPECT_TRUE(fs::exists(f.dir / "report/cases/biased/pvalues.png"));
     EXPECT_TRUE(fs::exists(f.dir / "report/cases/biased/error_E.png"));
+
+    // Histograms live in one script per record, not in index.html.
+    EXPECT_EQ(html.find("\"observed\""), std::string::npos);
+    EXPECT_NE(html.find("\"histogram\":\"data/checks/0.js\""), std::string::npos);
+    const std::string data = wb::testing::read_text(f.dir / "report/data/checks/0.js");
+    EXPECT_NE(data.find("WB_CHECK_DATA"), std::string::npos);
+    EXPECT_NE(data.find("\"observed\":[1,2,3,4,5,6,7,8]"), std::string::npos) << data;
+    EXPECT_FALSE(fs::exists(f.dir / "report/data/checks/6.js")) << "the warp record has no histogram";
+}
+
+// A full `warpbench check` has thousands of records: the page must stay
+// small (per-case data and histograms are separate files) and count the
+// stability records instead of drawing them.
+TEST(Report, ManyChecksKeepIndexSmall) {
+    const fs::path dir = wb::testing::fresh_directory("report-many");
+    CheckResults checks;
+    std::vector<double> cells(800, 1250.0);
+    for (int i = 0; i < 200; ++i) {
+        CheckRecord r;
+        r.name = fmt::format("bsdf roughdielectric alpha={} int_ior=1.5 theta={}", 0.01 * (i / 10 + 1), 10 * (i % 10));
+        r.kind = "chi2";
+        r.passed = true;
+        r.p_value = 0.5;
+        r.histogram = {{"res", {40, 20}}, {"observed", cells}, {"expected", cells}};
+        checks.records.push_back(r);
+    }
+    for (int i = 0; i < 3000; ++i) {
+        CheckRecord r;
+        r.name = fmt::format("stability roughdielectric alpha={} theta={}", i / 100, i % 100);
+        r.kind = "stability";
+        r.passed = i != 7;
+        r.reason = r.passed ? "" : "NaN weight";
+        checks.records.push_back(r);
+    }
+    const std::string index = write_html_report((dir / "report").string(), {"suite.json", {}}, &checks);
+    EXPECT_LT(fs::file_size(index), 200'000u);
+    const std::string html = wb::testing::read_text(index);
+    EXPECT_NE(html.find("<td class='name'>stability roughdielectric</td><td>3000</td><td>2999</td>"), std::string::npos);
+    EXPECT_NE(html.find("stability roughdielectric alpha=0 theta=7"), std::string::npos) << "unexpected records are listed";
+    EXPECT_TRUE(fs::exists(dir / "report/data/checks/199.js"));
 }
 
 TEST(Report, OpensInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
@@ -110,6 +158,16 @@ TEST(Report, OpensInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
     EXPECT_NE(dom.output.find("data-wb-ready=\"1\""), std::string::npos) << "the script did not finish";
     EXPECT_NE(dom.output.find("data-wb-errors=\"0\""), std::string::npos) << "script errors were reported";
     EXPECT_NE(dom.output.find("class=\"toolbar\""), std::string::npos) << "the viewers were not built";
+
+    // index.html#check-2 opens the failing cell's histograms, loaded from data/checks/2.js.
+    const wb::testing::ProcessResult cell = wb::testing::run_process(
+        chromium(f.dir / "profile-cell", "--dump-dom " + wb::testing::quoted(fs::path(url + "#check-2"))) + " 2>/dev/null");
+    EXPECT_NE(cell.output.find("data-histogram=\"2\""), std::string::npos) << "the histograms did not load";
+    EXPECT_NE(cell.output.find("observed \u2212 expected"), std::string::npos);
+    size_t heatmaps = 0;
+    for (size_t at = cell.output.find("class=\"heat\""); at != std::string::npos; at = cell.output.find("class=\"heat\"", at + 1)) ++heatmaps;
+    EXPECT_EQ(heatmaps, 4u) << "observed, expected, difference, residual";
+    EXPECT_NE(cell.output.find("data-wb-errors=\"0\""), std::string::npos);
 
     const fs::path shot = f.dir / "shot.png";
     const wb::testing::ProcessResult r = wb::testing::run_process(
@@ -129,7 +187,7 @@ TEST(Report, OpensInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
 TEST(Report, CheckMatrixPutsThetaAlongColumns) {
     const std::string html = check_matrices_html(synthetic_checks());
     EXPECT_NE(html.find("bsdf roughconductor"), std::string::npos);
-    EXPECT_NE(html.find("parameters \\ theta"), std::string::npos);
+    EXPECT_NE(html.find("parameters \u2193  theta \u2192"), std::string::npos);
     EXPECT_NE(html.find("<th>10</th><th>45</th><th>80</th>"), std::string::npos) << html;
     EXPECT_NE(html.find("alpha=0.1"), std::string::npos);
     EXPECT_EQ(std::count(html.begin(), html.end(), '\n'), 0);
@@ -147,9 +205,37 @@ TEST(Report, JUnitHasOneTestcasePerCaseAndCheckAndValidates) {
     EXPECT_EQ(testcases, f.results.cases.size() + f.checks.records.size());
     EXPECT_NE(xml.find("<testsuite name=\"regress\" tests=\"2\" failures=\"1\""), std::string::npos) << xml;
     EXPECT_NE(xml.find("<testsuite name=\"check\" tests=\"7\" failures=\"1\""), std::string::npos) << xml;
-    const wb::testing::ProcessResult lint = wb::testing::run_process("xmllint --noout " + quoted(file));
+    const wb::testing::ProcessResult lint = wb::testing::validate_junit(file);
     EXPECT_EQ(lint.exit_code, 0) << lint.output;
+    EXPECT_EQ(xpath_number(file, "count(//testsuite[@name='regress']/testcase)"), 2);
+    EXPECT_EQ(xpath_number(file, "count(//testsuite[@name='regress']/testcase/failure)"), 1);
+    EXPECT_EQ(xpath_number(file, "count(//testsuite[@name='check']/testcase)"), 7);
+    EXPECT_EQ(xpath_number(file, "number(/testsuites/@tests)"), 9);
     EXPECT_EQ(xml_escape("a<b & \"c\"\x01"), "a&lt;b &amp; &quot;c&quot;");
+}
+
+// The schema is not a rubber stamp: it rejects what CI readers choke on.
+TEST(Report, JUnitSchemaRejectsMalformedFiles) {
+    const fs::path dir = wb::testing::fresh_directory("report-junit-bad");
+    const auto rejects = [&](const std::string& xml) {
+        std::ofstream(dir / "bad.xml") << xml;
+        return wb::testing::validate_junit(dir / "bad.xml").exit_code != 0;
+    };
+    EXPECT_FALSE(rejects("<testsuite name='s' tests='1' failures='0'><testcase classname='c' name='n' time='0.1'/></testsuite>"));
+    EXPECT_TRUE(rejects("<testsuite name='s' tests='1' failures='0'><testcase classname='c' time='0.1'/></testsuite>"));
+    EXPECT_TRUE(rejects("<testsuite name='s' tests='-1' failures='0'/>"));
+    EXPECT_TRUE(rejects("<testsuites><testsuite name='s' tests='1' failures='1'><testcase classname='c' name='n' time='x'/></testsuite></testsuites>"));
+    EXPECT_TRUE(rejects("<testsuites/>"));
+
+    // `warpbench check --junit` writes the same subset.
+    std::vector<checks::CheckRecord> records(2);
+    records[0].name = "warp square";
+    records[0].kind = "chi2";
+    records[0].passed = true;
+    records[1].name = "bsdf <odd> & \"quoted\"";
+    records[1].kind = "chi2";
+    std::ofstream(dir / "check.xml") << checks::to_junit(records, checks::summarize(records));
+    EXPECT_EQ(wb::testing::validate_junit(dir / "check.xml").exit_code, 0) << wb::testing::read_text(dir / "check.xml");
 }
 
 TEST(Report, Base64MatchesKnownVectors) {

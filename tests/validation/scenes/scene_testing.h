@@ -12,6 +12,7 @@
 #include "renderer/image/exr.h"
 #include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
+#include "validation/stats/special_functions.h"
 
 #include <fmt/format.h>
 
@@ -56,10 +57,6 @@ struct Comparison {
 // renderer fails one of them by chance with probability of a few percent.
 inline constexpr double DefaultAlpha = 1e-3;
 
-inline double sidak_threshold(double alpha, size_t tests) {
-    return tests == 0 ? alpha : -std::expm1(std::log1p(-alpha) / static_cast<double>(tests));
-}
-
 // p-value of a difference with the given variance (exact values: variance 0).
 inline double two_sided_p(double difference, double variance) {
     if (variance <= 0.0) return difference == 0.0 ? 1.0 : 0.0;
@@ -83,7 +80,7 @@ inline Comparison compare(const Image& image, const Reference& reference, double
                     result.worst = fmt::format("pixel ({}, {}) channel {}: {} vs {}", x, y, c, image.at(x, y, c), value);
                 }
             }
-    result.threshold = sidak_threshold(alpha, result.tests);
+    result.threshold = stats::sidak_significance(alpha, static_cast<double>(result.tests));
     return result;
 }
 

@@ -60,14 +60,6 @@ Groups matrix_groups(const CheckResults& checks) {
     return groups;
 }
 
-std::string row_label(const Entry& e, const std::string& column) {
-    if (!e.label.empty()) return e.label;
-    std::string out;
-    for (const auto& [key, value] : e.parameters)
-        if (key != column) out += (out.empty() ? "" : " ") + key + "=" + value;
-    return out.empty() ? "\u2014" : out;
-}
-
 std::string cell(const CheckRecord& r, size_t index) {
     const std::string text = r.p_value ? fmt::format("{:.2g}", *r.p_value) : (r.passed ? "pass" : "fail");
     const std::string color = r.p_value ? p_value_color(*r.p_value) : (r.passed ? "hsl(130 60% 55%)" : "hsl(0 60% 55%)");
@@ -93,27 +85,54 @@ std::string column_key(const std::vector<Entry>& entries, ValueSet& columns) {
     return column;
 }
 
+// Rows in numeric order of their parameter values, key by key.
+bool row_less(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+    return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), value_less);
+}
+
 std::string group_matrix(const std::string& group, const std::vector<Entry>& entries,
                          const std::vector<CheckRecord>& records) {
     ValueSet columns(&value_less);
     const std::string column = column_key(entries, columns);
-    std::map<std::string, std::map<std::string, size_t>> rows;  // row label -> column value -> record
+    // One label column per other parameter (or "check" for a list).
+    std::set<std::string> row_keys;
+    for (const Entry& e : entries)
+        for (const auto& [key, value] : e.parameters)
+            if (key != column) row_keys.insert(key);
+    const bool list = !entries.empty() && !entries.front().label.empty();
+    std::map<std::vector<std::string>, std::map<std::string, size_t>, decltype(&row_less)> rows(&row_less);
     for (const Entry& e : entries) {
+        std::vector<std::string> label;
+        if (list) label.push_back(e.label);
+        for (const std::string& key : row_keys) {
+            const auto found = e.parameters.find(key);
+            label.push_back(found == e.parameters.end() ? "\u2014" : found->second);
+        }
         const auto found = e.parameters.find(column);
-        rows[row_label(e, column)][found == e.parameters.end() ? "" : found->second] = e.index;
+        rows[label][found == e.parameters.end() ? "" : found->second] = e.index;
     }
     size_t unexpected = 0;
     for (const Entry& e : entries) unexpected += records[e.index].as_expected() ? 0 : 1;
-    std::string html = fmt::format("<div class='panel'><h3>{} <span class='muted'>({} checks{})</span></h3>"
-                                   "<table class='matrix'><tr><th class='name'>{}</th>",
+    std::string html = fmt::format("<div class='panel'><h3>{} <span class='muted'>({} checks{})</span></h3><table class='matrix'><tr>",
                                    xml_escape(group), entries.size(),
-                                   unexpected ? fmt::format(", <b style='color:var(--fail)'>{} unexpected</b>", unexpected) : "",
-                                   column.empty() ? "" : xml_escape("parameters \u2193  " + column + " \u2192"));
-    if (column.empty()) html += "<th>p</th>";
-    for (const std::string& c : columns) html += fmt::format("<th>{}</th>", xml_escape(c));
-    html += "</tr>";
-    for (const auto& [row, cells] : rows) {
-        html += fmt::format("<tr><td class='name'>{}</td>", xml_escape(row));
+                                   unexpected ? fmt::format(", <b style='color:var(--fail)'>{} unexpected</b>", unexpected) : "");
+    // Two header rows: the row parameters span both, the column parameter
+    // names its values.
+    const std::string span = column.empty() ? "" : " rowspan='2'";
+    if (list) html += fmt::format("<th class='name'{}>check</th>", span);
+    for (const std::string& key : row_keys) html += fmt::format("<th class='name'{}>{}</th>", span, xml_escape(key));
+    if (!list && row_keys.empty()) html += fmt::format("<th class='name'{}></th>", span);
+    if (column.empty()) {
+        html += "<th>p</th></tr>";
+    } else {
+        html += fmt::format("<th class='column-key' colspan='{}'>{} \u2192</th></tr><tr>", columns.size(), xml_escape(column));
+        for (const std::string& c : columns) html += fmt::format("<th>{}</th>", xml_escape(c));
+        html += "</tr>";
+    }
+    for (const auto& [label, cells] : rows) {
+        html += "<tr>";
+        for (const std::string& value : label) html += fmt::format("<td class='name'>{}</td>", xml_escape(value));
+        if (label.empty()) html += "<td class='name'>\u2014</td>";
         if (column.empty()) html += cell(records[cells.begin()->second], cells.begin()->second);
         for (const std::string& c : columns) {
             const auto found = cells.find(c);

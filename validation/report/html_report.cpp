@@ -131,13 +131,25 @@ std::string check_summary(const CheckResults* checks) {
     for (const auto& [kind, counts] : kinds)
         html += fmt::format("<tr><td class='name'>{}</td><td>{} / {}</td></tr>", xml_escape(kind), counts.first, counts.second);
     html += "</table>";
+    // The first few unexpected records; a chi2 one links to its histograms.
+    constexpr size_t Listed = 6;
     if (unexpected) {
-        html += "<h3>Unexpected</h3><ul>";
-        for (const CheckRecord& r : checks->records)
-            if (!r.as_expected()) html += fmt::format("<li>{} <span class='reason'>{}</span></li>", xml_escape(r.name), xml_escape(r.reason));
+        html += "<h3>Unexpected</h3><ul class='unexpected'>";
+        size_t listed = 0;
+        for (size_t i = 0; i < checks->records.size() && listed < Listed; ++i) {
+            const CheckRecord& r = checks->records[i];
+            if (r.as_expected()) continue;
+            ++listed;
+            const std::string name = in_check_matrix(r) ? fmt::format("<a href='#check-{}'>{}</a>", i, xml_escape(r.name))
+                                                        : xml_escape(r.name);
+            const std::string reason = r.reason.size() > 90 ? r.reason.substr(0, 87) + "\u2026" : r.reason;
+            html += fmt::format("<li title='{}'>{} <span class='reason'>{}</span></li>", xml_escape(r.reason), name,
+                                xml_escape(reason));
+        }
+        if (unexpected > Listed) html += fmt::format("<li class='muted'>and {} more in the Checks section</li>", unexpected - Listed);
         html += "</ul>";
     }
-    return html + "<p><a href='#checks'>matrices \u2192</a></p></div>";
+    return html + "<p><a href='#checks'>all checks \u2192</a></p></div>";
 }
 
 // The speed of each integrator: 1 / (relMSE * seconds) and relMSE at equal time.
@@ -274,10 +286,13 @@ std::string write_html_report(const std::string& directory, const regress::Suite
         "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'><meta name='viewport' content='width=device-width'>"
         "<title>Warpbench report</title><script>{}</script><style>{}</style></head>\n<body data-wb-errors='0' data-wb-ready='0'>"
         "<header class='top'><h1>Warpbench <span>report</span></h1><span class='badge {}'>{}</span>"
-        "<span class='meta'>{} cases: {} passed, {} failed, {} errors \u00b7 {} \u00b7 {}</span>"
+        "<span class='meta'>{} cases: {} passed, {} failed, {} errors{} \u00b7 {} \u00b7 {}</span>"
         "<nav><a href='#summary'>Summary</a><a href='#speed'>Speed</a><a href='#cases'>Cases</a><a href='#checks'>Checks</a></nav></header>\n<main>",
         ErrorHookScript, ReportStyle, bad ? "fail" : "pass", bad ? fmt::format("{} PROBLEM{}", bad, bad == 1 ? "" : "S") : "ALL PASS",
         results.cases.size(), results.count(Verdict::Pass), results.count(Verdict::Fail), results.count(Verdict::Error),
+        checks ? fmt::format(" \u00b7 checks: {} of {} as expected", checks->records.size() - checks->unexpected(),
+                             checks->records.size())
+               : "",
         xml_escape(fs::path(results.suite).filename().string()), timestamp());
     html += fmt::format("<h2 id='summary'>Summary</h2><div class='columns'><div class='panel'>{}</div>{}</div>",
                         summary_table(results), check_summary(checks));

@@ -32,8 +32,9 @@ table.summary td.name { white-space:normal; }
 tr.row-fail td { background:rgba(248,81,73,.07); } tr.row-error td { background:rgba(210,153,34,.08); }
 .pill { display:inline-block; min-width:46px; text-align:center; padding:1px 8px; border-radius:4px; font-weight:700; font-size:12px; }
 .pill.pass { background:var(--pass); color:#0c1a0f; } .pill.fail { background:var(--fail); color:#fff; } .pill.error { background:var(--error); color:#1c1405; }
+.unexpected li { margin-bottom:6px; overflow-wrap:anywhere; }
 .reason { color:#f0a8a3; white-space:normal; text-align:left; font-size:12px; }
-.bigstat { font-size:28px; font-weight:700; } .bigstat small { font-size:13px; color:var(--muted); font-weight:400; }
+.bigstat { font-size:28px; font-weight:700; white-space:nowrap; } .bigstat small { font-size:13px; color:var(--muted); font-weight:400; }
 .scene-plots { display:flex; flex-wrap:wrap; gap:16px; margin-bottom:18px; }
 svg.plot { background:var(--panel); border:1px solid var(--line); border-radius:8px; }
 svg .grid { stroke:#2e3340; stroke-width:1; } svg .guide { stroke:#777; stroke-dasharray:4 4; }
@@ -66,12 +67,14 @@ table.metrics td { text-align:right; } table.metrics td:first-child { color:var(
 .matrix td, .matrix th { text-align:center; }
 .matrix td.cell { cursor:pointer; color:#0b0d10; font-weight:600; font-size:12px; border:2px solid var(--bg); min-width:58px; }
 .matrix td.cell.unexpected { outline:3px solid var(--fail); outline-offset:-3px; color:#fff; }
-.check-groups { display:flex; flex-wrap:wrap; gap:16px; } .check-groups .panel { flex:1 1 380px; }
+.check-groups { display:flex; flex-wrap:wrap; gap:16px; align-items:flex-start; } .check-groups .panel { flex:0 1 auto; max-width:100%; }
+.matrix td.name, .matrix th.name { text-align:left; } .matrix th.column-key { text-align:center; border-bottom:none; padding-bottom:0; }
 .legend-bar { height:10px; width:220px; border-radius:3px; background:linear-gradient(90deg, hsl(130 60% 55%), hsl(60 70% 55%), hsl(0 70% 55%)); display:inline-block; vertical-align:middle; margin:0 6px; }
 #modal { position:fixed; inset:0; background:rgba(0,0,0,.6); display:flex; align-items:center; justify-content:center; z-index:10; }
 #modal[hidden] { display:none; }
 #modal .dialog { background:var(--panel); border:1px solid var(--line); border-radius:10px; padding:16px 18px; max-width:94vw; max-height:92vh; overflow:auto; }
-#modal .heatmaps { display:grid; grid-template-columns:repeat(2, auto); gap:14px 22px; margin-top:10px; }
+#modal .heatmaps { display:grid; grid-template-columns:repeat(2, 300px); gap:14px 28px; margin-top:10px; }
+#modal .dialog > .body > p { max-width:640px; }
 #modal figure { margin:0; } #modal figcaption { color:var(--muted); font-size:12px; margin-bottom:4px; }
 #modal canvas.heat { image-rendering: pixelated; border-radius:3px; display:block; cursor:crosshair; }
 #modal canvas.heat-bar { height:10px; display:block; margin-top:6px; border-radius:2px; }
@@ -154,6 +157,16 @@ function paintBar(canvas, stops) {
   paint(canvas, 256, 1, (i) => paletteColor(stops, (i + 0.5) / 256));
 }
 
+// Depth maps or bright emitters would show white at 0 EV: start at the
+// exposure that maps the reference's 99th percentile to 1 when it exceeds 1.
+function autoExposure(rgb) {
+  const peaks = [];
+  for (let i = 0; i + 2 < rgb.length; i += 3) peaks.push(Math.max(rgb[i], rgb[i + 1], rgb[i + 2]));
+  peaks.sort((a, b) => a - b);
+  const p = peaks[Math.floor(0.99 * (peaks.length - 1))];
+  return p > 1 ? Math.max(-8, -Math.ceil(4 * Math.log2(p)) / 4) : 0;
+}
+
 const MODES = [['slider', 'Slider'], ['flicker', 'Flicker'], ['side', 'Side by side'],
                ['E', 'E'], ['AE', 'AE'], ['SE', 'SE'], ['RAE', 'RAE'], ['RSE', 'RSE'], ['p', 'p-value']];
 
@@ -162,7 +175,7 @@ class Viewer {
     this.w = data.w; this.h = data.h; this.info = info;
     this.test = decode(data.test); this.ref = decode(data.ref); this.rejection = decode(data.rejection);
     this.mode = info.verdict === 'pass' ? 'slider' : 'RAE';
-    this.exposure = 0; this.split = 0.5; this.zoom = Math.max(1, Math.round(420 / Math.max(this.w, this.h)));
+    this.exposure = autoExposure(this.ref); this.split = 0.5; this.zoom = Math.max(1, Math.round(420 / Math.max(this.w, this.h)));
     this.buttons = {};
     const bar = el('div', {class: 'toolbar'});
     MODES.forEach(([key, label], i) => {
@@ -171,8 +184,8 @@ class Viewer {
       this.buttons[key] = b; bar.append(b);
     });
     bar.append(el('span', {class: 'sep'}));
-    this.exposureLabel = el('span', {}, '0.0 EV');
-    const slider = el('input', {type: 'range', min: '-8', max: '8', step: '0.25', value: '0', 'aria-label': 'exposure'});
+    this.exposureLabel = el('span', {}, this.exposure.toFixed(1) + ' EV');
+    const slider = el('input', {type: 'range', min: '-8', max: '8', step: '0.25', value: String(this.exposure), 'aria-label': 'exposure'});
     slider.addEventListener('input', () => { this.exposure = Number(slider.value); this.exposureLabel.textContent = this.exposure.toFixed(1) + ' EV'; this.draw(); });
     bar.append(el('label', {}, 'exposure', slider, this.exposureLabel));
     bar.append(el('span', {class: 'sep'}));
@@ -360,11 +373,16 @@ function start() {
   }
   for (const cell of document.querySelectorAll('td.cell')) cell.addEventListener('click', () => openCheck(cell.dataset.check));
   const modal = document.getElementById('modal');
-  modal.addEventListener('click', (e) => { if (e.target === modal || e.target.classList.contains('close')) modal.hidden = true; });
-  document.addEventListener('keydown', (e) => { if (e.key === 'Escape') modal.hidden = true; });
+  const close = () => {
+    modal.hidden = true;
+    if (location.hash.startsWith('#check-')) history.replaceState(null, '', location.pathname + location.search);
+  };
+  modal.addEventListener('click', (e) => { if (e.target === modal || e.target.classList.contains('close')) close(); });
+  document.addEventListener('keydown', (e) => { if (e.key === 'Escape') close(); });
   // index.html#check-17 opens that record (links, and the headless tests).
-  const linked = /^#check-(\d+)$/.exec(location.hash);
-  if (linked) openCheck(linked[1]);
+  const linked = () => { const m = /^#check-(\d+)$/.exec(location.hash); if (m) openCheck(m[1]); };
+  window.addEventListener('hashchange', linked);
+  linked();
   document.body.setAttribute('data-wb-ready', '1');
 }
 start();

@@ -187,9 +187,13 @@ TEST(Report, OpensInHeadlessChromiumWithoutErrorsAndIsNotBlank) {
 TEST(Report, CheckMatrixPutsThetaAlongColumns) {
     const std::string html = check_matrices_html(synthetic_checks());
     EXPECT_NE(html.find("bsdf roughconductor"), std::string::npos);
-    EXPECT_NE(html.find("parameters \u2193  theta \u2192"), std::string::npos);
-    EXPECT_NE(html.find("<th>10</th><th>45</th><th>80</th>"), std::string::npos) << html;
-    EXPECT_NE(html.find("alpha=0.1"), std::string::npos);
+    EXPECT_NE(html.find("<th class='name' rowspan='2'>alpha</th><th class='column-key' colspan='3'>theta \u2192</th></tr>"
+                        "<tr><th>10</th><th>45</th><th>80</th>"), std::string::npos) << html;
+    // alpha labels the rows, in numeric order.
+    EXPECT_LT(html.find("<td class='name'>0.1</td>"), html.find("<td class='name'>0.5</td>"));
+    // A single record without parameters joins the list of its first word.
+    EXPECT_NE(html.find("<h3>warp <span class='muted'>(1 checks)</span>"), std::string::npos) << html;
+    EXPECT_NE(html.find("<td class='name'>square_to_disk</td>"), std::string::npos);
     EXPECT_EQ(std::count(html.begin(), html.end(), '\n'), 0);
     EXPECT_NE(html.find("cell unexpected"), std::string::npos);
     EXPECT_NE(p_value_color(0.5), p_value_color(1e-9));

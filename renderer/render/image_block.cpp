@@ -16,7 +16,7 @@ ImageBlock::ImageBlock(const Point2i& tile_offset, const Vector2i& tile_size, co
       size_(tile_size + Vector2i::Constant(2 * margin_for(filter))),
       pixels_(static_cast<size_t>(size_.x()) * static_cast<size_t>(size_.y())) {}
 
-void ImageBlock::clear() { std::fill(pixels_.begin(), pixels_.end(), WeightedWelford{}); }
+void ImageBlock::clear() { std::fill(pixels_.begin(), pixels_.end(), ShiftedSums{}); }
 
 void ImageBlock::put(const Point2f& film, const Color3f& value) {
     // Block-relative position; pixel i has its centre at i + 1/2.

@@ -31,9 +31,10 @@ public:
     void put(const Point2f& film, const Color3f& value);
     void clear();
 
-    const WeightedWelford& at(int x, int y) const { return pixels_[index(x, y)]; }
-    // Memory held by the per-pixel statistics.
-    size_t buffer_bytes() const { return pixels_.size() * sizeof(WeightedWelford); }
+    // The statistics of the samples pixel (x, y) received.
+    WeightedWelford at(int x, int y) const { return pixels_[index(x, y)].statistics(); }
+    // Memory held by the per-pixel sums.
+    size_t buffer_bytes() const { return pixels_.size() * sizeof(ShiftedSums); }
 
 private:
     size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(size_.x()) + static_cast<size_t>(x); }
@@ -41,7 +42,7 @@ private:
     const ReconstructionFilter& filter_;
     Point2i offset_;
     Vector2i size_;
-    std::vector<WeightedWelford> pixels_;
+    std::vector<ShiftedSums> pixels_;
     std::vector<float> weights_x_, weights_y_;  // scratch for put()
 };
 

@@ -23,6 +23,7 @@ PerspectiveCamera::PerspectiveCamera(const PerspectiveParameters& params, std::u
     const float aspect = static_cast<float>(resolution_.x()) / static_cast<float>(resolution_.y());
     tan_half_x_ = std::tan(0.5f * deg_to_rad(params.fov_x_degrees));
     tan_half_y_ = tan_half_x_ / aspect;
+    origin_ = params.to_world.apply_point(Point3f(0, 0, 0));
 }
 
 Ray3f PerspectiveCamera::generate_ray(const Point2f& film) const {
@@ -38,7 +39,7 @@ Ray3f PerspectiveCamera::generate_ray(const Point2f& film) const {
     const Vector3f d_world = params_.to_world.apply_vector(d_unit);
     const float length = d_world.norm();
     const float z = d_unit.z();
-    return Ray3f(params_.to_world.apply_point(Point3f(0, 0, 0)), d_world / length, params_.near_clip / z * length,
+    return Ray3f(origin_, d_world / length, params_.near_clip / z * length,
                  params_.far_clip / z * length);
 }
 

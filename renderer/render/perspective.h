@@ -34,6 +34,7 @@ private:
     // Camera-space direction (x, y, 1) through the film corners: x runs from
     // +tan_x at the left edge to -tan_x at the right, y from +tan_y (top) down.
     float tan_half_x_, tan_half_y_;
+    Point3f origin_;  // the camera position in world space
 };
 
 }  // namespace wb

@@ -3,6 +3,7 @@
 #include "renderer/render/film.h"
 
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
@@ -112,7 +113,7 @@ public:
                     return;
                 }
                 progress_.add(static_cast<double>(tiles_[i].size.prod()) * count);
-            });
+            }, tbb::simple_partitioner());  // one task per tile: idle threads take the next tile
         });
         if (incomplete) return false;
         arena_.execute([&] { film_.merge(merge_order_); });

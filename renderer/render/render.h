@@ -1,6 +1,6 @@
 // Tiled, progressive, parallel rendering.
 //
-// The image is cut into 32x32 tiles and rendered in passes of a few samples
+// The image is cut into 16x16 tiles and rendered in passes of a few samples
 // per pixel each. In a pass every tile renders into its own ImageBlock (in
 // parallel, oneTBB); then the blocks are merged into the Film in tile-index
 // order. Sample j of pixel p is drawn from the sampler stream selected by
@@ -36,7 +36,9 @@ struct RenderOptions {
     uint64_t seed = 0;
     int threads = 0;            // 0: all hardware threads
     uint32_t spp_per_pass = 0;  // 0: automatic (1, 2, 4, ... up to spp / 16)
-    int tile_size = 32;         // pixels per side (at least 1)
+    // Pixels per side (at least 1). 16: small scenes still have enough tiles
+    // per pass to keep every thread busy until the pass ends.
+    int tile_size = 16;
     bool with_variance = true;  // add variance.R/G/B and n_eff channels
     // Checked for each tile row; once set, the pass in flight is dropped.
     const std::atomic<bool>* cancel = nullptr;

@@ -29,6 +29,12 @@ namespace wb {
 
 class WeightedWelford {
 public:
+    WeightedWelford() = default;
+    // The state of samples with total weight W, squared weights W2, weighted
+    // mean `mean` and weighted sum of squared deviations `m2`.
+    WeightedWelford(double weight, double weight_sq, const Eigen::Array3d& mean, const Eigen::Array3d& m2)
+        : weight_(weight), weight_sq_(weight_sq), mean_(mean), m2_(m2) {}
+
     void add(const Color3f& x, double w) {
         if (w == 0.0) return;
         const Eigen::Array3d value = x.cast<double>();
@@ -79,6 +85,43 @@ private:
     double weight_ = 0.0, weight_sq_ = 0.0;
     Eigen::Array3d mean_ = Eigen::Array3d::Zero();
     Eigen::Array3d m2_ = Eigen::Array3d::Zero();
+};
+
+// The samples of one pixel in one image block, kept as weighted sums of
+// their offsets from the pixel's first sample K (the "shifted data" form;
+// Chan, Golub and LeVeque 1983, "Algorithms for computing the sample
+// variance: analysis and recommendations", sec. 3):
+//   S = sum w (x - K),  Q = sum w (x - K)^2,
+//   mean = K + S / W,   M2 = Q - S^2 / W.
+// Adding a sample needs no division, which matters because every sample
+// reaches every pixel under the filter; the shift keeps M2 free of
+// cancellation when the spread is small against the value (and exactly zero
+// for a constant pixel). statistics() converts to a WeightedWelford state,
+// which the film then merges with Chan's pairwise rule.
+class ShiftedSums {
+public:
+    void add(const Color3f& x, double w) {
+        if (w == 0.0) return;
+        const Eigen::Array3d value = x.cast<double>();
+        if (weight_sq_ == 0.0) shift_ = value;
+        const Eigen::Array3d d = value - shift_;
+        weight_ += w;
+        weight_sq_ += w * w;
+        sum_ += w * d;
+        sum_sq_ += w * d * d;
+    }
+
+    WeightedWelford statistics() const {
+        if (weight_sq_ == 0.0) return {};
+        const Eigen::Array3d offset = sum_ / weight_;
+        return {weight_, weight_sq_, shift_ + offset, sum_sq_ - sum_ * offset};
+    }
+
+private:
+    double weight_ = 0.0, weight_sq_ = 0.0;
+    Eigen::Array3d shift_ = Eigen::Array3d::Zero();
+    Eigen::Array3d sum_ = Eigen::Array3d::Zero();
+    Eigen::Array3d sum_sq_ = Eigen::Array3d::Zero();
 };
 
 }  // namespace wb

@@ -34,6 +34,9 @@ Accel::Accel(std::vector<const Shape*> shapes) : shapes_(std::move(shapes)) {
     if (!device_) throw std::runtime_error("cannot create an Embree device");
     scene_ = rtcNewScene(device_);
     rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
+    // Renders trace millions of rays through a scene built once: a slower,
+    // better hierarchy pays for itself.
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     for (std::size_t i = 0; i < shapes_.size(); ++i) {
         RTCGeometry geometry = shapes_[i]->create_embree_geometry(device_);
         rtcAttachGeometryByID(scene_, geometry, static_cast<unsigned>(i));

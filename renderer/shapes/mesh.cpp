@@ -46,6 +46,13 @@ TriangleMesh::TriangleMesh(MeshData data, const MeshOptions& options, std::strin
         n /= length;
     }
 
+    face_normals_.reserve(data_.triangles.size());
+    for (const auto& tri : data_.triangles) {
+        const auto& p = data_.positions;
+        const Normal3f n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
+        face_normals_.push_back(flip_normals_ ? Normal3f(-n) : n);
+    }
+
     area_cdf_.reserve(data_.triangles.size());
     double sum = 0.0;
     for (std::size_t i = 0; i < data_.triangles.size(); ++i) {
@@ -65,12 +72,6 @@ float TriangleMesh::triangle_area(std::size_t i) const {
     return 0.5f * (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).norm();
 }
 
-Normal3f TriangleMesh::face_normal(uint32_t prim) const {
-    const auto& tri = data_.triangles[prim];
-    const auto& p = data_.positions;
-    const Normal3f n = (p[tri[1]] - p[tri[0]]).cross(p[tri[2]] - p[tri[0]]).normalized();
-    return flip_normals_ ? Normal3f(-n) : n;
-}
 
 Normal3f TriangleMesh::shading_normal(uint32_t prim, float b1, float b2) const {
     if (data_.normals.empty()) return face_normal(prim);
@@ -126,7 +127,9 @@ void TriangleMesh::fill_intersection(const Ray3f&, float t, uint32_t prim, const
     its.p = interpolate(data_.positions, data_.triangles[prim], b1, b2);
     its.uv = uv_at(prim, b1, b2);
     its.geometric = Frame(face_normal(prim));
-    its.shading = Frame(shading_normal(prim, b1, b2));
+    // Flat shading (or vertex normals that agree with the face): one frame.
+    const Normal3f n = shading_normal(prim, b1, b2);
+    its.shading = n == its.geometric.n ? its.geometric : Frame(n);
     its.shape = this;
 }
 

@@ -45,7 +45,7 @@ public:
     const std::vector<float>& area_cdf() const { return area_cdf_; }
 
 private:
-    Normal3f face_normal(uint32_t prim) const;
+    Normal3f face_normal(uint32_t prim) const { return face_normals_[prim]; }
     // Vertex attributes at barycentric (b1, b2) of triangle `prim`.
     Normal3f shading_normal(uint32_t prim, float b1, float b2) const;
     Point2f uv_at(uint32_t prim, float b1, float b2) const;
@@ -56,6 +56,9 @@ private:
     BoundingBox3f bbox_;
     float total_area_ = 0.0f;
     std::vector<float> area_cdf_;
+    // Unit face normals (world space, flipped if asked), computed once:
+    // every hit needs one.
+    std::vector<Normal3f> face_normals_;
 };
 
 }  // namespace wb

@@ -121,7 +121,7 @@ TEST(Render, CancellationKeepsOnlyCompletePasses) {
     options.spp_per_pass = 1;
     options.threads = 2;
     options.cancel = &cancel;
-    // Cancel during the second pass (16 tiles per pass).
+    // Cancel during the second pass (64 tiles per pass).
     options.progress = [&](double fraction) {
         if (fraction > 0.3) cancel = true;
     };
@@ -152,6 +152,7 @@ TEST(Render, ReportsProgressAndThroughput) {
     const auto filter = filter_of("box");
     RenderOptions options;
     options.spp = 3;
+    options.tile_size = 32;
     double last = 0;
     int calls = 0;
     options.progress = [&](double f) {

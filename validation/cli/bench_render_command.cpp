@@ -215,15 +215,21 @@ Subcommand add_bench_render_command(CLI::App& bench) {
                 ">= 3x Mitsuba scalar_rgb, >= 70% of the traversal ceiling; peak RSS within image buffers + 64 MiB.\n"
                 "Mitsuba rows need `python3 -c 'import mitsuba'` to work; llvm_ad_rgb also needs libLLVM\n"
                 "(DRJIT_LIBLLVM_PATH, or Debian's libllvm19). Always exits 0 unless the input is bad.");
-    cmd->add_option("--seconds", o->seconds, "render time per renderer and scene")->check(CLI::PositiveNumber);
-    cmd->add_option("--scenes", o->scenes, "scene names from <scenes-dir>/scenes.json")->delimiter(',');
+    cmd->add_option("--seconds", o->seconds, "render time per renderer and scene")
+        ->capture_default_str()->check(CLI::PositiveNumber);
+    cmd->add_option("--scenes", o->scenes, "scene names from <scenes-dir>/scenes.json")
+        ->capture_default_str()->delimiter(',');
     cmd->add_flag("--no-mitsuba", o->no_mitsuba, "skip the Mitsuba 3 rows");
     cmd->add_option("--threads", o->threads, "worker threads, for us and Mitsuba; 0 uses all cores")
         ->check(CLI::Range(0, 4096));
-    cmd->add_option("--seed", o->seed, "seed of our sample streams");
-    cmd->add_option("--scenes-dir", o->scenes_dir, "directory holding scenes.json");
-    cmd->add_option("--mitsuba-script", o->mitsuba_script, "the Mitsuba helper (scripts/mitsuba-bench)");
-    cmd->add_option("--python", o->python, "Python interpreter for the helper");
+    cmd->add_option("--seed", o->seed, "seed of our sample streams")
+        ->capture_default_str();
+    cmd->add_option("--scenes-dir", o->scenes_dir, "directory holding scenes.json")
+        ->capture_default_str();
+    cmd->add_option("--mitsuba-script", o->mitsuba_script, "the Mitsuba helper (scripts/mitsuba-bench)")
+        ->capture_default_str();
+    cmd->add_option("--python", o->python, "Python interpreter for the helper")
+        ->capture_default_str();
     return {cmd, [o] { return run_bench_render(*o); }};
 }
 

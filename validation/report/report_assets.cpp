@@ -2,6 +2,11 @@
 
 namespace wb::report {
 
+std::string script_safe(std::string text) {
+    for (size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 2)) text.replace(at, 2, "<\\/");
+    return text;
+}
+
 const char* const ReportStyle = R"CSS(
 :root { --bg:#15171c; --panel:#1e2129; --panel2:#262a34; --text:#e4e6eb; --muted:#9aa1ad; --line:#343947;
         --pass:#3fb950; --fail:#f85149; --error:#d29922; --accent:#4e9af1; }
@@ -27,8 +32,9 @@ table.summary td.name { white-space:normal; }
 tr.row-fail td { background:rgba(248,81,73,.07); } tr.row-error td { background:rgba(210,153,34,.08); }
 .pill { display:inline-block; min-width:46px; text-align:center; padding:1px 8px; border-radius:4px; font-weight:700; font-size:12px; }
 .pill.pass { background:var(--pass); color:#0c1a0f; } .pill.fail { background:var(--fail); color:#fff; } .pill.error { background:var(--error); color:#1c1405; }
+.unexpected li { margin-bottom:6px; overflow-wrap:anywhere; }
 .reason { color:#f0a8a3; white-space:normal; text-align:left; font-size:12px; }
-.bigstat { font-size:28px; font-weight:700; } .bigstat small { font-size:13px; color:var(--muted); font-weight:400; }
+.bigstat { font-size:28px; font-weight:700; white-space:nowrap; } .bigstat small { font-size:13px; color:var(--muted); font-weight:400; }
 .scene-plots { display:flex; flex-wrap:wrap; gap:16px; margin-bottom:18px; }
 svg.plot { background:var(--panel); border:1px solid var(--line); border-radius:8px; }
 svg .grid { stroke:#2e3340; stroke-width:1; } svg .guide { stroke:#777; stroke-dasharray:4 4; }
@@ -61,13 +67,19 @@ table.metrics td { text-align:right; } table.metrics td:first-child { color:var(
 .matrix td, .matrix th { text-align:center; }
 .matrix td.cell { cursor:pointer; color:#0b0d10; font-weight:600; font-size:12px; border:2px solid var(--bg); min-width:58px; }
 .matrix td.cell.unexpected { outline:3px solid var(--fail); outline-offset:-3px; color:#fff; }
-.check-groups { display:flex; flex-wrap:wrap; gap:16px; } .check-groups .panel { flex:1 1 380px; }
+.check-groups { display:flex; flex-wrap:wrap; gap:16px; align-items:flex-start; } .check-groups .panel { flex:0 1 auto; max-width:100%; }
+.matrix td.name, .matrix th.name { text-align:left; } .matrix th.column-key { text-align:center; border-bottom:none; padding-bottom:0; }
 .legend-bar { height:10px; width:220px; border-radius:3px; background:linear-gradient(90deg, hsl(130 60% 55%), hsl(60 70% 55%), hsl(0 70% 55%)); display:inline-block; vertical-align:middle; margin:0 6px; }
 #modal { position:fixed; inset:0; background:rgba(0,0,0,.6); display:flex; align-items:center; justify-content:center; z-index:10; }
 #modal[hidden] { display:none; }
 #modal .dialog { background:var(--panel); border:1px solid var(--line); border-radius:10px; padding:16px 18px; max-width:94vw; max-height:92vh; overflow:auto; }
-#modal .heatmaps { display:flex; gap:14px; flex-wrap:wrap; margin-top:10px; }
-#modal .heatmaps canvas { image-rendering: pixelated; width:280px; border-radius:4px; display:block; }
+#modal .heatmaps { display:grid; grid-template-columns:repeat(2, 300px); gap:14px 28px; margin-top:10px; }
+#modal .dialog > .body > p { max-width:640px; }
+#modal figure { margin:0; } #modal figcaption { color:var(--muted); font-size:12px; margin-bottom:4px; }
+#modal canvas.heat { image-rendering: pixelated; border-radius:3px; display:block; cursor:crosshair; }
+#modal canvas.heat-bar { height:10px; display:block; margin-top:6px; border-radius:2px; }
+#modal .heat-ticks { display:flex; justify-content:space-between; width:300px; font-size:11px; color:var(--muted); }
+.matrix td.cell.zoo { border-style:dashed; border-color:var(--muted); }
 #modal button.close { float:right; }
 .muted { color:var(--muted); }
 )CSS";
@@ -145,6 +157,16 @@ function paintBar(canvas, stops) {
   paint(canvas, 256, 1, (i) => paletteColor(stops, (i + 0.5) / 256));
 }
 
+// Depth maps or bright emitters would show white at 0 EV: start at the
+// exposure that maps the reference's 99th percentile to 1 when it exceeds 1.
+function autoExposure(rgb) {
+  const peaks = [];
+  for (let i = 0; i + 2 < rgb.length; i += 3) peaks.push(Math.max(rgb[i], rgb[i + 1], rgb[i + 2]));
+  peaks.sort((a, b) => a - b);
+  const p = peaks[Math.floor(0.99 * (peaks.length - 1))];
+  return p > 1 ? Math.max(-8, -Math.ceil(4 * Math.log2(p)) / 4) : 0;
+}
+
 const MODES = [['slider', 'Slider'], ['flicker', 'Flicker'], ['side', 'Side by side'],
                ['E', 'E'], ['AE', 'AE'], ['SE', 'SE'], ['RAE', 'RAE'], ['RSE', 'RSE'], ['p', 'p-value']];
 
@@ -153,7 +175,7 @@ class Viewer {
     this.w = data.w; this.h = data.h; this.info = info;
     this.test = decode(data.test); this.ref = decode(data.ref); this.rejection = decode(data.rejection);
     this.mode = info.verdict === 'pass' ? 'slider' : 'RAE';
-    this.exposure = 0; this.split = 0.5; this.zoom = Math.max(1, Math.round(420 / Math.max(this.w, this.h)));
+    this.exposure = autoExposure(this.ref); this.split = 0.5; this.zoom = Math.max(1, Math.round(420 / Math.max(this.w, this.h)));
     this.buttons = {};
     const bar = el('div', {class: 'toolbar'});
     MODES.forEach(([key, label], i) => {
@@ -162,8 +184,8 @@ class Viewer {
       this.buttons[key] = b; bar.append(b);
     });
     bar.append(el('span', {class: 'sep'}));
-    this.exposureLabel = el('span', {}, '0.0 EV');
-    const slider = el('input', {type: 'range', min: '-8', max: '8', step: '0.25', value: '0', 'aria-label': 'exposure'});
+    this.exposureLabel = el('span', {}, this.exposure.toFixed(1) + ' EV');
+    const slider = el('input', {type: 'range', min: '-8', max: '8', step: '0.25', value: String(this.exposure), 'aria-label': 'exposure'});
     slider.addEventListener('input', () => { this.exposure = Number(slider.value); this.exposureLabel.textContent = this.exposure.toFixed(1) + ' EV'; this.draw(); });
     bar.append(el('label', {}, 'exposure', slider, this.exposureLabel));
     bar.append(el('span', {class: 'sep'}));
@@ -270,31 +292,77 @@ class Viewer {
   }
 }
 
-function heatmap(title, values, w, h, stops, range) {
-  const canvas = el('canvas'), [lo, hi] = range;
+// One chi2 histogram as a heatmap (row 0 on top, as the grid is stored)
+// with its colour bar; hovering a cell shows every map's value there.
+function heatmap(title, values, w, h, stops, range, ticks, onHover) {
+  const canvas = el('canvas', {class: 'heat'}), [lo, hi] = range, width = 300;
   paint(canvas, w, h, (i) => paletteColor(stops, (values[i] - lo) / (hi - lo || 1)));
-  canvas.style.height = (280 * h / w) + 'px';
-  const bar = el('canvas'); paintBar(bar, stops); bar.style.width = '280px'; bar.style.height = '8px';
-  return el('div', {}, el('div', {class: 'muted'}, `${title}  [${fmt(lo)}, ${fmt(hi)}]`), canvas, bar);
+  canvas.style.width = width + 'px'; canvas.style.height = Math.round(width * h / w) + 'px';
+  canvas.addEventListener('mousemove', (e) => {
+    const r = canvas.getBoundingClientRect();
+    const x = Math.floor((e.clientX - r.left) / r.width * w), y = Math.floor((e.clientY - r.top) / r.height * h);
+    if (x >= 0 && y >= 0 && x < w && y < h) onHover(x, y);
+  });
+  const bar = el('canvas', {class: 'heat-bar'}); paintBar(bar, stops); bar.style.width = width + 'px';
+  const labels = el('div', {class: 'heat-ticks'}, ...ticks.map((t) => el('span', {}, t)));
+  return el('figure', {class: 'heat-figure'}, el('figcaption', {}, title), canvas, bar, labels);
+}
+
+function histogramMaps(hist, readout) {
+  const [w, h] = hist.res, obs = hist.observed, exp = hist.expected;
+  const diff = obs.map((o, i) => o - exp[i]);
+  // Pearson residuals: the terms whose squares sum to the chi2 statistic.
+  const residual = obs.map((o, i) => exp[i] > 0 ? (o - exp[i]) / Math.sqrt(exp[i]) : 0);
+  const top = Math.max(...obs, ...exp) || 1;
+  const span = (a) => Math.max(...a.map(Math.abs)) || 1;
+  const dmax = span(diff), rmax = span(residual);
+  const hover = (x, y) => {
+    const i = y * w + x;
+    readout.textContent = `cell (${x}, ${y}):  observed ${fmt(obs[i])}   expected ${fmt(exp[i])}   ` +
+      `difference ${fmt(diff[i])}   (o \u2212 e)/\u221ae ${fmt(residual[i])}`;
+  };
+  const seq = WB.palettes.sequential, div = WB.palettes.diverging;
+  return el('div', {class: 'heatmaps'},
+    heatmap('observed counts', obs, w, h, seq, [0, top], ['0', fmt(top)], hover),
+    heatmap('expected counts', exp, w, h, seq, [0, top], ['0', fmt(top)], hover),
+    heatmap('observed \u2212 expected', diff, w, h, div, [-dmax, dmax], [fmt(-dmax), '0', fmt(dmax)], hover),
+    heatmap('(observed \u2212 expected) / \u221aexpected', residual, w, h, div, [-rmax, rmax],
+            [fmt(-rmax), '0', fmt(rmax)], hover));
+}
+
+// Loads data/checks/<index>.js once (a <script>, which works from file://).
+function withHistogram(index, file, done, failed) {
+  const cache = window.WB_CHECK_DATA || {};
+  if (cache[index]) return done(cache[index]);
+  const script = el('script', {src: file});
+  script.addEventListener('load', () => (window.WB_CHECK_DATA || {})[index] ? done(window.WB_CHECK_DATA[index]) : failed());
+  script.addEventListener('error', failed);
+  document.head.append(script);
 }
 
 function openCheck(index) {
   const r = WB.checks[index], body = document.querySelector('#modal .body');
+  if (!r) return;
+  const verdict = r.expected === 'fail' ? (r.passed ? 'planted bug NOT caught' : 'planted bug caught')
+                                        : (r.passed ? 'passed' : 'FAILED');
   body.replaceChildren(el('h3', {}, r.name),
-    el('div', {}, `${r.kind} \u2014 expected ${r.expected}, ${r.passed ? 'passed' : 'failed'}; p = ${fmt(r.p_value)}, statistic ${fmt(r.statistic)}, dof ${r.dof}, ${r.samples} samples`),
+    el('div', {}, `${r.kind}: ${verdict}; p = ${fmt(r.p_value)}, statistic ${fmt(r.statistic)}, ${r.dof} degrees of freedom, ${r.samples} samples`),
     el('div', {class: 'reason'}, r.reason || ''));
-  const hist = r.histogram;
-  if (hist && hist.res && hist.observed && hist.expected) {
-    const [w, h] = hist.res, diff = hist.observed.map((o, i) => o - hist.expected[i]);
-    const top = Math.max(...hist.observed, ...hist.expected);
-    body.append(el('div', {class: 'heatmaps'},
-      heatmap('observed', hist.observed, w, h, WB.palettes.sequential, [0, top]),
-      heatmap('expected', hist.expected, w, h, WB.palettes.sequential, [0, top]),
-      heatmap('observed \u2212 expected', diff, w, h, WB.palettes.diverging, robustRange(diff, true))));
-  } else {
-    body.append(el('p', {class: 'muted'}, 'This record carries no histograms (run `warpbench check` with histogram output to see them).'));
+  const modal = document.getElementById('modal');
+  modal.hidden = false;
+  if (!r.histogram) {
+    body.append(el('p', {class: 'muted'}, 'This record carries no histograms (only chi2 tests that ran to the end have them).'));
+    return;
   }
-  document.getElementById('modal').hidden = false;
+  const status = el('p', {class: 'muted'}, 'loading histograms\u2026');
+  body.append(status);
+  withHistogram(index, r.histogram, (hist) => {
+    const readout = el('div', {class: 'readout'}, 'move the pointer over a map for the cell values');
+    status.textContent = `${hist.res[0]} \u00d7 ${hist.res[1]} cells over the ${hist.domain || 'domain'} ` +
+      '(columns: first coordinate, rows: second); the two maps on the right use a symmetric range around 0.';
+    body.append(histogramMaps(hist, readout), readout);
+    modal.setAttribute('data-histogram', String(index));
+  }, () => { status.textContent = 'could not load ' + r.histogram; console.error('missing ' + r.histogram); });
 }
 
 function start() {
@@ -303,10 +371,18 @@ function start() {
     if (!data) { root.append(el('p', {class: 'muted'}, 'no image data for this case')); continue; }
     new Viewer(root, data, WB.cases[name]);
   }
-  for (const cell of document.querySelectorAll('td.cell')) cell.addEventListener('click', () => openCheck(Number(cell.dataset.check)));
+  for (const cell of document.querySelectorAll('td.cell')) cell.addEventListener('click', () => openCheck(cell.dataset.check));
   const modal = document.getElementById('modal');
-  modal.addEventListener('click', (e) => { if (e.target === modal || e.target.classList.contains('close')) modal.hidden = true; });
-  document.addEventListener('keydown', (e) => { if (e.key === 'Escape') modal.hidden = true; });
+  const close = () => {
+    modal.hidden = true;
+    if (location.hash.startsWith('#check-')) history.replaceState(null, '', location.pathname + location.search);
+  };
+  modal.addEventListener('click', (e) => { if (e.target === modal || e.target.classList.contains('close')) close(); });
+  document.addEventListener('keydown', (e) => { if (e.key === 'Escape') close(); });
+  // index.html#check-17 opens that record (links, and the headless tests).
+  const linked = () => { const m = /^#check-(\d+)$/.exec(location.hash); if (m) openCheck(m[1]); };
+  window.addEventListener('hashchange', linked);
+  linked();
   document.body.setAttribute('data-wb-ready', '1');
 }
 start();

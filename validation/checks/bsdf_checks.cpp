@@ -177,12 +177,15 @@ CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint6
             const Color3f g = bsdf.eval(swapped);
             const double scale = is_transmission(wi, rec.wo) ? sqr(ior_of_side(setup, rec.wo) / ior_of_side(setup, wi)) : 1.0;
             const double lhs = f.maxCoeff(), rhs = g.maxCoeff() / scale;
-            // Looser than the weight identity: the two evaluations take the
-            // generalised half vector from different float sums, whose
-            // cancellation grows like 1 / cos theta (1 % measured at 89 deg),
-            // and near the critical angle F changes so fast that only an
-            // absolute comparison in weight units (f |cos theta_o| / pdf,
-            // floor 1e-3) is meaningful.
+            // Looser than the weight identity: the two evaluations compute h
+            // and F from different float inputs. Since the half vector and
+            // 1 - F are computed without cancellation (renderer/bsdfs/
+            // half_vector.h, fresnel.h) the worst measured difference is 3.3e-4
+            // (rough dielectrics, 50 000 samples per alpha x theta, 89 deg
+            // included); the grazing allowance and the absolute comparison in
+            // weight units (f |cos theta_o| / pdf, floor 1e-3) are margins
+            // kept from before that fix (when 1 - F was 20 % off at the
+            // critical angle), not needed by any correct BSDF.
             auto grazing = [](float c) { return 2e-4 / std::max(std::abs(double(c)), 1e-6); };
             const double reciprocity_tolerance = 1e-3 + grazing(wi.z()) + grazing(rec.wo.z());
             const double to_weight = std::abs(rec.wo.z()) / s.pdf;

@@ -3,10 +3,14 @@
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/suite.h"
 #include "validation/checks/warp_checks.h"
+#include "validation/cli/peak_rss.h"
 
 #include <fmt/format.h>
+#include <sys/resource.h>
 
 #include <chrono>
+#include <fstream>
+#include <thread>
 
 namespace wb::cli {
 namespace {
@@ -17,53 +21,97 @@ struct BenchOptions {
     int repeats = 3;
 };
 
+// Wall and CPU (user + system, all threads) seconds of a piece of work: on a
+// shared machine the CPU time shows what the wall time would be when idle.
+struct Timing {
+    double wall = 0, cpu = 0;
+};
+
+double process_cpu_seconds() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    auto seconds = [](const timeval& t) { return double(t.tv_sec) + 1e-6 * double(t.tv_usec); };
+    return seconds(u.ru_utime) + seconds(u.ru_stime);
+}
+
+template <typename F>
+Timing timed(F&& work) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const double cpu0 = process_cpu_seconds();
+    work();
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), process_cpu_seconds() - cpu0};
+}
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    double one = 0, five = 0, fifteen = 0;
+    if (!(in >> one >> five >> fifteen)) return "unknown";
+    return fmt::format("{:.2f} {:.2f} {:.2f} (1, 5, 15 min)", one, five, fifteen);
+}
+
 void time_case(const checks::Chi2Case& c, int repeats) {
     stats::Chi2Config config;
     config.res_x = c.res_x;
     config.res_y = c.res_y;
-    double best = 1e30, sampling = 0, integration = 0;
-    uint64_t evaluations = 0;
+    Timing best{1e30, 0};
+    stats::Chi2Result fastest;
     for (int i = 0; i < repeats; ++i) {
         config.seed = uint64_t(i);
-        const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
-        if (r.seconds < best) {
-            best = r.seconds;
-            sampling = r.sampling_seconds;
-            integration = r.integration_seconds;
-            evaluations = r.pdf_evaluations;
+        stats::Chi2Result r;
+        const Timing t = timed([&] { r = stats::chi2_test(c.sample, c.pdf, *c.domain, config); });
+        if (t.wall < best.wall) {
+            best = t;
+            fastest = r;
         }
     }
-    fmt::print("  {:<58} {:7.3f} s  (sampling {:.3f}, integration {:.3f}, {} pdf evaluations)\n", c.name, best,
-               sampling, integration, evaluations);
+    fmt::print("  {:<62} {:6.3f} {:6.3f}   {:6.3f} {:6.3f} {:>9}\n", c.name, best.wall, best.cpu,
+               fastest.sampling_seconds, fastest.integration_seconds, fastest.pdf_evaluations);
 }
 
-double time_check(checks::SuiteLevel level) {
+Timing time_check(checks::SuiteLevel level) {
     checks::SuiteOptions options;
     options.level = level;
-    const auto t0 = std::chrono::steady_clock::now();
-    checks::run_suite(options);
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return timed([&] { checks::run_suite(options); });
+}
+
+checks::Chi2Case warp(const std::string& name, std::map<std::string, std::string> params, float theta = 0) {
+    return checks::make_warp_case(name, checks::ParamList(std::move(params)), theta, 0, 0);
+}
+
+checks::Chi2Case bsdf(const std::string& type, const std::vector<std::pair<std::string, std::string>>& params) {
+    return checks::make_bsdf_case(checks::make_bsdf_setup(type, params), checks::incident_direction(60), 0);
 }
 
 int run_bench(const BenchOptions& o) {
-    fmt::print("seconds per 1M-sample chi2 test (best of {}; target <= 0.25 s for sphere tests on 2 cores)\n", o.repeats);
-    using checks::ParamList;
-    const std::map<std::string, std::string> none;
-    time_case(checks::make_warp_case("uniform_sphere", ParamList(none), 0, 0, 0), o.repeats);
-    time_case(checks::make_warp_case("cosine_hemisphere", ParamList(none), 0, 0, 0), o.repeats);
-    time_case(checks::make_warp_case("ggx", ParamList(std::map<std::string, std::string>{{"alpha", "0.1"}}), 0, 0, 0), o.repeats);
-    time_case(checks::make_warp_case("beckmann", ParamList(std::map<std::string, std::string>{{"alpha", "0.001"}}), 0, 0, 0), o.repeats);
-    time_case(checks::make_warp_case("ggx_visible", ParamList(std::map<std::string, std::string>{{"alpha", "0.3"}}), 60, 0, 0), o.repeats);
-    const Vector3f wi = checks::incident_direction(60);
-    time_case(checks::make_bsdf_case(checks::make_bsdf_setup("diffuse", {}), wi, 0), o.repeats);
-    time_case(checks::make_bsdf_case(checks::make_bsdf_setup("microfacet", {}), wi, 0), o.repeats);
-    time_case(checks::make_bsdf_case(checks::make_bsdf_setup("roughconductor", {{"alpha", "0.3"}}), wi, 0), o.repeats);
-    time_case(checks::make_bsdf_case(checks::make_bsdf_setup("roughdielectric", {{"alpha", "0.3"}}), wi, 0), o.repeats);
-    time_case(checks::make_bsdf_case(checks::make_bsdf_setup("roughdielectric", {{"alpha", "0.001"}}), wi, 0), o.repeats);
+    fmt::print("machine: {} hardware threads; load average {}\n", std::thread::hardware_concurrency(), load_average());
+    fmt::print("seconds per 1M-sample chi2 test, best of {} by wall time (target <= 0.25 s wall per sphere test on 2 idle cores;\n"
+               "cpu = CPU seconds of all threads, about 2x the idle wall time on 2 cores)\n",
+               o.repeats);
+    fmt::print("  {:<62} {:>6} {:>6}   {:>6} {:>6} {:>9}\n", "test", "wall", "cpu", "sample", "integr", "pdf evals");
+    for (const checks::Chi2Case& c : {
+             warp("uniform_sphere", {}),
+             warp("cosine_hemisphere", {}),
+             warp("ggx", {{"alpha", "0.1"}}),
+             warp("beckmann", {{"alpha", "0.001"}}),
+             warp("ggx_visible", {{"alpha", "0.3"}}, 60),
+             warp("beckmann_visible", {{"alpha", "0.3"}}, 60),
+             bsdf("diffuse", {}),
+             bsdf("microfacet", {}),
+             bsdf("roughconductor", {{"alpha", "0.3"}, {"distribution", "ggx"}}),
+             bsdf("roughconductor", {{"alpha", "0.3"}, {"distribution", "beckmann"}, {"sample_visible", "false"}}),
+             bsdf("roughconductor", {{"alpha", "0.3"}, {"distribution", "beckmann"}}),
+             bsdf("roughdielectric", {{"alpha", "0.3"}, {"distribution", "ggx"}}),
+             bsdf("roughdielectric", {{"alpha", "0.3"}, {"distribution", "beckmann"}}),
+             bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
+         })
+        time_case(c, o.repeats);
     if (!o.skip_check) {
-        fmt::print("check --quick: {:.1f} s (target <= 15 s)\n", time_check(checks::SuiteLevel::Quick));
-        fmt::print("check:         {:.1f} s (target <= 90 s)\n", time_check(checks::SuiteLevel::Default));
+        const Timing quick = time_check(checks::SuiteLevel::Quick);
+        fmt::print("check --quick: wall {:.1f} s, cpu {:.1f} s (target <= 15 s wall)\n", quick.wall, quick.cpu);
+        const Timing full = time_check(checks::SuiteLevel::Default);
+        fmt::print("check:         wall {:.1f} s, cpu {:.1f} s (target <= 90 s wall)\n", full.wall, full.cpu);
     }
+    fmt::print("load average after: {}\n{}\n", load_average(), peak_rss_line());
     return ExitOk;
 }
 

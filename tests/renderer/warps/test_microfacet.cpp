@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <vector>
 
 using namespace wb;
 
@@ -145,4 +146,23 @@ TEST(Microfacet, VisibleNormalSamplesFollowTheirPdf) {
                         << d.to_string() << " theta " << theta << " cell " << i << "," << j;
                 }
         }
+}
+
+// Beckmann visible-normal sampling keeps the CDF normaliser of the last wi
+// per thread: alternating incident directions must give exactly what each
+// direction gives on its own.
+TEST(Microfacet, BeckmannVisibleSamplingDoesNotDependOnThePreviousWi) {
+    const MicrofacetDistribution d(MicrofacetType::Beckmann, 0.3f);
+    const Vector3f a = spherical_direction(deg_to_rad(60.0f), 0.4f), b = spherical_direction(deg_to_rad(85.0f), 2.0f);
+    PCG32 rng(9, 4);
+    std::vector<Point2f> us(200);
+    for (Point2f& u : us) u = Point2f(rng.next_float(), rng.next_float());
+    std::vector<Vector3f> alone_a, alone_b;
+    for (const Point2f& u : us) alone_a.push_back(d.sample_visible(a, u));
+    for (const Point2f& u : us) alone_b.push_back(d.sample_visible(b, u));
+    for (size_t i = 0; i < us.size(); ++i) {
+        EXPECT_EQ(d.sample_visible(a, us[i]), alone_a[i]) << i;
+        EXPECT_EQ(d.sample_visible(b, us[i]), alone_b[i]) << i;
+    }
+    EXPECT_NE(alone_a[0], alone_b[0]);
 }

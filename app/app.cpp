@@ -9,9 +9,12 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cfloat>
 #include <chrono>
 #include <filesystem>
+#include <optional>
+#include <vector>
 
 namespace wb::gui {
 
@@ -42,7 +45,7 @@ constexpr float SidebarWidth = 330.0f;
 Application::Application(const GuiOptions& options) {
     workbench_.options = options;
     if (options.reset_settings) Settings::reset();
-    if (!workbench_.screenshot_mode()) settings_.load();
+    if (!workbench_.unattended()) settings_.load();
 
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) throw NoDisplayError(glfw_error.empty() ? "cannot initialise GLFW" : glfw_error);
@@ -51,25 +54,25 @@ Application::Application(const GuiOptions& options) {
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
     glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
     int width = options.width, height = options.height;
-    if (!workbench_.screenshot_mode() && options.width == 1280 && options.height == 800) {
+    if (!workbench_.unattended() && options.width == 1280 && options.height == 800) {
         width = setting_or(settings_.data(), "window_width", width);
         height = setting_or(settings_.data(), "window_height", height);
     }
-    if (workbench_.screenshot_mode()) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
+    if (workbench_.unattended()) glfwWindowHint(GLFW_RESIZABLE, GLFW_FALSE);
     window_ = glfwCreateWindow(width, height, "Warpbench", nullptr, nullptr);
     if (!window_) {
         glfwTerminate();
         throw NoDisplayError("cannot create an OpenGL 3.3 core window: " + glfw_error);
     }
     glfwMakeContextCurrent(window_);
-    glfwSwapInterval(workbench_.screenshot_mode() ? 0 : 1);
+    glfwSwapInterval(workbench_.unattended() ? 0 : 1);
 
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
     static std::string ini;
     ini = settings_.imgui_ini_path();
-    ImGui::GetIO().IniFilename = workbench_.screenshot_mode() ? nullptr : ini.c_str();
-    if (!workbench_.screenshot_mode()) std::filesystem::create_directories(Settings::directory());
+    ImGui::GetIO().IniFilename = workbench_.unattended() ? nullptr : ini.c_str();
+    if (!workbench_.unattended()) std::filesystem::create_directories(Settings::directory());
     ImGui::StyleColorsDark();
     ImGui::GetStyle().WindowRounding = 0;
     ImGui::GetStyle().FrameRounding = 3;
@@ -93,7 +96,7 @@ Application::Application(const GuiOptions& options) {
 }
 
 Application::~Application() {
-    if (!workbench_.screenshot_mode()) save_settings();
+    if (!workbench_.unattended()) save_settings();
     views_.clear();
     workbench_.programs.destroy();
     ImGui_ImplOpenGL3_Shutdown();
@@ -177,19 +180,56 @@ void Application::draw_frame() {
     ImGui::End();
 }
 
+// Frame times while the explorer orbits, for docs/gui.md: glFinish before
+// the clock is read so that the GPU's (llvmpipe's) work is counted.
+class FrameTimer {
+public:
+    explicit FrameTimer(double seconds) : duration_(seconds) {}
+    // Returns true once `seconds` have been measured.
+    bool frame_done() {
+        glFinish();
+        const auto now = Clock::now();
+        if (started_) frames_.push_back(std::chrono::duration<double>(now - last_).count());
+        started_ = true;
+        last_ = now;
+        double total = 0;
+        for (double f : frames_) total += f;
+        return total >= duration_;
+    }
+    void print(std::size_t points) const {
+        std::vector<double> sorted = frames_;
+        std::sort(sorted.begin(), sorted.end());
+        double total = 0;
+        for (double f : frames_) total += f;
+        fmt::print("explorer: {} points, {} frames in {:.2f} s: {:.1f} fps (median frame {:.1f} ms, 95th percentile {:.1f} ms)\n",
+                   points, frames_.size(), total, static_cast<double>(frames_.size()) / total,
+                   1e3 * sorted[sorted.size() / 2], 1e3 * sorted[sorted.size() * 95 / 100]);
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    double duration_;
+    bool started_ = false;
+    Clock::time_point last_;
+    std::vector<double> frames_;
+};
+
 int Application::run() {
     using Clock = std::chrono::steady_clock;
     const auto start = Clock::now();
     const bool screenshot = workbench_.screenshot_mode();
+    const bool unattended = workbench_.unattended();
+    std::optional<FrameTimer> timer;
+    std::optional<Clock::time_point> refill_start;
     int idle_frames = 0;
     while (!glfwWindowShouldClose(window_)) {
-        if (screenshot || any_view_busy()) glfwPollEvents();
+        if (unattended || any_view_busy()) glfwPollEvents();
         else glfwWaitEventsTimeout(0.1);
         ImGui_ImplOpenGL3_NewFrame();
         ImGui_ImplGlfw_NewFrame();
-        // Screenshots must not depend on where Xvfb's pointer happens to be
-        // (it sits over the panels and would open tooltips).
-        if (screenshot) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
+        // Unattended runs must not depend on where Xvfb's pointer happens to
+        // be (it sits over the panels and would open tooltips).
+        if (unattended) ImGui::GetIO().MousePos = ImVec2(-FLT_MAX, -FLT_MAX);
         ImGui::NewFrame();
         Regions::instance().clear();
         draw_frame();
@@ -201,20 +241,34 @@ int Application::run() {
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
-        if (screenshot) {
-            // Frames only count once the background work has finished, and
-            // the first few are needed anyway for ImGui's layout to settle.
-            idle_frames = any_view_busy() ? 0 : idle_frames + 1;
-            if (idle_frames >= std::max(workbench_.options.frames, 2)) {
-                write_back_buffer_png(workbench_.options.screenshot, width, height);
-                if (!workbench_.options.regions.empty()) Regions::instance().write(workbench_.options.regions);
-                fmt::print("wrote {} ({}x{})\n", workbench_.options.screenshot, width, height);
+        // Frames only count once the background work has finished, and the
+        // first few are needed anyway for ImGui's layout to settle.
+        idle_frames = any_view_busy() ? 0 : idle_frames + 1;
+        if (screenshot && idle_frames >= std::max(workbench_.options.frames, 2)) {
+            write_back_buffer_png(workbench_.options.screenshot, width, height);
+            if (!workbench_.options.regions.empty()) Regions::instance().write(workbench_.options.regions);
+            fmt::print("wrote {} ({}x{})\n", workbench_.options.screenshot, width, height);
+            return 0;
+        }
+        if (workbench_.options.measure_fps > 0 && (timer || (idle_frames >= 3 && workbench_.explorer_points > 0))) {
+            if (!timer) {
+                timer.emplace(workbench_.options.measure_fps);
+                workbench_.orbit = true;
+            }
+            if (!refill_start && timer->frame_done()) {
+                timer->print(workbench_.explorer_points);
+                // Then: how long the whole cloud takes to fill in once the camera stops.
+                workbench_.orbit = false;
+                refill_start = Clock::now();
+            } else if (refill_start && !any_view_busy()) {
+                fmt::print("explorer: all points drawn {:.2f} s after the camera stopped\n",
+                           std::chrono::duration<double>(Clock::now() - *refill_start).count());
                 return 0;
             }
-            if (Clock::now() - start > std::chrono::minutes(5)) {
-                fmt::print(stderr, "warpbench-gui: background work did not finish within 5 minutes\n");
-                return 1;
-            }
+        }
+        if (unattended && !timer && Clock::now() - start > std::chrono::minutes(5)) {
+            fmt::print(stderr, "warpbench-gui: background work did not finish within 5 minutes\n");
+            return 1;
         }
         glfwSwapBuffers(window_);
     }

@@ -1,12 +1,12 @@
 // The chi2 test of a Selection, exactly as `warpbench chi2` runs it: the
-// validation engine picks the domain (warped around sharp lobes), integrates
-// the pdf and decides. The GUI only shows the result.
+// selection becomes a checks::Chi2Request and the validation library builds
+// the case (domain, grid, sampler, pdf) and decides. The GUI only shows the
+// result.
 #pragma once
 
 #include "app/core/background_job.h"
 #include "app/core/selection.h"
-#include "validation/checks/chi2_case.h"
-#include "validation/stats/chi2.h"
+#include "validation/checks/chi2_request.h"
 
 #include <string>
 
@@ -18,10 +18,12 @@ struct Chi2Run {
     double significance = 0.01;
 };
 
-// The engine's chi2 case for the selection (domain, grid, sampler, pdf).
-checks::Chi2Case make_chi2_case(const Selection& selection);
+// The request `warpbench chi2` would get for this selection (only the
+// parameters the warp or BSDF reads, so that no slider of another type is
+// reported as unknown).
+checks::Chi2Request chi2_request(const Selection& selection, double significance = 0.01);
 
 // Throws wb::InputError for a bad selection.
-Chi2Run run_chi2(const Selection& selection, JobControl& control);
+Chi2Run run_chi2(const Selection& selection, double significance = 0.01);
 
 }  // namespace wb::gui

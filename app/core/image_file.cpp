@@ -22,29 +22,22 @@ std::string lower_extension(const std::string& path) {
     return ext;
 }
 
-LinearImage load_png(const std::string& path) {
+Image load_png(const std::string& path) {
     int w = 0, h = 0, channels = 0;
     unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
     if (!data) throw InputError(path, 0, std::string("cannot read image: ") + stbi_failure_reason());
-    LinearImage img{path, w, h, std::vector<float>(static_cast<std::size_t>(w) * h * 3)};
-    for (std::size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = srgb_to_linear(data[i] / 255.0f);
+    Image image(w, h, RgbChannels);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w) * h * 3; ++i) image.data()[i] = srgb_to_linear(data[i] / 255.0f);
     stbi_image_free(data);
-    return img;
-}
-
-LinearImage load_exr(const std::string& path) {
-    const Image image = read_exr(path).image.select(RgbChannels);
-    LinearImage img{path, image.width(), image.height(), {}};
-    img.rgb.assign(image.data(), image.data() + static_cast<std::size_t>(image.width()) * image.height() * 3);
-    return img;
+    return image;
 }
 
 }  // namespace
 
-LinearImage load_linear_image(const std::string& path) {
+Image load_image_file(const std::string& path) {
     if (!std::filesystem::exists(path)) throw InputError(path, 0, "no such file");
     const std::string ext = lower_extension(path);
-    if (ext == ".exr") return load_exr(path);
+    if (ext == ".exr") return read_exr(path).image;
     if (ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".tga" || ext == ".bmp")
         return load_png(path);
     throw InputError(path, 0, "expected an .exr or .png image");

@@ -1,19 +1,15 @@
 // Loading the images the compare view shows: OpenEXR through the renderer's
-// reader, PNG (8-bit sRGB, decoded by stb_image and linearised).
+// reader (every channel, so that variance reaches the z-test), PNG and other
+// 8-bit sRGB files decoded by stb_image and linearised.
 #pragma once
 
+#include "renderer/image/image.h"
+
 #include <string>
-#include <vector>
 
 namespace wb::gui {
 
-struct LinearImage {
-    std::string path;
-    int width = 0, height = 0;
-    std::vector<float> rgb;  // linear, rows from the top
-};
-
-// Throws wb::InputError when the file cannot be read or has no RGB channels.
-LinearImage load_linear_image(const std::string& path);
+// Throws wb::InputError when the file cannot be read or is not an image.
+Image load_image_file(const std::string& path);
 
 }  // namespace wb::gui

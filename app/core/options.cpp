@@ -42,9 +42,18 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
     app.add_option("--images", o.images, "Two images (EXR or PNG) for the compare view")->expected(2);
     app.add_option("--compare", o.compare_mode, "Compare view mode")
         ->check(CLI::IsMember({"side", "split", "flicker", "error"}));
+    app.add_option("--report", o.report, "Regression results (`warpbench regress --json` file, or a folder with one): "
+                                         "pick a case in the compare view");
+    std::vector<std::string> report_case;
+    app.add_option("--report-case", report_case, "Open case NAME of the results FILE|DIR in the compare view")
+        ->expected(2)
+        ->type_name("FILE|DIR NAME");
     app.add_option("--scene", o.scene, "Scene file for the render view");
     app.add_option("--frames", o.frames, "Frames drawn after background work finished (screenshot)")
         ->check(CLI::Range(1, 1000));
+    app.add_option("--measure-fps", o.measure_fps,
+                   "Once background work is done, orbit the explorer's camera for SECONDS, print the frame rate and exit")
+        ->check(CLI::Range(0.1, 600.0));
     app.add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x800)");
     app.add_flag("--reset-settings", o.reset_settings, "Forget saved settings and window layout");
     try {
@@ -54,6 +63,10 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
         return std::nullopt;
     } catch (const CLI::ParseError& e) {
         throw InputError(e.what());
+    }
+    if (report_case.size() == 2) {
+        o.report = report_case[0];
+        o.report_case = report_case[1];
     }
     if (!size.empty()) parse_size(size, o.width, o.height);
     for (const auto& p : s.params)

@@ -26,7 +26,10 @@ struct GuiOptions {
     SelectionOptions selection;
     std::vector<std::string> images;  // --images A B
     std::string compare_mode;         // --compare side|split|flicker|error
+    std::string report;               // --report FILE|DIR: regress results for the compare view
+    std::string report_case;          // --report-case FILE|DIR NAME: open that case
     std::string scene;
+    double measure_fps = 0;           // --measure-fps SECONDS: orbit the explorer, print frame times, exit
     int frames = 3;
     int width = 1280, height = 800;
     bool reset_settings = false;

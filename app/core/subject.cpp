@@ -5,6 +5,7 @@
 #include "renderer/core/log.h"
 #include "renderer/warps/warps.h"
 #include "renderer/warps/zoo/warp_zoo.h"
+#include "validation/checks/bsdf_checks.h"
 
 #include <fmt/format.h>
 
@@ -132,10 +133,6 @@ private:
 
 }  // namespace
 
-Vector3f incident_direction(float theta_deg, float phi_deg) {
-    return spherical_direction(deg_to_rad(theta_deg), deg_to_rad(phi_deg));
-}
-
 std::vector<std::string> warp_names() {
     std::vector<std::string> names;
     for (const auto& w : warp_table()) names.emplace_back(w.name);
@@ -178,7 +175,7 @@ std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection&
 }
 
 std::unique_ptr<Subject> make_subject(const Selection& s) {
-    const Vector3f wi = incident_direction(s.theta, s.phi);
+    const Vector3f wi = checks::incident_direction(s.theta, s.phi);
     if (s.is_bsdf) {
         const SceneNode node = make_bsdf_node(s.name, bsdf_overrides(s));
         const float eta = wi.z() >= 0 ? s.int_ior / s.ext_ior : s.ext_ior / s.int_ior;

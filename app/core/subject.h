@@ -56,7 +56,4 @@ std::vector<BSDFName> bsdf_names();
 // "unused property" warnings for the sliders of other types), plus extras.
 std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection& selection);
 
-// Incident direction for theta/phi in degrees.
-Vector3f incident_direction(float theta_deg, float phi_deg);
-
 }  // namespace wb::gui

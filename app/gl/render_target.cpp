@@ -42,6 +42,19 @@ void RenderTarget::begin(int width, int height, const float clear[4]) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
+void RenderTarget::resume() {
+    glGetIntegerv(GL_VIEWPORT, previous_viewport_);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::copy_from(const RenderTarget& source) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, source.framebuffer_);
+    glBlitFramebuffer(0, 0, source.width_, source.height_, 0, 0, width_, height_,
+                      GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+}
+
 void RenderTarget::end() {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(previous_viewport_[0], previous_viewport_[1], previous_viewport_[2], previous_viewport_[3]);

@@ -16,7 +16,12 @@ public:
     // (Re)allocates when the size changes, binds the framebuffer, sets the
     // viewport and clears to `clear` (RGBA). end() restores the window's.
     void begin(int width, int height, const float clear[4]);
+    // Binds again without clearing, to keep drawing into what is there.
+    void resume();
     void end();
+    // Copies colour and depth of `source` (same size) into this target,
+    // which must be bound.
+    void copy_from(const RenderTarget& source);
 
     GLuint texture() const { return color_; }
     int width() const { return width_; }

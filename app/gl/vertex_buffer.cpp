@@ -1,5 +1,6 @@
 #include "app/gl/vertex_buffer.h"
 
+#include <algorithm>
 #include <cstdint>
 
 namespace wb::gui {
@@ -32,10 +33,11 @@ void VertexBuffer::upload(const std::vector<float>& data, std::initializer_list<
     count_ = stride ? static_cast<GLsizei>(data.size() / static_cast<std::size_t>(stride)) : 0;
 }
 
-void VertexBuffer::draw(GLenum mode) const {
-    if (!count_) return;
+void VertexBuffer::draw(GLenum mode, GLsizei first, GLsizei count) const {
+    count = std::min(count, count_ - first);
+    if (count <= 0) return;
     glBindVertexArray(vao_);
-    glDrawArrays(mode, 0, count_);
+    glDrawArrays(mode, first, count);
     glBindVertexArray(0);
 }
 

@@ -19,7 +19,9 @@ public:
     // `components` lists the float count of attribute 0, 1, ...; `data`
     // holds whole vertices back to back.
     void upload(const std::vector<float>& data, std::initializer_list<int> components);
-    void draw(GLenum mode) const;
+    void draw(GLenum mode) const { draw(mode, 0, count_); }
+    // Vertices [first, first + count) only.
+    void draw(GLenum mode, GLsizei first, GLsizei count) const;
     GLsizei vertex_count() const { return count_; }
 
 private:

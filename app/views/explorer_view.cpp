@@ -11,10 +11,13 @@
 #include "app/widgets/heatmap.h"
 #include "app/widgets/selection_panel.h"
 
+#include "renderer/core/pcg32.h"
 #include "renderer/core/sampler.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 namespace wb::gui {
@@ -125,6 +128,17 @@ Point2f variate(PointSet set, uint64_t i, uint64_t side, IndependentSampler& sam
     return {std::min((x + jitter.x()) / side, OneMinusEpsilon), std::min((y + jitter.y()) / side, OneMinusEpsilon)};
 }
 
+// Fisher-Yates over whole points (4 floats each) and their weights.
+void shuffle_points(std::vector<float>& points, std::vector<float>& weights, uint64_t seed) {
+    PCG32 rng(seed, 0x5bd1e995u);
+    for (std::size_t i = weights.size(); i > 1; --i) {
+        const std::size_t j = rng.next_uint(static_cast<uint32_t>(i));
+        std::swap_ranges(points.begin() + static_cast<std::ptrdiff_t>(4 * (i - 1)), points.begin() + static_cast<std::ptrdiff_t>(4 * i),
+                         points.begin() + static_cast<std::ptrdiff_t>(4 * j));
+        std::swap(weights[i - 1], weights[j]);
+    }
+}
+
 void generate_samples(const Subject& subject, const Selection& s, ColorBy color_by, ExplorerGeometry& g,
                       JobControl& control) {
     const uint64_t side = std::max<uint64_t>(1, static_cast<uint64_t>(std::sqrt(static_cast<double>(s.samples))));
@@ -146,6 +160,10 @@ void generate_samples(const Subject& subject, const Selection& s, ColorBy color_
         g.points.insert(g.points.end(), {p.point.x(), p.point.y(), p.point.z(), static_cast<float>(i) / n});
         weights.push_back(p.weight);
     }
+    // Any prefix of the cloud must be a uniform subsample (the canvas draws
+    // it a chunk at a time): independent samples already are, grid and
+    // stratified ones are put in random order.
+    if (s.point_set != PointSet::Independent) shuffle_points(g.points, weights, s.seed);
     if (color_by == ColorBy::Weight) {
         g.max_value = weights.empty() ? 0.0f : *std::max_element(weights.begin(), weights.end());
         for (std::size_t k = 0; k < weights.size(); ++k)
@@ -213,12 +231,24 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     return g;
 }
 
+// What the canvas was last drawn with.
+struct CanvasState {
+    Eigen::Matrix4f view_projection = Eigen::Matrix4f::Zero();
+    int width = 0, height = 0;
+    uint64_t upload = 0;
+    float point_size = 0;
+    bool operator==(const CanvasState& o) const {
+        return view_projection == o.view_projection && width == o.width && height == o.height && upload == o.upload &&
+               point_size == o.point_size;
+    }
+};
+
 class ExplorerView final : public View {
 public:
     explicit ExplorerView(Workbench& wb) : wb_(wb) {}
     const char* title() const override { return "Explorer"; }
     const char* name() const override { return "explorer"; }
-    bool busy() const override { return job_.running() || pending_; }
+    bool busy() const override { return job_.running() || pending_ || (visible_ && refining()); }
 
     void draw_sidebar() override {
         draw_selection_panel(wb_.selection, {.show_samples = true, .show_point_set = true});
@@ -247,9 +277,13 @@ public:
         if (changed) ++settings_revision_;
     }
 
-    void update() override { collect(); }
+    void update() override {
+        visible_ = false;
+        collect();
+    }
 
     void draw_content(const ImVec2& size) override {
+        visible_ = true;
         start_if_stale();
         const ImVec2 origin = ImGui::GetCursorScreenPos();
         const float legend_height = 24;
@@ -294,6 +328,8 @@ private:
             error_.clear();
             points_.upload(g->points, {3, 1});
             lines_.upload(g->lines, {3, 4});
+            ++upload_revision_;
+            wb_.explorer_points = static_cast<std::size_t>(points_.vertex_count());
             if (!geometry_ || geometry_->domain != g->domain) reset_camera_ = true;
             geometry_ = std::move(*g);
             geometry_->points.clear();
@@ -321,30 +357,36 @@ private:
         return n > 1e6 ? 1.0f : n > 2e5 ? 1.5f : n > 3e4 ? 2.0f : 3.0f;
     }
 
+    // The points are uploaded once; a frame draws at most a time budget's
+    // worth of them (llvmpipe rasterises ~10^6 points in a few hundred ms on
+    // two busy cores). When the camera, the geometry or the size change the
+    // cloud restarts from its first points -- a uniform subsample, since
+    // samples are in random order -- and the following frames add the rest
+    // until all are drawn; then nothing is redrawn until the next change.
     void draw_canvas(const ImVec2& size) {
-        const float clear[4] = {0.05f, 0.05f, 0.06f, 1.0f};
-        target_.begin(static_cast<int>(size.x), static_cast<int>(size.y), clear);
+        if (wb_.orbit) camera_.drag(3.0f, 0.0f);
         const Eigen::Matrix4f vp = camera_.view_projection(size.x / std::max(size.y, 1.0f));
-        glEnable(GL_DEPTH_TEST);
-        glEnable(GL_PROGRAM_POINT_SIZE);
-        glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        wb_.programs.points->use();
-        wb_.programs.points->set("view_projection", vp);
-        wb_.programs.points->set("point_size", point_size());
-        wb_.programs.points->set("colormap", static_cast<int>(Turbo));
-        wb_.programs.points->set("round_points", point_size() >= 3 ? 1 : 0);
-        points_.draw(GL_POINTS);
-        wb_.programs.colored->use();
-        wb_.programs.colored->set("view_projection", vp);
-        wb_.programs.colored->set("point_size", 1.0f);
-        wb_.programs.colored->set("round_points", 0);
-        glDepthMask(GL_FALSE);
-        lines_.draw(GL_LINES);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_DEPTH_TEST);
-        glDisable(GL_BLEND);
-        target_.end();
+        const CanvasState state{vp, static_cast<int>(size.x), static_cast<int>(size.y), upload_revision_,
+                                point_size()};
+        const float clear[4] = {0.05f, 0.05f, 0.06f, 1.0f};
+        if (!(state == drawn_)) {
+            drawn_ = state;
+            points_drawn_ = 0;
+            points_target_.begin(state.width, state.height, clear);
+            points_target_.end();
+            composed_ = false;
+        }
+        if (refining()) {
+            draw_point_chunk(state);
+            composed_ = false;
+        }
+        if (!composed_) {
+            target_.begin(state.width, state.height, clear);
+            target_.copy_from(points_target_);
+            draw_lines(state);
+            target_.end();
+            composed_ = true;
+        }
         ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(target_.texture())), size, ImVec2(0, 1),
                      ImVec2(1, 0));
         if (ImGui::IsItemHovered()) {
@@ -352,6 +394,47 @@ private:
             if (ImGui::IsMouseDragging(ImGuiMouseButton_Left)) camera_.drag(io.MouseDelta.x, io.MouseDelta.y);
             if (io.MouseWheel != 0) camera_.zoom(io.MouseWheel);
         }
+    }
+
+    bool refining() const { return points_drawn_ < points_.vertex_count(); }
+
+    void draw_point_chunk(const CanvasState& state) {
+        const auto start = std::chrono::steady_clock::now();
+        points_target_.resume();
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_PROGRAM_POINT_SIZE);
+        wb_.programs.points->use();
+        wb_.programs.points->set("view_projection", state.view_projection);
+        wb_.programs.points->set("point_size", state.point_size);
+        wb_.programs.points->set("colormap", static_cast<int>(Turbo));
+        wb_.programs.points->set("round_points", state.point_size >= 3 ? 1 : 0);
+        const GLsizei count = std::min(chunk_, points_.vertex_count() - points_drawn_);
+        points_.draw(GL_POINTS, points_drawn_, count);
+        glDisable(GL_DEPTH_TEST);
+        points_target_.end();
+        points_drawn_ += count;
+        // Size the next chunk for ~25 ms of drawing (glFinish: llvmpipe
+        // would otherwise do the work at the swap, out of the measurement).
+        glFinish();
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (count == chunk_)
+            chunk_ = static_cast<GLsizei>(std::clamp(chunk_ * 25.0 / std::max(ms, 0.5), 8192.0, 4194304.0));
+    }
+
+    // The guides over the points, translucent, depth-tested against them.
+    void draw_lines(const CanvasState& state) {
+        glEnable(GL_DEPTH_TEST);
+        glEnable(GL_BLEND);
+        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        wb_.programs.colored->use();
+        wb_.programs.colored->set("view_projection", state.view_projection);
+        wb_.programs.colored->set("point_size", 1.0f);
+        wb_.programs.colored->set("round_points", 0);
+        glDepthMask(GL_FALSE);
+        lines_.draw(GL_LINES);
+        glDepthMask(GL_TRUE);
+        glDisable(GL_DEPTH_TEST);
+        glDisable(GL_BLEND);
     }
 
     void draw_legend_bar(float height) {
@@ -410,7 +493,13 @@ private:
     std::string error_;
     std::optional<ExplorerGeometry> geometry_;
     VertexBuffer points_, lines_;
-    RenderTarget target_, bar_;
+    uint64_t upload_revision_ = 0;
+    CanvasState drawn_;
+    GLsizei points_drawn_ = 0;
+    bool composed_ = false;  // target_ holds the points drawn so far and the guides
+    bool visible_ = false;   // drawn this frame (only a visible cloud keeps screenshots waiting)
+    GLsizei chunk_ = 65536;     // points per frame, adapted to the time they take
+    RenderTarget points_target_, target_, bar_;
     OrbitCamera camera_;
 };
 

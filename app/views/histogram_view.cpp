@@ -7,6 +7,7 @@
 #include "app/core/screenshot.h"
 #include "app/views/views.h"
 #include "app/widgets/heatmap.h"
+#include "app/widgets/verdict_banner.h"
 #include "app/widgets/selection_panel.h"
 
 #include <fmt/format.h>
@@ -18,9 +19,6 @@ namespace wb::gui {
 
 namespace {
 
-const ImVec4 AcceptColor(0.13f, 0.55f, 0.25f, 1.0f);
-const ImVec4 RejectColor(0.72f, 0.14f, 0.14f, 1.0f);
-const ImVec4 PendingColor(0.30f, 0.30f, 0.34f, 1.0f);
 
 // Row-major counts with row 0 at parameter y = 0; panels show y upwards, so
 // rows are uploaded from the last.
@@ -89,7 +87,7 @@ private:
         if (wb_.selection.revision != built_) {
             built_ = wb_.selection.revision;
             const Selection s = wb_.selection;
-            job_.start([s](JobControl& c) { return run_chi2(s, c); });
+            job_.start([s](JobControl&) { return run_chi2(s); });
             pending_ = true;
         }
     }
@@ -130,16 +128,14 @@ private:
     }
 
     void draw_banner(float width) {
-        const ImVec2 origin = ImGui::GetCursorScreenPos();
-        const float height = 78;
-        ImVec4 color = PendingColor;
+        Verdict verdict = Verdict::Pending;
         std::string headline, subject, detail;
         if (busy()) {
             headline = fmt::format("Computing the χ² test of {} …", wb_.selection.label());
             detail = fmt::format("{} samples on a worker thread", wb_.selection.samples);
         } else if (run_) {
             const auto& r = run_->result;
-            color = r.accepted ? AcceptColor : RejectColor;
+            verdict = r.accepted ? Verdict::Good : Verdict::Bad;
             headline = r.accepted ? fmt::format("ACCEPTED — the samples follow the pdf (p = {:.4g} ≥ {:g})", r.p_value,
                                                 run_->significance)
                                   : "REJECTED — the samples do not follow the pdf";
@@ -152,25 +148,10 @@ private:
                 detail = (r.dof > 0 ? detail + "    " : std::string("Hard failure: ")) +
                          (r.reason.empty() ? fmt::format("p < {:g}", run_->significance) : r.reason);
         } else {
-            color = RejectColor;
+            verdict = Verdict::Bad;
             headline = "The test could not run (see below)";
         }
-        ImDrawList* dl = ImGui::GetWindowDrawList();
-        dl->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), ImGui::ColorConvertFloat4ToU32(color), 4);
-        dl->AddText(ImGui::GetFont(), ImGui::GetFontSize() * 1.25f, ImVec2(origin.x + 12, origin.y + 7),
-                    IM_COL32_WHITE, headline.c_str());
-        dl->PushClipRect(origin, ImVec2(origin.x + width - 8, origin.y + height), true);
-        dl->AddText(ImVec2(origin.x + 12, origin.y + 33), IM_COL32(235, 235, 235, 255), subject.c_str());
-        dl->AddText(ImVec2(origin.x + 12, origin.y + 53), IM_COL32(255, 255, 255, 255), detail.c_str());
-        dl->PopClipRect();
-        if (busy()) {
-            const float t = static_cast<float>(ImGui::GetTime());
-            const float x = origin.x + width - 150 + 60 * (0.5f + 0.5f * std::sin(t * 4));
-            dl->AddCircleFilled(ImVec2(x + 20, origin.y + height / 2), 6, IM_COL32_WHITE);
-        }
-        Regions::instance().add("histogram.banner", origin.x, origin.y, width, height);
-        if (run_ && !busy()) Regions::instance().add_value("histogram.accepted", run_->result.accepted);
-        ImGui::Dummy(ImVec2(width, height + 6));
+        draw_verdict_banner("histogram.banner", width, verdict, {headline, subject, detail});
     }
 
     void draw_panel(const char* label, const char* region, HeatmapPanel& panel, float lo, float hi, int colormap,

@@ -1,6 +1,6 @@
-// Render: open a scene, render it progressively (1, 2, 4, ... samples per
-// pixel, each level a complete unbiased image shown as soon as it is done),
-// switch integrators, stop, save the EXR.
+// Render: open a scene, render it progressively (the renderer's passes, each
+// a complete unbiased image shown as soon as it is done), switch
+// integrators, stop, save the EXR.
 #include "app/core/background_job.h"
 #include "app/core/screenshot.h"
 #include "app/core/settings.h"
@@ -10,6 +10,7 @@
 
 #include "renderer/image/exr.h"
 #include "renderer/integrators/integrator.h"
+#include "renderer/render/film.h"
 #include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 
@@ -22,11 +23,19 @@ namespace wb::gui {
 
 namespace {
 
-// The latest complete level, handed from the render thread to the UI.
+// The film after the latest complete pass, handed from the render thread
+// to the UI.
 struct Progressive {
     std::mutex mutex;
-    std::optional<RenderResult> latest;
+    Image image;
+    uint32_t spp = 0;
     uint64_t version = 0;
+    void publish(Image developed, uint32_t samples) {
+        std::lock_guard lock(mutex);
+        image = std::move(developed);
+        spp = samples;
+        ++version;
+    }
 };
 
 struct RenderRequest {
@@ -42,34 +51,21 @@ struct RenderSummary {
     std::string integrator;
 };
 
-// Each level re-renders from sample 0 with twice the samples: sample j of a
-// pixel is the same whatever the total, so level k+1 refines level k and
-// the total cost is under twice that of the final level alone.
+// One render of the requested samples; the renderer calls on_pass after
+// each pass (1, 2, 4, ... spp per pass), each film a complete unbiased image
+// that the next pass refines. The final image carries the variance channels
+// (for the compare view's z-test); stopping keeps the complete passes.
 RenderSummary render_progressively(const RenderRequest& request, Progressive& out, JobControl& control) {
     const auto scene = load_scene(request.scene, {}, request.integrator);
-    RenderSummary summary;
-    summary.integrator = scene->integrator().to_string();
-    for (uint32_t spp = 1;; spp = std::min(spp * 2, request.spp)) {
-        RenderOptions options;
-        options.spp = spp;
-        options.seed = request.seed;
-        options.with_variance = false;
-        options.cancel = control.cancel_flag();
-        options.progress = [&](double f) { control.set_progress(f); };
-        RenderResult r = render(*scene, options);
-        if (r.partial || control.cancelled()) {
-            summary.stopped = true;
-            return summary;
-        }
-        summary.spp = r.spp;
-        summary.seconds += r.seconds;
-        {
-            std::lock_guard lock(out.mutex);
-            out.latest = std::move(r);
-            ++out.version;
-        }
-        if (spp >= request.spp) return summary;
-    }
+    RenderOptions options;
+    options.spp = request.spp;
+    options.seed = request.seed;
+    options.cancel = control.cancel_flag();
+    options.progress = [&](double f) { control.set_progress(f); };
+    options.on_pass = [&](const PassReport& pass) { out.publish(pass.film.develop(false), pass.spp); };
+    RenderResult r = render(*scene, options);
+    if (r.spp > 0) out.publish(std::move(r.image), r.spp);
+    return {r.spp, r.seconds, r.partial || control.cancelled(), scene->integrator().to_string()};
 }
 
 class RenderView final : public View {
@@ -92,11 +88,12 @@ public:
     void update() override {
         {
             std::lock_guard lock(progressive_->mutex);
-            if (progressive_->version != shown_version_ && progressive_->latest) {
+            if (progressive_->version != shown_version_) {
                 shown_version_ = progressive_->version;
-                image_ = progressive_->latest->image.select(RgbChannels);
-                shown_spp_ = progressive_->latest->spp;
-                texture_.upload_float(image_.width(), image_.height(), 3, image_.data());
+                image_ = progressive_->image;
+                shown_spp_ = progressive_->spp;
+                const Image rgb = image_.select(RgbChannels);
+                texture_.upload_float(rgb.width(), rgb.height(), 3, rgb.data());
             }
         }
         if (auto s = job_.take()) summary_ = *s;

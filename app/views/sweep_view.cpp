@@ -59,20 +59,13 @@ SweepCell run_cell(const Selection& s, double significance) {
     SweepCell cell;
     cell.done = true;
     try {
-        const checks::Chi2Case c = make_chi2_case(s);
-        stats::Chi2Config config;
-        config.samples = s.samples;
-        config.res_x = c.res_x;
-        config.res_y = c.res_y;
-        config.seed = s.seed;
-        config.significance = significance;
-        const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+        const stats::Chi2Result r = run_chi2(s, significance).result;
         cell.p_value = r.p_value;
         cell.chi2_passed = r.accepted;
         cell.reason = r.reason;
         const auto setup = checks::make_bsdf_setup(s.name, bsdf_overrides(s));
         const auto consistency =
-            checks::check_consistency(setup, incident_direction(s.theta, s.phi), ConsistencySamples, s.seed);
+            checks::check_consistency(setup, checks::incident_direction(s.theta, s.phi), ConsistencySamples, s.seed);
         cell.consistent = consistency.passed;
         if (!consistency.passed) cell.reason += (cell.reason.empty() ? "" : "; ") + consistency.reason;
     } catch (const std::exception& e) {

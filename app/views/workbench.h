@@ -29,7 +29,12 @@ struct Workbench {
     Selection selection;
     Programs programs;
     std::function<void(const std::string&)> show_view;
+    // Set while --measure-fps times the frames: the explorer's camera orbits
+    // so that every frame redraws the whole point cloud.
+    bool orbit = false;
+    std::size_t explorer_points = 0;  // points the explorer draws, for the report
     bool screenshot_mode() const { return !options.screenshot.empty(); }
+    bool unattended() const { return screenshot_mode() || options.measure_fps > 0; }
 };
 
 }  // namespace wb::gui

@@ -32,7 +32,7 @@ HistogramShot histogram(const std::string& name, const std::string& selection) {
     return h;
 }
 
-bool verdict(const Screenshot& s) { return s.regions.value("histogram.accepted", false); }
+bool verdict(const Screenshot& s) { return s.regions.value("histogram.banner.good", false); }
 
 TEST(GuiHistogramView, CorrectRoughDielectricPanelsAgreeAndTheBannerIsGreen) {
     const HistogramShot h = histogram("rd_0.3", "--bsdf roughdielectric --param alpha=0.3 --theta 40 --samples 262144");
@@ -80,7 +80,8 @@ TEST(GuiHistogramView, UnknownBSDFShowsTheEnginesError) {
     const Screenshot s = take_screenshot("unknown_bsdf", "--view histogram --bsdf no_such_bsdf");
     ASSERT_EQ(s.exit_code, 0) << s.output;
     EXPECT_FALSE(s.regions.contains("histogram.observed"));
-    EXPECT_FALSE(s.regions.contains("histogram.accepted"));
+    // No verdict of the test: the banner says it could not run, in red.
+    EXPECT_FALSE(s.regions.value("histogram.banner.good", true));
 }
 
 }  // namespace

@@ -3,9 +3,8 @@
 #include "renderer/core/log.h"
 #include "renderer/image/exr.h"
 #include "renderer/image/png.h"
-#include "validation/checks/bsdf_checks.h"
+#include "validation/checks/chi2_request.h"
 #include "validation/checks/record.h"
-#include "validation/checks/warp_checks.h"
 #include "validation/cli/chi2_command.h"
 
 #include <filesystem>
@@ -19,8 +18,7 @@ struct Chi2Options {
     float theta = 30, phi = 0;
     uint64_t samples = 1'000'000, seed = 0;
     double significance = 0.01;
-    int res = 20;
-    bool res_given = false;
+    int res = 0;  // 0: the domain's default grid
 };
 
 std::vector<std::pair<std::string, std::string>> parse_params(const std::vector<std::string>& list) {
@@ -67,23 +65,18 @@ void dump_result(const std::string& dir, const stats::Chi2Result& r) {
 }
 
 int run_chi2(const Chi2Options& o) {
-    if (o.warp.empty() == o.bsdf.empty()) throw InputError("give exactly one of --warp NAME or --bsdf TYPE");
-    const auto params = parse_params(o.params);
-    checks::Chi2Case c;
-    if (!o.warp.empty()) {
-        c = checks::make_warp_case(o.warp, checks::ParamList({params.begin(), params.end()}), o.theta, o.phi, o.seed);
-    } else {
-        c = checks::make_bsdf_case(checks::make_bsdf_setup(o.bsdf, params), checks::incident_direction(o.theta, o.phi), o.seed);
-        if (c.domain->name().rfind("split", 0) != 0 && !o.res_given) checks::set_resolution(c, o.res);
-    }
-    if (o.res_given) checks::set_resolution(c, o.res);
-    stats::Chi2Config config;
-    config.samples = o.samples;
-    config.res_x = c.res_x;
-    config.res_y = c.res_y;
-    config.seed = o.seed;
-    config.significance = o.significance;
-    const stats::Chi2Result r = stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+    checks::Chi2Request request;
+    request.warp = o.warp;
+    request.bsdf = o.bsdf;
+    request.params = parse_params(o.params);
+    request.theta_deg = o.theta;
+    request.phi_deg = o.phi;
+    request.samples = o.samples;
+    request.seed = o.seed;
+    request.resolution = o.res;
+    request.significance = o.significance;
+    const checks::Chi2Case c = checks::make_chi2_case(request);
+    const stats::Chi2Result r = checks::run_chi2(c, request);
     fmt::print("{}\n  domain     {} ({} x {} cells)\n  samples    {} ({} absorbed)\n", c.name, r.domain, r.res_x,
                r.res_y, r.samples, r.absorbed);
     fmt::print("  integral   {:.6f} +- {:.2g}\n  statistic  {:.3f}\n  dof        {}\n  pooled     {} cells\n",
@@ -107,8 +100,7 @@ Subcommand add_chi2_command(CLI::App& app) {
     sub->add_option("--phi", o->phi, "incidence azimuth in degrees");
     sub->add_option("--samples", o->samples, "number of samples")->check(CLI::PositiveNumber);
     sub->add_option("--res", o->res, "rows of the grid (columns: twice as many on the sphere)")
-        ->check(CLI::Range(2, 4096))
-        ->each([o](const std::string&) { o->res_given = true; });
+        ->check(CLI::Range(2, 4096));
     sub->add_option("--seed", o->seed, "random seed");
     sub->add_option("--significance", o->significance, "reject when p is below this")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--json", o->json, "write the record as JSON");

@@ -1,0 +1,31 @@
+#include "validation/checks/chi2_request.h"
+
+#include "renderer/core/log.h"
+#include "validation/checks/bsdf_checks.h"
+#include "validation/checks/warp_checks.h"
+
+#include <map>
+
+namespace wb::checks {
+
+Chi2Case make_chi2_case(const Chi2Request& r) {
+    if (r.warp.empty() == r.bsdf.empty()) throw InputError("give exactly one of --warp NAME or --bsdf TYPE");
+    Chi2Case c = !r.warp.empty()
+                     ? make_warp_case(r.warp, ParamList(std::map<std::string, std::string>(r.params.begin(), r.params.end())),
+                                      r.theta_deg, r.phi_deg, r.seed)
+                     : make_bsdf_case(make_bsdf_setup(r.bsdf, r.params), incident_direction(r.theta_deg, r.phi_deg), r.seed);
+    if (r.resolution > 0) set_resolution(c, r.resolution);
+    return c;
+}
+
+stats::Chi2Result run_chi2(const Chi2Case& c, const Chi2Request& r) {
+    stats::Chi2Config config;
+    config.samples = r.samples;
+    config.res_x = c.res_x;
+    config.res_y = c.res_y;
+    config.seed = r.seed;
+    config.significance = r.significance;
+    return stats::chi2_test(c.sample, c.pdf, *c.domain, config);
+}
+
+}  // namespace wb::checks

@@ -63,6 +63,7 @@ struct LoadedPair {
     std::array<compare::ValueRange, MapCount> ranges{};
     std::optional<regress::CaseResult> judged;  // the report case judged again
     bool has_variance = false;  // either file has variance.R/G/B channels
+    double bright = 1;          // 99.5th percentile of A's luminance: what auto exposure maps to 1
     bool comparable() const { return comparison.has_value(); }
 };
 
@@ -72,6 +73,10 @@ LoadedPair load_pair(const CompareRequest& request, JobControl& control) {
     const Image reference = load_image_file(request.reference), test = load_image_file(request.test);
     p.a = reference.select(RgbChannels);
     p.b = test.select(RgbChannels);
+    Image luminance_a(p.a.width(), p.a.height(), {"Y"});
+    for (int y = 0; y < p.a.height(); ++y)
+        for (int x = 0; x < p.a.width(); ++x) luminance_a.at(x, y, 0) = luminance(p.a.color(x, y));
+    p.bright = compare::robust_range(luminance_a, false).high;
     control.set_progress(0.2);
     try {
         // The library's pair keeps the variance channels for the z-test.
@@ -163,7 +168,9 @@ public:
             if (!auto_range_)
                 ImGui::SliderFloat("range", &manual_range_, 1e-4f, 100.0f, "%.4g", ImGuiSliderFlags_Logarithmic);
         } else {
-            ImGui::SliderFloat("exposure", &exposure_, -10.0f, 10.0f, "%+.1f stops");
+            if (ImGui::SliderFloat("exposure", &exposure_, -10.0f, 10.0f, "%+.1f stops")) auto_exposure_ = false;
+            if (ImGui::Checkbox("auto exposure", &auto_exposure_) && auto_exposure_) apply_auto_exposure();
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("maps the 99.5th percentile of A's luminance to white");
             ImGui::SliderFloat("gamma", &gamma_, 1.0f, 3.0f, "%.2f");
         }
         ImGui::SliderFloat("zoom", &zoom_, 0.25f, 64.0f, "%.2f×", ImGuiSliderFlags_Logarithmic);
@@ -227,6 +234,7 @@ public:
         apply_mode_option();
         false_color_ = setting_or(j, "false_color", 0);
         exposure_ = setting_or(j, "exposure", 0.0f);
+        auto_exposure_ = setting_or(j, "auto_exposure", true);
         gamma_ = setting_or(j, "gamma", 2.2f);
         if (wb_.options.report.empty()) set_text(report_path_, setting_or<std::string>(j, "report", ""));
         if (wb_.options.images.empty() && wb_.options.report.empty()) {
@@ -237,7 +245,7 @@ public:
     }
     void save_settings(nlohmann::json& j) const override {
         j = {{"mode", static_cast<int>(mode_)}, {"metric", metric_},         {"false_color", false_color_},
-             {"exposure", exposure_},          {"gamma", gamma_},           {"a", std::string(edit_a_.data())},
+             {"exposure", exposure_},          {"auto_exposure", auto_exposure_}, {"gamma", gamma_},           {"a", std::string(edit_a_.data())},
              {"b", std::string(edit_b_.data())}, {"report", std::string(report_path_.data())}};
     }
 
@@ -318,6 +326,7 @@ private:
             texture_b_.upload_float(p->b.width(), p->b.height(), 3, p->b.data());
             pair_ = std::move(*p);
             uploaded_map_ = -1;
+            if (auto_exposure_) apply_auto_exposure();
             // A failing case opens on RAE, as in the report: the problem is what one sees.
             if (pair_->judged && pair_->judged->verdict != regress::Verdict::Pass && wb_.options.compare_mode.empty()) {
                 mode_ = CompareMode::Error;
@@ -327,6 +336,10 @@ private:
             pending_ = false;
             error_ = job_.last_error();
         }
+    }
+
+    void apply_auto_exposure() {
+        if (pair_ && pair_->bright > 0) exposure_ = static_cast<float>(std::clamp(-std::log2(pair_->bright), -10.0, 10.0));
     }
 
     int colormap() const { return map_is_signed(metric_) ? Diverging : false_color_ == 1 ? Turbo : Magma; }
@@ -493,10 +506,10 @@ private:
             row("max |B − A|", fmt::format("{:.4g} at ({}, {})", m.max_abs_error, m.max_error_x, m.max_error_y));
             row("mean luminance", fmt::format("A {:.4g}, B {:.4g}", m.mean_luminance_reference, m.mean_luminance_test));
             if (m.nonfinite > 0) row("NaN / Inf in B", fmt::format("{}", m.nonfinite));
-            row("z-test", fmt::format("{} of {} pixel-channels rejected", z.rejected, z.pixel_channels));
-            row("", fmt::format("pass fraction {:.3f} %", 100 * z.pass_fraction));
-            row("", fmt::format("per-channel level {:.2g} (Šidák)", z.significance));
-            row("", fmt::format("smallest p {:.3g}", z.min_p_value));
+            row("z-test rejects", fmt::format("{} / {}", z.rejected, z.pixel_channels));
+            row("pass fraction", fmt::format("{:.3f} %", 100 * z.pass_fraction));
+            row("level (Šidák)", fmt::format("{:.2g} per channel", z.significance));
+            row("smallest p", fmt::format("{:.3g}", z.min_p_value));
             ImGui::EndTable();
         }
     }
@@ -513,7 +526,7 @@ private:
     RenderTarget targets_[2], bar_;
     CompareMode mode_ = CompareMode::SideBySide;
     int metric_ = 1, false_color_ = 0;
-    bool auto_range_ = true;
+    bool auto_range_ = true, auto_exposure_ = true;
     float manual_range_ = 0.1f, split_ = 0.5f, exposure_ = 0, gamma_ = 2.2f, zoom_ = 1;
     Eigen::Vector2f center_{0.5f, 0.5f};
     std::optional<Eigen::Vector2i> hover_;

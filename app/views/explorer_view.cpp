@@ -109,15 +109,21 @@ std::optional<Vector3f> refract(const Vector3f& wi, float eta) {
     return Vector3f(-wi.x() / e, -wi.y() / e, cos_t).normalized();
 }
 
+// A guide from the centre out to 1.3, broken where it crosses the unit
+// sphere: the samples of a sharp lobe sit exactly there and must stay visible.
+void add_guide(std::vector<float>& out, const Vector3f& direction, const Eigen::Vector4f& color) {
+    add_line(out, Vector3f::Zero(), direction * 0.93f, color);
+    add_line(out, direction * 1.07f, direction * 1.3f, color);
+}
+
 void add_direction_guides(std::vector<float>& out, const Subject& subject) {
-    const Vector3f o = Vector3f::Zero();
-    add_line(out, o, Vector3f(0, 0, 1.3f), NormalColor);
+    add_guide(out, Vector3f(0, 0, 1), NormalColor);
     const auto wi = subject.incident();
     if (!wi) return;
-    add_line(out, o, *wi * 1.3f, IncidentColor);
-    add_line(out, o, Vector3f(-wi->x(), -wi->y(), wi->z()) * 1.3f, ReflectedColor);
+    add_guide(out, *wi, IncidentColor);
+    add_guide(out, Vector3f(-wi->x(), -wi->y(), wi->z()), ReflectedColor);
     if (subject.eta() != 1.0f)
-        if (auto t = refract(*wi, subject.eta())) add_line(out, o, *t * 1.3f, RefractedColor);
+        if (auto t = refract(*wi, subject.eta())) add_guide(out, *t, RefractedColor);
 }
 
 // The variates of sample i of n for the chosen point set.
@@ -413,12 +419,12 @@ private:
         glDisable(GL_DEPTH_TEST);
         points_target_.end();
         points_drawn_ += count;
-        // Size the next chunk for ~25 ms of drawing (glFinish: llvmpipe
+        // Size the next chunk for ~15 ms of drawing (glFinish: llvmpipe
         // would otherwise do the work at the swap, out of the measurement).
         glFinish();
         const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (count == chunk_)
-            chunk_ = static_cast<GLsizei>(std::clamp(chunk_ * 25.0 / std::max(ms, 0.5), 8192.0, 4194304.0));
+            chunk_ = static_cast<GLsizei>(std::clamp(chunk_ * 15.0 / std::max(ms, 0.5), 8192.0, 4194304.0));
     }
 
     // The guides over the points, translucent, depth-tested against them.
@@ -464,7 +470,7 @@ private:
         else
             ImGui::Text("%s", g.description.c_str());
         ImGui::SameLine();
-        ImGui::TextDisabled("(drag: rotate, wheel: zoom)");
+        ImGui::TextDisabled("· drag: rotate, wheel: zoom");
     }
 
     void draw_overlay(const ImVec2& origin) {
@@ -483,6 +489,13 @@ private:
             entry(ReflectedColor, "mirror reflection of wi");
             if (geometry_->refracts) entry(RefractedColor, "refraction of wi");
         }
+        const Selection& sel = wb_.selection;
+        const bool sharp = sel.alpha < 0.01f && (sel.is_bsdf || sel.name.find("beckmann") != std::string::npos ||
+                                                 sel.name.find("ggx") != std::string::npos);
+        if (sharp && settings_.mode == ExplorerMode::Samples)
+            dl->AddText(ImVec2(origin.x + 10, y + 4), IM_COL32(255, 210, 120, 255),
+                        "Sharp lobe (alpha < 0.01): the samples are the dots where the guides\n"
+                        "cross the sphere; the Histogram tab resolves them in the lobe domain.");
     }
 
     Workbench& wb_;

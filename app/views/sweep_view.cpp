@@ -216,8 +216,10 @@ private:
         const float height = header_h + rows * cell_h;
         Regions::instance().add("sweep.grid", origin.x + label_w, origin.y + header_h, cols * cell_w, rows * cell_h);
         ImGui::Dummy(ImVec2(label_w + cols * cell_w, height));
-        ImGui::TextDisabled("Colour: chi2 p-value from the per-cell significance (orange) to 1 (green); red: rejected. "
-                            "Violet frame: the consistency check failed. Hover for the reason, click to open.");
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+        ImGui::TextWrapped("Colour: chi2 p-value from the per-cell significance (orange) to 1 (green); red: rejected. "
+                           "Violet frame: the consistency check failed. Hover for the reason, click to open.");
+        ImGui::PopStyleColor();
         if (hovered && hovered->done) {
             ImGui::BeginTooltip();
             ImGui::Text("alpha %g, %s %g", hovered->alpha, column_name, hovered->column_value);

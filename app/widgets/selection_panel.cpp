@@ -44,8 +44,11 @@ bool draw_picker(Selection& s, std::vector<std::string>& params) {
             if (n.type == s.name) {
                 params = n.parameters;
                 params.push_back("incident");
-                if (n.zoo) ImGui::TextColored(ImVec4(1.0f, 0.62f, 0.45f, 1.0f), "zoo: %s", n.description.c_str());
-                else ImGui::TextDisabled("%s", n.description.c_str());
+                // Wrapped: a zoo variant's bug is the point of picking it.
+                ImGui::PushStyleColor(ImGuiCol_Text, n.zoo ? ImVec4(1.0f, 0.62f, 0.45f, 1.0f)
+                                                           : ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+                ImGui::TextWrapped("%s%s", n.zoo ? "zoo (deliberately wrong): " : "", n.description.c_str());
+                ImGui::PopStyleColor();
             }
     } else {
         if (ImGui::BeginCombo("Warp", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
@@ -114,7 +117,11 @@ bool draw_selection_panel(Selection& s, const SelectionPanelOptions& options) {
             changed = true;
         }
         ImGui::SameLine();
-        ImGui::TextDisabled("%llu", static_cast<unsigned long long>(s.samples));
+        // Compact, so that 2^22 still fits beside the slider.
+        const double n = static_cast<double>(s.samples);
+        if (n >= 1e6) ImGui::TextDisabled("%.2fM", n / 1e6);
+        else if (n >= 1e4) ImGui::TextDisabled("%.0fk", n / 1e3);
+        else ImGui::TextDisabled("%.0f", n);
     }
     if (options.show_point_set) {
         const char* items[] = {"independent", "grid", "stratified"};

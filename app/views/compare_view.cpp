@@ -63,7 +63,6 @@ struct LoadedPair {
     std::array<compare::ValueRange, MapCount> ranges{};
     std::optional<regress::CaseResult> judged;  // the report case judged again
     bool has_variance = false;  // either file has variance.R/G/B channels
-    double bright = 1;          // 99.5th percentile of A's luminance: what auto exposure maps to 1
     bool comparable() const { return comparison.has_value(); }
 };
 
@@ -73,10 +72,6 @@ LoadedPair load_pair(const CompareRequest& request, JobControl& control) {
     const Image reference = load_image_file(request.reference), test = load_image_file(request.test);
     p.a = reference.select(RgbChannels);
     p.b = test.select(RgbChannels);
-    Image luminance_a(p.a.width(), p.a.height(), {"Y"});
-    for (int y = 0; y < p.a.height(); ++y)
-        for (int x = 0; x < p.a.width(); ++x) luminance_a.at(x, y, 0) = luminance(p.a.color(x, y));
-    p.bright = compare::robust_range(luminance_a, false).high;
     control.set_progress(0.2);
     try {
         // The library's pair keeps the variance channels for the z-test.
@@ -170,7 +165,7 @@ public:
         } else {
             if (ImGui::SliderFloat("exposure", &exposure_, -10.0f, 10.0f, "%+.1f stops")) auto_exposure_ = false;
             if (ImGui::Checkbox("auto exposure", &auto_exposure_) && auto_exposure_) apply_auto_exposure();
-            if (ImGui::IsItemHovered()) ImGui::SetTooltip("maps the 99.5th percentile of A's luminance to white");
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("maps A's mean luminance to middle grey (0.18)");
             ImGui::SliderFloat("gamma", &gamma_, 1.0f, 3.0f, "%.2f");
         }
         ImGui::SliderFloat("zoom", &zoom_, 0.25f, 64.0f, "%.2f×", ImGuiSliderFlags_Logarithmic);
@@ -338,8 +333,12 @@ private:
         }
     }
 
+    // The reference's mean luminance (from the library's metrics) to middle
+    // grey, 0.18 (Reinhard et al. 2002's key value).
     void apply_auto_exposure() {
-        if (pair_ && pair_->bright > 0) exposure_ = static_cast<float>(std::clamp(-std::log2(pair_->bright), -10.0, 10.0));
+        if (!pair_ || !pair_->comparable()) return;
+        const double mean = pair_->comparison->metrics.mean_luminance_reference;
+        if (mean > 0) exposure_ = static_cast<float>(std::clamp(std::log2(0.18 / mean), -10.0, 10.0));
     }
 
     int colormap() const { return map_is_signed(metric_) ? Diverging : false_color_ == 1 ? Turbo : Magma; }

@@ -69,7 +69,13 @@ struct LoadedPair {
 LoadedPair load_pair(const CompareRequest& request, JobControl& control) {
     LoadedPair p;
     p.request = request;
-    const Image reference = load_image_file(request.reference), test = load_image_file(request.test);
+    // A report case may keep the variance of an image in a separate EXR.
+    const regress::CaseResult* c = request.report_case ? &*request.report_case : nullptr;
+    const Image reference = c && !c->reference_variance_image.empty()
+                                ? compare::read_with_variance(request.reference, c->reference_variance_image)
+                                : load_image_file(request.reference);
+    const Image test = c && !c->test_variance_image.empty() ? compare::read_with_variance(request.test, c->test_variance_image)
+                                                            : load_image_file(request.test);
     p.a = reference.select(RgbChannels);
     p.b = test.select(RgbChannels);
     control.set_progress(0.2);

@@ -64,18 +64,9 @@ void write_outputs(const DiffArguments& args, const compare::ImagePair& images, 
 }
 
 int run_diff(DiffArguments args) {
-    Image test, reference;
     try {
-        test = compare::read_with_variance(args.test, args.test_variance);
-        reference = compare::read_with_variance(args.reference, args.reference_variance);
-    } catch (const compare::SizeMismatch& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return DiffSizeMismatch;
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "error: %s\n", e.what());
-        return DiffFileError;
-    }
-    try {
+        const Image test = compare::read_with_variance(args.test, args.test_variance);
+        const Image reference = compare::read_with_variance(args.reference, args.reference_variance);
         const compare::ImagePair images(test, reference, args.test, args.reference);
         const bool variance = images.has_test_variance || images.has_reference_variance;
         if (args.metric.empty()) args.metric = variance ? "z" : "relmse";

@@ -1,11 +1,10 @@
 #include "renderer/emitters/area.h"
 
-#include "renderer/emitters/shape_sampling.h"
 #include "renderer/shapes/shape.h"
 
 namespace wb {
 
-AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : shape_(shape), radiance_(radiance) {}
+AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : shape_(shape), directions_(shape), radiance_(radiance) {}
 
 Color3f AreaEmitter::eval(const EmitterQuery& q) const {
     // One-sided: only light leaving toward the normal's side reaches ref.
@@ -13,12 +12,12 @@ Color3f AreaEmitter::eval(const EmitterQuery& q) const {
 }
 
 EmitterSample AreaEmitter::sample(EmitterQuery& q, const Point2f& u) const {
-    const float pdf = sample_shape_direction(shape_, q, u);
+    const float pdf = directions_.sample(q, u);
     if (!(pdf > 0.0f) || !std::isfinite(pdf)) return {};
     return {eval(q) / pdf, pdf};
 }
 
-float AreaEmitter::pdf(const EmitterQuery& q) const { return shape_direction_pdf(shape_, q); }
+float AreaEmitter::pdf(const EmitterQuery& q) const { return directions_.pdf(q); }
 
 // Lambertian emission: pi L per unit area (Nori's and Mitsuba's convention).
 float AreaEmitter::power() const { return Pi * shape_.area() * luminance(radiance_); }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "renderer/emitters/emitter.h"
+#include "renderer/emitters/shape_sampling.h"
 
 namespace wb {
 
@@ -22,6 +23,7 @@ public:
 
 private:
     const Shape& shape_;
+    ShapeDirectionSampler directions_;
     Color3f radiance_;
 };
 

@@ -68,16 +68,19 @@ float sample_cone(const Sphere& sphere, const VisibleCone& cone, EmitterQuery& q
 
 }  // namespace
 
-float sample_shape_direction(const Shape& shape, EmitterQuery& q, const Point2f& u) {
-    if (const auto* sphere = dynamic_cast<const Sphere*>(&shape))
-        if (const auto cone = visible_cone(*sphere, q.ref)) return sample_cone(*sphere, *cone, q, u);
-    return sample_area(shape, q, u);
+ShapeDirectionSampler::ShapeDirectionSampler(const Shape& shape)
+    : shape_(shape), sphere_(dynamic_cast<const Sphere*>(&shape)) {}
+
+float ShapeDirectionSampler::sample(EmitterQuery& q, const Point2f& u) const {
+    if (sphere_)
+        if (const auto cone = visible_cone(*sphere_, q.ref)) return sample_cone(*sphere_, *cone, q, u);
+    return sample_area(shape_, q, u);
 }
 
-float shape_direction_pdf(const Shape& shape, const EmitterQuery& q) {
-    if (const auto* sphere = dynamic_cast<const Sphere*>(&shape))
-        if (const auto cone = visible_cone(*sphere, q.ref)) return cone_pdf(*cone);
-    return area_to_solid_angle(q, shape.pdf_position());
+float ShapeDirectionSampler::pdf(const EmitterQuery& q) const {
+    if (sphere_)
+        if (const auto cone = visible_cone(*sphere_, q.ref)) return cone_pdf(*cone);
+    return area_to_solid_angle(q, shape_.pdf_position());
 }
 
 }  // namespace wb

@@ -10,13 +10,25 @@
 namespace wb {
 
 class Shape;
+class Sphere;
 
-// Fills q.wi, q.p, q.n and q.distance; returns the solid-angle density of
-// q.wi, or 0 when the sample is unusable (ref on the sampled point, or the
-// point seen exactly edge-on).
-float sample_shape_direction(const Shape& shape, EmitterQuery& q, const Point2f& u);
-// The density sample_shape_direction gives q.wi, q.p being where q.wi
-// meets the shape first.
-float shape_direction_pdf(const Shape& shape, const EmitterQuery& q);
+class ShapeDirectionSampler {
+public:
+    // Decides once which rule the shape gets (a dynamic_cast per light
+    // sample cost 2 % of a cbox render).
+    explicit ShapeDirectionSampler(const Shape& shape);
+
+    // Fills q.wi, q.p, q.n and q.distance; returns the solid-angle density
+    // of q.wi, or 0 when the sample is unusable (ref on the sampled point,
+    // or the point seen exactly edge-on).
+    float sample(EmitterQuery& q, const Point2f& u) const;
+    // The density sample() gives q.wi, q.p being where q.wi meets the shape
+    // first.
+    float pdf(const EmitterQuery& q) const;
+
+private:
+    const Shape& shape_;
+    const Sphere* sphere_;  // the shape when it is a sphere, else null
+};
 
 }  // namespace wb

@@ -8,6 +8,7 @@
 #pragma once
 
 #include "renderer/render/filter.h"
+#include "renderer/render/filter_table.h"
 #include "renderer/render/weighted_welford.h"
 
 #include <vector>
@@ -39,7 +40,7 @@ public:
 private:
     size_t index(int x, int y) const { return static_cast<size_t>(y) * static_cast<size_t>(size_.x()) + static_cast<size_t>(x); }
 
-    const ReconstructionFilter& filter_;
+    FilterTable filter_;
     Point2i offset_;
     Vector2i size_;
     std::vector<ShiftedSums> pixels_;

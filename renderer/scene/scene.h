@@ -68,7 +68,10 @@ public:
 private:
     friend class SceneBuilder;
     std::unique_ptr<Accel> accel_;
-    mutable tbb::enumerable_thread_specific<uint64_t> rays_{0};
+    // Per-thread counts behind a native TLS key: the default hashed lookup
+    // by thread id cost 4 % of a cbox render (two lookups per path vertex).
+    mutable tbb::enumerable_thread_specific<uint64_t, tbb::cache_aligned_allocator<uint64_t>, tbb::ets_key_per_instance>
+        rays_{0};
     std::unique_ptr<Camera> camera_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Shape>> shapes_;

@@ -10,7 +10,6 @@ class Shape;
 struct Intersection {
     float t = Infinity;
     Point3f p{0, 0, 0};
-    Point2f uv{0, 0};
     Frame shading;    // shading frame (interpolated normal when present)
     Frame geometric;  // geometric frame (true face normal)
     const Shape* shape = nullptr;

@@ -46,9 +46,9 @@ public:
 
 private:
     Normal3f face_normal(uint32_t prim) const { return face_normals_[prim]; }
+    bool vertex_normals_are_flat() const;
     // Vertex attributes at barycentric (b1, b2) of triangle `prim`.
     Normal3f shading_normal(uint32_t prim, float b1, float b2) const;
-    Point2f uv_at(uint32_t prim, float b1, float b2) const;
 
     MeshData data_;
     bool flip_normals_;

@@ -5,7 +5,7 @@
 
 namespace wb {
 
-// [-1, 1]^2 in the z = 0 plane, normal +z, uv = (x + 1, y + 1) / 2.
+// [-1, 1]^2 in the z = 0 plane, normal +z.
 MeshData make_rectangle();
 // [-1, 1]^3 with outward face normals (four vertices per face).
 MeshData make_cube();

@@ -23,7 +23,6 @@ class Emitter;
 struct PositionSample {
     Point3f p{0, 0, 0};
     Normal3f n{0, 0, 1};
-    Point2f uv{0, 0};
     float pdf = 0.0f;  // per unit area
 };
 

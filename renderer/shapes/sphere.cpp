@@ -88,9 +88,6 @@ PositionSample Sphere::surface_point(const Vector3f& direction_from_center) cons
     // Re-projecting onto the surface removes the error of o + t d.
     s.p = center_ + radius_ * n;
     s.n = flip_normals_ ? Normal3f(-n) : n;
-    // uv = (phi / 2 pi, theta / pi), as Mitsuba's sphere.
-    const Point2f angles = spherical_coordinates(n);
-    s.uv = {angles.y() * Inv2Pi, angles.x() * InvPi};
     s.pdf = 1.0f / area();
     return s;
 }
@@ -114,7 +111,6 @@ void Sphere::fill_intersection(const Ray3f& ray, float t, uint32_t, const Point2
     const PositionSample s = surface_point(ray(t) - center_);
     its.t = t;
     its.p = s.p;
-    its.uv = s.uv;
     its.geometric = Frame(s.n);
     its.shading = its.geometric;
     its.shape = this;

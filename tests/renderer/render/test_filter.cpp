@@ -1,4 +1,5 @@
 #include "renderer/render/filter.h"
+#include "renderer/render/filter_table.h"
 
 #include <gtest/gtest.h>
 
@@ -48,6 +49,24 @@ TEST(Filter, SymmetricAndZeroOutsideSupport) {
         for (float x = 0; x < 3; x += 0.0137f) EXPECT_EQ(f->eval(x), f->eval(-x)) << type << " at " << x;
         EXPECT_EQ(f->eval(f->radius() * 1.001f + 1e-4f), 0.0f) << type;
         EXPECT_GT(f->eval(0.0f), 0.0f) << type;
+    }
+}
+
+// The table the image blocks splat with: within 1e-3 of the filter's peak
+// on the support (h^2 max|f''| / 8, filter_table.h), exact at the
+// centre and for box and tent, zero beyond the radius.
+TEST(FilterTable, MatchesTheFilter) {
+    for (const char* type : {"box", "tent", "gaussian", "mitchell"}) {
+        const auto f = make_filter(type);
+        const FilterTable table(*f);
+        EXPECT_EQ(table.radius(), f->radius()) << type;
+        EXPECT_EQ(table.eval(0.0f), f->eval(0.0f)) << type;
+        const bool linear = std::string(type) == "box" || std::string(type) == "tent";
+        for (float x = 0; x <= f->radius(); x += 0.00371f) {
+            EXPECT_NEAR(table.eval(x), f->eval(x), linear ? 1e-6f : 1e-3f * f->eval(0.0f)) << type << " at " << x;
+            EXPECT_EQ(table.eval(-x), table.eval(x)) << type << " at " << x;
+        }
+        if (std::string(type) != "box") EXPECT_EQ(table.eval(f->radius() * 1.5f), 0.0f) << type;
     }
 }
 

@@ -78,7 +78,6 @@ TEST(Rectangle, IsTheUnitSquareInZ0FacingPlusZ) {
     EXPECT_LT((its.p - Vector3f(0.5f, -0.25f, 0)).norm(), 1e-6f);
     EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
     EXPECT_LT((its.shading.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
-    EXPECT_LT((its.uv - Point2f(0.75f, 0.375f)).norm(), 1e-6f);
     EXPECT_FALSE(hit(*rect, Ray3f({1.01f, 0, 2}, {0, 0, -1}), its));
 }
 
@@ -185,7 +184,6 @@ f 1/1/1 2/2/2 3/3/3 4/4/4
     // Interpolated normal at x = 0.5: (0.3, 0, 0.8) normalised; the face normal is +z.
     EXPECT_LT((its.shading.n - Vector3f(0.3f, 0, 0.8f).normalized()).norm(), 1e-5f);
     EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
-    EXPECT_LT((its.uv - Point2f(0.75f, 0.6f)).norm(), 1e-5f);
 
     MeshOptions flat;
     flat.face_normals = true;
@@ -193,6 +191,20 @@ f 1/1/1 2/2/2 3/3/3 4/4/4
     EXPECT_FALSE(faceted->has_vertex_normals());
     ASSERT_TRUE(hit(*faceted, Ray3f({0.5f, 0.2f, 3}, {0, 0, -1}), its));
     EXPECT_LT((its.shading.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+}
+
+TEST(Mesh, VertexNormalsEqualToTheFaceNormalsAreDropped) {
+    MeshData data;
+    data.positions = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}};
+    data.triangles = {{0, 1, 2}};
+    data.normals = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
+    EXPECT_FALSE(mesh(data)->has_vertex_normals());
+    MeshOptions flipped;
+    flipped.flip_normals = true;
+    EXPECT_FALSE(mesh(data, flipped)->has_vertex_normals());
+    // One normal tilted by 0.5 degrees is shading information: kept.
+    data.normals[2] = Normal3f(std::sin(0.0087f), 0, std::cos(0.0087f));
+    EXPECT_TRUE(mesh(data)->has_vertex_normals());
 }
 
 TEST(Obj, PentagonIsFanTriangulatedAndPartialNormalsAreDropped) {

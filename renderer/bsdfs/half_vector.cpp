@@ -18,16 +18,16 @@ HalfVector cosines(const Vector3d& wi, const Vector3d& wo, const Vector3d& h, do
 
 }  // namespace
 
-HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta) {
+HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, double eta) {
     const Vector3d a = unit_double(wi), b = unit_double(wo);
-    const Vector3d sum = a + double(eta) * b;
+    const Vector3d sum = a + eta * b;
     const double norm = sum.norm();
     if (!(norm > 0.0) || !std::isfinite(norm)) return {};
     const Vector3d h = (sum.z() < 0.0 ? -sum : sum) / norm;
     return cosines(a, b, h, eta);
 }
 
-HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, float eta) {
+HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, double eta) {
     if (!(h.squaredNorm() > 0.0f)) return {};
     return cosines(unit_double(wi), unit_double(wo), unit_double(h), eta);
 }

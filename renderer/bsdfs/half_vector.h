@@ -9,6 +9,12 @@
 // of 1e-4 in the integral of the pdf (measured 0.99979 with the plain float
 // formula for Beckmann alpha 1e-3, docs/validation.md). Normalising both
 // directions and summing in double removes it; D and G stay in float.
+//
+// The relative eta is a double for the same reason: near index matching the
+// refracted pair has |wi + eta wo| ~ |eta - 1|, so a rounding of eta by
+// 6e-8 (a float 1/eta, as f(wo, wi) needs) tilts h by 6e-8 / |eta - 1|,
+// 6e-6 rad at eta 1.01, which moves D of an alpha-1e-3 lobe by 0.2 % and
+// broke the reciprocity of eval there.
 #pragma once
 
 #include "renderer/core/math.h"
@@ -26,9 +32,9 @@ struct HalfVector {
 
 // Walter et al. 2007, eq. 16: h ∝ wi + eta wo (eta = 1: reflection), flipped
 // to the +z side, with the cosines, from the normalised directions in double.
-HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta = 1.0f);
+HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, double eta = 1.0);
 
 // The cosines of the normalised wi and wo with a given unit h, in double.
-HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, float eta = 1.0f);
+HalfVector with_half_vector(const Vector3f& wi, const Vector3f& wo, const Vector3f& h, double eta = 1.0);
 
 }  // namespace wb

@@ -16,7 +16,7 @@ Vector3f upper(const Vector3f& w) { return w.z() < 0.0f ? Vector3f(-w) : w; }
 // What eval(), pdf() and sample() share for one (wi, wo) pair.
 struct RoughDielectric::Geometry {
     bool reflection;
-    float eta;      // relative eta along the path (1 for reflection)
+    double eta;     // relative eta along the path (1 for reflection)
     HalfVector hv;  // generalised half-vector (+z side) and its cosines
     // The lobe's Fresnel factor: F for reflection, 1 - F for refraction.
     float fresnel;
@@ -29,14 +29,12 @@ RoughDielectric::RoughDielectric(const SceneNode& node)
       reflectance_(read_albedo(node.props, "specular_reflectance", Color3f::Ones())),
       transmittance_(read_albedo(node.props, "specular_transmittance", Color3f::Ones())) {}
 
-float RoughDielectric::relative_eta(float cos_theta_i) const { return cos_theta_i > 0.0f ? eta_ : 1.0f / eta_; }
-
-HalfVector RoughDielectric::half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const {
+HalfVector RoughDielectric::half_vector(const Vector3f& wi, const Vector3f& wo, double eta) const {
     return wb::half_vector(wi, wo, eta);
 }
 
-float RoughDielectric::refraction_jacobian(const HalfVector& hv, float eta) const {
-    return eta * eta * std::abs(hv.wo_h) / sqr(hv.projected_sum);
+float RoughDielectric::refraction_jacobian(const HalfVector& hv, double eta) const {
+    return static_cast<float>(eta * eta) * std::abs(hv.wo_h) / sqr(hv.projected_sum);
 }
 
 MicrofacetDistribution RoughDielectric::sampling_distribution(const Vector3f& wi) const {
@@ -58,7 +56,7 @@ float RoughDielectric::normal_pdf(const Vector3f& wi, const Vector3f& m) const {
 // Valid configurations only: wi and wo off the horizon, a proper half-vector
 // and both directions on the sides of h that Walter's chi+ terms require
 // (wi.h has the sign of cos_i, wo.h that of cos_o).
-bool RoughDielectric::geometry(const BSDFQuery& rec, float eta, const HalfVector& hv, Geometry& g) const {
+bool RoughDielectric::geometry(const BSDFQuery& rec, double eta, const HalfVector& hv, Geometry& g) const {
     const float cos_i = rec.wi.z(), cos_o = rec.wo.z();
     if (rec.measure != Measure::SolidAngle || cos_i == 0.0f || cos_o == 0.0f || hv.h.z() <= 0.0f) return false;
     g.reflection = cos_i * cos_o > 0.0f;
@@ -68,13 +66,13 @@ bool RoughDielectric::geometry(const BSDFQuery& rec, float eta, const HalfVector
     // Refraction: 1 - F from both cosines, reciprocal and free of cancellation
     // (fresnel.h); reflection: wo.h = wi.h, Snell is fine.
     g.fresnel = g.reflection ? fresnel_dielectric(hv.wi_h, eta_).reflectance
-                             : fresnel_transmittance_pair(hv.wi_h, hv.wo_h, eta);
+                             : fresnel_transmittance_pair(hv.wi_h, hv.wo_h, static_cast<float>(eta));
     return true;
 }
 
 bool RoughDielectric::geometry(const BSDFQuery& rec, Geometry& g) const {
     const bool reflection = rec.wi.z() * rec.wo.z() > 0.0f;
-    const float eta = reflection ? 1.0f : relative_eta(rec.wi.z());
+    const double eta = reflection ? 1.0 : relative_eta(rec.wi.z());
     return geometry(rec, eta, half_vector(rec.wi, rec.wo, eta), g);
 }
 
@@ -92,8 +90,7 @@ Color3f RoughDielectric::value(const BSDFQuery& rec, const Geometry& g) const {
     return transmittance_ * t;
 }
 
-float RoughDielectric::density(const BSDFQuery& rec, const Geometry& g) const {
-    const float pdf_m = normal_pdf(upper(rec.wi), g.hv.h);
+float RoughDielectric::density(const Geometry& g, float pdf_m) const {
     // Reflection: dω_h/dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)
     if (g.reflection) return g.fresnel * pdf_m / (4.0f * std::abs(g.hv.wo_h));
     return g.fresnel * pdf_m * refraction_jacobian(g.hv, g.eta);
@@ -113,7 +110,7 @@ Color3f RoughDielectric::eval(const BSDFQuery& rec) const {
 float RoughDielectric::pdf(const BSDFQuery& rec) const {
     if (index_matched_) return pass_through_eval(rec).isZero() ? 0.0f : 1.0f;
     Geometry g;
-    return geometry(rec, g) ? density(rec, g) : 0.0f;
+    return geometry(rec, g) ? density(g, normal_pdf(upper(rec.wi), g.hv.h)) : 0.0f;
 }
 
 BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const {
@@ -140,22 +137,22 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
     const bool right_side = reflection ? cos_i * rec.wo.z() > 0.0f : cos_i * rec.wo.z() < 0.0f;
     // Everything below is evaluated at the half-vector of the float wo, the
     // one pdf() will see, so that sample and pdf agree to round-off.
-    const float eta = reflection ? 1.0f : fr.eta_it;
+    const double eta = reflection ? 1.0 : refraction_eta(cos_i);
     Geometry g;
     if (!right_side || !geometry(rec, eta, wb::half_vector(wi, rec.wo, eta), g)) return no_sample(rec);
-    const float pdf = density(rec, g);
     const float pdf_m = normal_pdf(upper(wi), g.hv.h);
+    const float pdf = density(g, pdf_m);
     if (!(pdf > 0.0f) || !(pdf_m > 0.0f)) return no_sample(rec);
 
     rec.lobe = reflection ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
-    rec.eta = eta;
+    rec.eta = static_cast<float>(eta);
     // f |cos_o| / pdf: F (or 1 - F) and the Jacobians cancel, leaving
     //   reflection: |wo.h| D G / (|cos_i| pdf_m)
     //   refraction: |wi.h| D G / (|cos_i| pdf_m) / eta^2 (radiance)
     // (wo.h = wi.h for reflection up to round-off; this form matches eval/pdf.)
     const float dg = dist_.D(g.hv.h) * dist_.G(wi, rec.wo, g.hv.h) / (std::abs(cos_i) * pdf_m);
     if (reflection) return {reflectance_ * (std::abs(g.hv.wo_h) * dg), pdf};
-    return {transmittance_ * (std::abs(g.hv.wi_h) * dg / (eta * eta)), pdf};
+    return {transmittance_ * (std::abs(g.hv.wi_h) * dg / static_cast<float>(eta * eta)), pdf};
 }
 
 std::string RoughDielectric::to_string() const {

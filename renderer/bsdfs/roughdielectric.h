@@ -35,27 +35,30 @@ protected:
     float normal_pdf(const Vector3f& wi, const Vector3f& m) const override;
 
     // eta_t / eta_i for light leaving along wi's side towards the other
-    // (cos_theta_i < 0: from inside, so 1/eta).
-    virtual float relative_eta(float cos_theta_i) const;
+    // (cos_theta_i < 0: from inside, so 1/eta), in double (half_vector.h):
+    // what eval() and pdf() use. sample() refracts with refraction_eta().
+    virtual double relative_eta(float cos_theta_i) const { return refraction_eta(cos_theta_i); }
     // Generalised half-vector, Walter et al. 2007 eq. 16: h ∝ wi + eta wo
     // (eta = 1 for reflection), on the +z side, with its cosines. What
     // eval() and pdf() use; sample() always takes wb::half_vector.
-    virtual HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const;
+    virtual HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, double eta) const;
     // dω_h / dω_o of refraction, Walter et al. 2007 eq. 17 divided by eta_i^2:
     // eta^2 |wo.h| / (wi.h + eta wo.h)^2.
-    virtual float refraction_jacobian(const HalfVector& hv, float eta) const;
+    virtual float refraction_jacobian(const HalfVector& hv, double eta) const;
 
 private:
+    double refraction_eta(float cos_theta_i) const { return cos_theta_i > 0.0f ? double(eta_) : 1.0 / double(eta_); }
     // The sampling distribution of m: alpha widened unless visible normals are used.
     MicrofacetDistribution sampling_distribution(const Vector3f& wi) const;
     struct Geometry;
     // The configuration of (wi, wo) for a given path eta and half-vector;
     // false when no microfacet can connect them.
-    bool geometry(const BSDFQuery& rec, float eta, const HalfVector& hv, Geometry& g) const;
+    bool geometry(const BSDFQuery& rec, double eta, const HalfVector& hv, Geometry& g) const;
     // Same, with eta and h from the (overridable) formulas eval and pdf use.
     bool geometry(const BSDFQuery& rec, Geometry& g) const;
     Color3f value(const BSDFQuery& rec, const Geometry& g) const;
-    float density(const BSDFQuery& rec, const Geometry& g) const;
+    // The pdf of wo given the density pdf_m of the microfacet normal g.hv.h.
+    float density(const Geometry& g, float pdf_m) const;
     Color3f pass_through_eval(const BSDFQuery& rec) const;
 
     float eta_;  // int_ior / ext_ior

@@ -75,6 +75,27 @@ double sample_beckmann_visible_slope_x(double c, double s, double u) {
     return x;
 }
 
+// Heitz 2014, eq. 71 with a = 1 / (alpha tan): (erf(a) - 1)/2 + exp(-a^2)/(2 a sqrt(pi)).
+// The pdf of visible normals and G both need Lambda(wi), and a chi2 test (or
+// a BSDF sampled for one wi) asks for the same wi again and again, between
+// calls for wo: the last two values are kept per thread, most recent first,
+// so that Lambda(wi) survives one Lambda(wo). Bitwise the same values.
+float beckmann_lambda(double a) {
+    struct Entry {
+        double a = -1;
+        float value = 0;
+    };
+    thread_local Entry recent[2];
+    if (recent[0].a == a) return recent[0].value;
+    if (recent[1].a == a) {
+        std::swap(recent[0], recent[1]);
+        return recent[0].value;
+    }
+    recent[1] = recent[0];
+    recent[0] = {a, static_cast<float>(0.5 * (std::exp(-a * a) / (a * SqrtPi) - std::erfc(a)))};
+    return recent[0].value;
+}
+
 }  // namespace
 
 const char* to_string(MicrofacetType type) { return type == MicrofacetType::Beckmann ? "beckmann" : "ggx"; }
@@ -104,10 +125,9 @@ float MicrofacetDistribution::Lambda(const Vector3f& v) const {
         const float x = alpha_ * alpha_ * sin2 / (v.z() * v.z());
         return 0.5f * x / (1.0f + std::sqrt(1.0f + x));
     }
-    // Heitz 2014, eq. 71 with a = 1 / (alpha tan): (erf(a) - 1)/2 + exp(-a^2)/(2 a sqrt(pi)).
     const double a = std::abs(v.z()) / (alpha_ * std::sqrt(static_cast<double>(sin2)));
     if (a > 25.0) return 0.0f;
-    return static_cast<float>(0.5 * (std::exp(-a * a) / (a * SqrtPi) - std::erfc(a)));
+    return beckmann_lambda(a);
 }
 
 float MicrofacetDistribution::exact_G1(const Vector3f& v, const Vector3f& m) const {

@@ -65,6 +65,29 @@ struct WarpDefinition {
     bool uses_alpha = false, uses_cap = false, uses_wi = false;
 };
 
+// A microfacet warp of alpha (and of wi for visible normals), binned as
+// microfacet_case() says.
+WarpDefinition microfacet_warp(std::string name, Vector3f (*warp)(const Point2f&, float),
+                               float (*pdf)(const Vector3f&, float)) {
+    auto make = [warp, pdf](const WarpArgs& a) {
+        const float al = a.alpha;
+        return microfacet_case([=](const Point2f& u) { return warp(u, al); },
+                               [=](const Vector3f& m) { return pdf(m, al); }, a);
+    };
+    return {std::move(name), make, true};
+}
+
+WarpDefinition visible_warp(std::string name, Vector3f (*warp)(const Point2f&, const Vector3f&, float),
+                            float (*pdf)(const Vector3f&, const Vector3f&, float)) {
+    auto make = [warp, pdf](const WarpArgs& a) {
+        const float al = a.alpha;
+        const Vector3f wi = a.wi;
+        return microfacet_case([=](const Point2f& u) { return warp(u, wi, al); },
+                               [=](const Vector3f& m) { return pdf(m, wi, al); }, a, true);
+    };
+    return {std::move(name), make, true, false, true};
+}
+
 const std::vector<WarpDefinition>& definitions() {
     using namespace wb::warp;
     static const std::vector<WarpDefinition> defs = {
@@ -99,47 +122,15 @@ const std::vector<WarpDefinition>& definitions() {
                                    [m](const Vector3f& v) { return square_to_uniform_spherical_cap_pdf(v, m); });
          },
          false, true},
-        {"beckmann",
-         [](const WarpArgs& a) {
-             const float al = a.alpha;
-             return microfacet_case([al](const Point2f& u) { return square_to_beckmann(u, al); },
-                                    [al](const Vector3f& m) { return square_to_beckmann_pdf(m, al); }, a);
-         },
-         true},
-        {"ggx",
-         [](const WarpArgs& a) {
-             const float al = a.alpha;
-             return microfacet_case([al](const Point2f& u) { return square_to_ggx(u, al); },
-                                    [al](const Vector3f& m) { return square_to_ggx_pdf(m, al); }, a);
-         },
-         true},
-        {"beckmann_visible",
-         [](const WarpArgs& a) {
-             const float al = a.alpha;
-             const Vector3f wi = a.wi;
-             return microfacet_case([=](const Point2f& u) { return square_to_beckmann_visible(u, wi, al); },
-                                    [=](const Vector3f& m) { return square_to_beckmann_visible_pdf(m, wi, al); }, a, true);
-         },
-         true, false, true},
-        {"ggx_visible",
-         [](const WarpArgs& a) {
-             const float al = a.alpha;
-             const Vector3f wi = a.wi;
-             return microfacet_case([=](const Point2f& u) { return square_to_ggx_visible(u, wi, al); },
-                                    [=](const Vector3f& m) { return square_to_ggx_visible_pdf(m, wi, al); }, a, true);
-         },
-         true, false, true},
+        microfacet_warp("beckmann", square_to_beckmann, square_to_beckmann_pdf),
+        microfacet_warp("ggx", square_to_ggx, square_to_ggx_pdf),
+        visible_warp("beckmann_visible", square_to_beckmann_visible, square_to_beckmann_visible_pdf),
+        visible_warp("ggx_visible", square_to_ggx_visible, square_to_ggx_visible_pdf),
         // The zoo (renderer/warps/zoo): each must be rejected.
         {"zoo/cosine_hemisphere_uniform_pdf", [](const WarpArgs&) {
              return spherical_case(zoo::cosine_hemisphere_uniform_pdf, zoo::cosine_hemisphere_uniform_pdf_pdf);
          }},
-        {"zoo/beckmann_pdf_missing_cos",
-         [](const WarpArgs& a) {
-             const float al = a.alpha;
-             return microfacet_case([al](const Point2f& u) { return zoo::beckmann_pdf_missing_cos(u, al); },
-                                    [al](const Vector3f& m) { return zoo::beckmann_pdf_missing_cos_pdf(m, al); }, a);
-         },
-         true},
+        microfacet_warp("zoo/beckmann_pdf_missing_cos", zoo::beckmann_pdf_missing_cos, zoo::beckmann_pdf_missing_cos_pdf),
         {"zoo/uniform_disk_linear_radius", [](const WarpArgs&) {
              return planar_case(zoo::uniform_disk_linear_radius, zoo::uniform_disk_linear_radius_pdf, stats::make_disk_domain());
          }},

@@ -70,12 +70,20 @@ template <typename F>
 Rectangle evaluate_rectangle(F& f, const Eigen::Vector2d& centre, const Eigen::Vector2d& half) {
     using R = GenzMalik2D;
     int min_piece = INT32_MAX, max_piece = INT32_MIN;
+    // Pieces seen on each axis line through the centre (the centre and the
+    // points at +-lambda2, +-lambda4 along that axis).
+    int axis_min[2] = {INT32_MAX, INT32_MAX}, axis_max[2] = {INT32_MIN, INT32_MIN};
     double max_magnitude = 0;
     auto at = [&](double dx, double dy) {
         const auto e = f(Eigen::Vector2d(centre.x() + dx * half.x(), centre.y() + dy * half.y()));
         if constexpr (std::is_same_v<std::decay_t<decltype(e)>, Evaluation>) {
             min_piece = std::min(min_piece, e.piece);
             max_piece = std::max(max_piece, e.piece);
+            for (int axis = 0; axis < 2; ++axis)
+                if ((axis == 0 ? dy : dx) == 0) {
+                    axis_min[axis] = std::min(axis_min[axis], e.piece);
+                    axis_max[axis] = std::max(axis_max[axis], e.piece);
+                }
             max_magnitude = std::max(max_magnitude, std::abs(e.value));
             return e.value;
         } else {
@@ -105,8 +113,12 @@ Rectangle evaluate_rectangle(F& f, const Eigen::Vector2d& centre, const Eigen::V
     int axis = fourth_difference[1] > fourth_difference[0] ? 1 : 0;
     if (min_piece < max_piece) {
         error = std::max(error, volume * max_magnitude);
-        // Cut the longer side: the discontinuity's direction is unknown.
-        axis = half.y() > half.x() ? 1 : 0;
+        // Cut across the discontinuity: along the one axis line on which the
+        // piece changes (a horizon or an edge parallel to the other axis,
+        // where cutting along it would leave both halves straddling it);
+        // the longer side when that is not known.
+        const bool crosses_x = axis_min[0] < axis_max[0], crosses_y = axis_min[1] < axis_max[1];
+        axis = crosses_x != crosses_y ? (crosses_y ? 1 : 0) : (half.y() > half.x() ? 1 : 0);
     }
     return {centre, half, degree7, error, axis};
 }

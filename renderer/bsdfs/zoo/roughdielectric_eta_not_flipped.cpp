@@ -13,7 +13,7 @@ public:
 
 protected:
     // BUG: 1/eta is expected when cos_theta_i < 0.
-    float relative_eta(float) const override { return eta(); }
+    double relative_eta(float) const override { return eta(); }
 };
 
 std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<EtaNotFlipped>(node); }

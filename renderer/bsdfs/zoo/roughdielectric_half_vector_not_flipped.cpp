@@ -12,9 +12,9 @@ public:
     std::string to_string() const override { return "zoo/roughdielectric_half_vector_not_flipped"; }
 
 protected:
-    HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, float eta) const override {
+    HalfVector half_vector(const Vector3f& wi, const Vector3f& wo, double eta) const override {
         // BUG: h = normalize(wi + eta wo), whatever the sign of h.z.
-        return with_half_vector(wi, wo, (wi + eta * wo).normalized(), eta);
+        return with_half_vector(wi, wo, (wi + static_cast<float>(eta) * wo).normalized(), eta);
     }
 };
 

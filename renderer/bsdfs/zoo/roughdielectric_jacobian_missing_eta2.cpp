@@ -12,9 +12,9 @@ public:
     std::string to_string() const override { return "zoo/roughdielectric_jacobian_missing_eta2"; }
 
 protected:
-    float refraction_jacobian(const HalfVector& hv, float eta) const override {
+    float refraction_jacobian(const HalfVector& hv, double eta) const override {
         // BUG: |wo.h| / (wi.h + eta wo.h)^2 without the eta^2.
-        return RoughDielectric::refraction_jacobian(hv, eta) / (eta * eta);
+        return RoughDielectric::refraction_jacobian(hv, eta) / static_cast<float>(eta * eta);
     }
 };
 

@@ -74,6 +74,30 @@ TEST(BSDFConsistency, EvalIsReciprocal) {
     }
 }
 
+// Near index matching the generalised half vector h ∝ wi + eta wo is a
+// short difference (|wi + eta wo| ~ eta - 1 around the refracted pair), so
+// any rounding of eta is amplified by 1 / (eta - 1): with 1/eta rounded to
+// float, f(wo, wi) saw h tilted by 6e-6 rad at eta 1.01, which moved D of an
+// alpha-1e-3 lobe by up to 0.2 % (the sweep's "inconsistent" cell).
+TEST(BSDFConsistency, EvalIsReciprocalForASharpLobeNearIndexMatching) {
+    for (const char* dist : {"beckmann", "ggx"}) {
+        const BSDFCase c{"roughdielectric", {{"distribution", dist}, {"alpha", "0.001"}, {"int_ior", "1.01"}}};
+        const auto bsdf = c.create();
+        for (float theta : {0.0f, 40.0f, 80.0f, 140.0f}) {
+            float worst = 0;
+            int refracted = 0;
+            for_samples(*bsdf, incident(theta), 5000, [&](const Drawn& d) {
+                if (d.s.pdf == 0.0f || d.rec.wi.z() * d.rec.wo.z() >= 0) return;
+                ++refracted;
+                const Color3f forward = bsdf->eval(d.rec) * sqr(d.rec.eta);
+                worst = std::max(worst, relative_difference(forward, bsdf->eval(BSDFQuery(d.rec.wo, d.rec.wi))));
+            });
+            EXPECT_GT(refracted, 4000) << c.name() << " theta " << theta;
+            EXPECT_LT(worst, 1e-4f) << c.name() << " theta " << theta;
+        }
+    }
+}
+
 // White furnace in importance terms: radiance-mode refraction out of a
 // denser medium legitimately carries weights above 1 (the 1/eta^2 factor),
 // so weights are multiplied by eta^2 before the bound is checked.

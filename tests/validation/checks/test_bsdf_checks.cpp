@@ -1,22 +1,12 @@
 #include "validation/checks/bsdf_checks.h"
 
+#include "run_chi2_case.h"
+
 #include <gtest/gtest.h>
 
 using namespace wb;
 using namespace wb::checks;
-
-namespace {
-
-stats::Chi2Result run(const Chi2Case& c, uint64_t samples, uint64_t seed) {
-    stats::Chi2Config config;
-    config.samples = samples;
-    config.res_x = c.res_x;
-    config.res_y = c.res_y;
-    config.seed = seed;
-    return stats::chi2_test(c.sample, c.pdf, *c.domain, config);
-}
-
-}  // namespace
+using wb::test::run;
 
 TEST(BsdfChecks, SharpRoughLobesPassInTheLobeDomain) {
     for (const char* dist : {"beckmann", "ggx"}) {

@@ -1,24 +1,14 @@
 #include "validation/checks/warp_checks.h"
 
+#include "run_chi2_case.h"
+
 #include "renderer/core/log.h"
 
 #include <gtest/gtest.h>
 
 using namespace wb;
 using namespace wb::checks;
-
-namespace {
-
-stats::Chi2Result run(const Chi2Case& c, uint64_t samples, uint64_t seed) {
-    stats::Chi2Config config;
-    config.samples = samples;
-    config.res_x = c.res_x;
-    config.res_y = c.res_y;
-    config.seed = seed;
-    return stats::chi2_test(c.sample, c.pdf, *c.domain, config);
-}
-
-}  // namespace
+using wb::test::run;
 
 TEST(WarpChecks, EveryCorrectWarpPassesAndEveryZooWarpIsCaught) {
     int zoo = 0;

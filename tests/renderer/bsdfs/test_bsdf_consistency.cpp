@@ -78,7 +78,8 @@ TEST(BSDFConsistency, EvalIsReciprocal) {
 // short difference (|wi + eta wo| ~ eta - 1 around the refracted pair), so
 // any rounding of eta is amplified by 1 / (eta - 1): with 1/eta rounded to
 // float, f(wo, wi) saw h tilted by 6e-6 rad at eta 1.01, which moved D of an
-// alpha-1e-3 lobe by up to 0.2 % (the sweep's "inconsistent" cell).
+// alpha-1e-3 lobe by up to 0.2 % (the sweep's "inconsistent" cell). Worst
+// relative difference at 5000 samples: 2.1e-3 before (eta rounded), 5e-7 after.
 TEST(BSDFConsistency, EvalIsReciprocalForASharpLobeNearIndexMatching) {
     for (const char* dist : {"beckmann", "ggx"}) {
         const BSDFCase c{"roughdielectric", {{"distribution", dist}, {"alpha", "0.001"}, {"int_ior", "1.01"}}};
@@ -93,7 +94,7 @@ TEST(BSDFConsistency, EvalIsReciprocalForASharpLobeNearIndexMatching) {
                 worst = std::max(worst, relative_difference(forward, bsdf->eval(BSDFQuery(d.rec.wo, d.rec.wi))));
             });
             EXPECT_GT(refracted, 4000) << c.name() << " theta " << theta;
-            EXPECT_LT(worst, 1e-4f) << c.name() << " theta " << theta;
+            EXPECT_LT(worst, 1e-5f) << c.name() << " theta " << theta;
         }
     }
 }

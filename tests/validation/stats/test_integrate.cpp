@@ -66,3 +66,19 @@ TEST(Integrate, RefinesAcrossADeclaredDiscontinuity) {
     EXPECT_TRUE(r.converged);
     EXPECT_NEAR(r.value, std::numbers::pi * 0.16, 1e-3);
 }
+
+TEST(Integrate, CutsAcrossAnEdgeParallelToAnAxis) {
+    // A jump along y = 1/3 (like a pdf that jumps along a circle of constant
+    // cos theta in a (phi, cos theta) cell): cut in y, only one half keeps
+    // straddling it, and the error halves per cut. Cutting along x as well
+    // (the longer side or a tie) doubled the straddlers every other cut: it
+    // did not converge within the default 2^20 evaluations; now 918.
+    auto step = [](const Vector2d& p) {
+        const bool below = p.y() < 1.0 / 3.0;
+        return Evaluation{below ? 1.0 : 0.0, below};
+    };
+    const auto r = integrate_adaptive(step, Vector2d(0, 0), Vector2d(1, 1), [](double) { return 1e-4; });
+    EXPECT_TRUE(r.converged);
+    EXPECT_NEAR(r.value, 1.0 / 3.0, 1e-4);
+    EXPECT_LT(r.evaluations, 5000u);
+}

@@ -12,6 +12,17 @@ namespace {
 
 nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
+double number_or_nan(const nlohmann::json& j, const char* key) {
+    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
+}
+
+// Histogram counts as written by rounded(): numbers, null for non-finite.
+std::vector<double> values_of(const nlohmann::json& array) {
+    std::vector<double> values;
+    for (const nlohmann::json& v : array) values.push_back(v.is_number() ? v.get<double>() : NAN);
+    return values;
+}
+
 std::string xml_escape(const std::string& s) {
     std::string out;
     for (char c : s) {
@@ -83,12 +94,36 @@ nlohmann::json to_json(const CheckRecord& r) {
             {"samples", r.samples},
             {"seconds", r.seconds},
             {"reason", r.reason}};
-    if (r.histogram.complete())
-        j["histogram"] = {{"res", {r.histogram.res_x, r.histogram.res_y}},
-                          {"observed", rounded(r.histogram.observed)},
-                          {"expected", rounded(r.histogram.expected)},
-                          {"domain", r.histogram.domain}};
+    if (r.histogram.complete()) j["histogram"] = to_json(r.histogram);
     return j;
+}
+
+nlohmann::json to_json(const Chi2Histogram& h) {
+    return {{"res", {h.res_x, h.res_y}}, {"observed", rounded(h.observed)}, {"expected", rounded(h.expected)},
+            {"domain", h.domain}};
+}
+
+CheckRecord record_from_json(const nlohmann::json& j) {
+    CheckRecord r;
+    r.name = j.at("name").get<std::string>();
+    r.kind = j.value("kind", "");
+    r.expected = j.value("expected", "pass");
+    r.passed = j.at("passed").get<bool>();
+    r.p_value = number_or_nan(j, "p_value");
+    r.statistic = number_or_nan(j, "statistic");
+    r.dof = j.value("dof", 0);
+    r.samples = j.value("samples", uint64_t(0));
+    r.seconds = j.value("seconds", 0.0);
+    r.reason = j.value("reason", "");
+    if (j.contains("histogram") && j["histogram"].is_object()) {
+        const nlohmann::json& h = j["histogram"];
+        r.histogram.res_x = h.at("res").at(0).get<int>();
+        r.histogram.res_y = h.at("res").at(1).get<int>();
+        r.histogram.observed = values_of(h.at("observed"));
+        r.histogram.expected = values_of(h.at("expected"));
+        r.histogram.domain = h.value("domain", "");
+    }
+    return r;
 }
 
 nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary) {

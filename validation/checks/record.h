@@ -51,7 +51,17 @@ struct RunSummary {
 };
 RunSummary summarize(const std::vector<CheckRecord>& records);
 
+// The one serializer of records, used by `check --json`, `chi2 --json` and
+// the report's cell data: {name, kind, expected, passed, p_value,
+// statistic, dof, samples, seconds, reason [, histogram]} (non-finite
+// numbers as null; the histogram only when complete, see to_json below).
 nlohmann::json to_json(const CheckRecord& r);
+// {"res": [x, y], "observed": [...], "expected": [...], "domain"}, counts
+// rounded to four significant digits.
+nlohmann::json to_json(const Chi2Histogram& h);
+// The inverse of to_json (null or missing numbers read as NaN); throws
+// nlohmann::json::exception on a malformed record.
+CheckRecord record_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary);
 std::string to_junit(const std::vector<CheckRecord>& records, const RunSummary& summary);
 

@@ -44,6 +44,7 @@ json case_to_json(const CaseResult& c, const fs::path& base) {
             {"invalid_samples", c.invalid_samples},
             {"alpha", c.thresholds.alpha},
             {"required_pass_fraction", c.thresholds.required_pass_fraction},
+            {"block_size", c.thresholds.block_size},
             {"max_relmse", c.max_relmse ? json(*c.max_relmse) : json(nullptr)},
             {"metrics",
              {{"relmse", number(m.relmse)},
@@ -82,6 +83,7 @@ CaseResult case_from_json(const json& j, const fs::path& base) {
     c.invalid_samples = j.value("invalid_samples", uint64_t(0));
     c.thresholds.alpha = j.value("alpha", c.thresholds.alpha);
     c.thresholds.required_pass_fraction = j.value("required_pass_fraction", c.thresholds.required_pass_fraction);
+    c.thresholds.block_size = j.value("block_size", c.thresholds.block_size);
     if (j.contains("max_relmse") && j["max_relmse"].is_number()) c.max_relmse = j["max_relmse"].get<double>();
     const json& m = j.at("metrics");
     c.metrics.relmse = number_from(m.at("relmse"));

@@ -137,6 +137,9 @@ private:
         RenderResult rung;
         for (size_t k = 0; k < ladder.size(); ++k) {
             rung = render(scene_render, ladder[k], rung_seed(case_.test.seed, k, ladder.size()));
+            // A time rung too short for one pass is a black image, not a point
+            // of the estimator's convergence.
+            if (rung.spp == 0) continue;
             const compare::ImagePair images(rung.image, reference, "render", result_.reference_image);
             result_.convergence.push_back({rung.seconds, rung.spp, compare::compute_metrics(images).relmse});
         }

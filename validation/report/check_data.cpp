@@ -11,17 +11,6 @@ namespace wb::report {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-namespace {
-
-json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
-
-bool has_histogram(const CheckRecord& r) {
-    const json& h = r.histogram;
-    return h.is_object() && h.contains("res") && h.contains("observed") && h.contains("expected");
-}
-
-}  // namespace
-
 std::string histogram_script(size_t index, const json& histogram) {
     return fmt::format("(window.WB_CHECK_DATA = window.WB_CHECK_DATA || {{}})[{}] = {};\n", index,
                        script_safe(histogram.dump()));
@@ -34,22 +23,14 @@ json write_check_data(const fs::path& report_directory, const CheckResults& chec
     for (size_t i = 0; i < checks.records.size(); ++i) {
         const CheckRecord& r = checks.records[i];
         if (!in_check_matrix(r)) continue;
-        json histogram = nullptr;
-        if (has_histogram(r)) {
+        json cell = checks::to_json(r);
+        cell["histogram"] = nullptr;
+        if (r.histogram.complete()) {
             const std::string file = fmt::format("data/checks/{}.js", i);
-            regress::write_text_file((report_directory / file).string(), histogram_script(i, r.histogram));
-            histogram = file;
+            regress::write_text_file((report_directory / file).string(), histogram_script(i, checks::to_json(r.histogram)));
+            cell["histogram"] = file;
         }
-        cells[std::to_string(i)] = {{"name", r.name},
-                                    {"kind", r.kind},
-                                    {"expected", r.expected},
-                                    {"passed", r.passed},
-                                    {"p_value", optional_number(r.p_value)},
-                                    {"statistic", optional_number(r.statistic)},
-                                    {"dof", r.dof},
-                                    {"samples", r.samples},
-                                    {"reason", r.reason},
-                                    {"histogram", histogram}};
+        cells[std::to_string(i)] = cell;
     }
     return cells;
 }

@@ -13,9 +13,9 @@
 
 namespace wb::report {
 
-// Writes the histogram scripts and returns {"<index>": {name, kind,
-// expected, passed, p_value, statistic, dof, samples, reason, histogram:
-// path or null}} for the records drawn in the matrices.
+// Writes the histogram scripts and returns {"<index>": record} for the
+// records drawn in the matrices: each record as checks::to_json writes it,
+// with "histogram" the path of its script or null.
 nlohmann::json write_check_data(const std::filesystem::path& report_directory, const CheckResults& checks);
 
 // The script of one record's histograms: it stores them in

@@ -61,8 +61,9 @@ Groups matrix_groups(const CheckResults& checks) {
 }
 
 std::string cell(const CheckRecord& r, size_t index) {
-    const std::string text = r.p_value ? fmt::format("{:.2g}", *r.p_value) : (r.passed ? "pass" : "fail");
-    const std::string color = r.p_value ? p_value_color(*r.p_value) : (r.passed ? "hsl(130 60% 55%)" : "hsl(0 60% 55%)");
+    const bool has_p = std::isfinite(r.p_value);
+    const std::string text = has_p ? fmt::format("{:.2g}", r.p_value) : (r.passed ? "pass" : "fail");
+    const std::string color = has_p ? p_value_color(r.p_value) : (r.passed ? "hsl(130 60% 55%)" : "hsl(0 60% 55%)");
     std::string classes = "cell";
     if (!r.as_expected()) classes += " unexpected";
     if (r.expected == "fail") classes += " zoo";

@@ -12,38 +12,13 @@ size_t CheckResults::unexpected() const {
     return size_t(std::count_if(records.begin(), records.end(), [](const CheckRecord& r) { return !r.as_expected(); }));
 }
 
-namespace {
-
-std::optional<double> optional_number(const nlohmann::json& j, const char* key) {
-    if (j.contains(key) && j[key].is_number()) return j[key].get<double>();
-    return std::nullopt;
-}
-
-CheckRecord record_from_json(const nlohmann::json& j) {
-    CheckRecord r;
-    r.name = j.at("name").get<std::string>();
-    r.kind = j.value("kind", "");
-    r.expected = j.value("expected", "pass");
-    r.passed = j.at("passed").get<bool>();
-    r.p_value = optional_number(j, "p_value");
-    r.statistic = optional_number(j, "statistic");
-    r.dof = j.value("dof", 0);
-    r.samples = j.value("samples", uint64_t(0));
-    r.seconds = j.value("seconds", 0.0);
-    r.reason = j.value("reason", "");
-    if (j.contains("histogram")) r.histogram = j["histogram"];
-    return r;
-}
-
-}  // namespace
-
 CheckResults load_check_results(const std::string& path) {
     std::ifstream in(path);
     if (!in) throw InputError(path, 0, "cannot open the check results");
     try {
         const nlohmann::json document = nlohmann::json::parse(in);
         CheckResults results{path, {}};
-        for (const nlohmann::json& record : document.at("records")) results.records.push_back(record_from_json(record));
+        for (const nlohmann::json& record : document.at("records")) results.records.push_back(checks::record_from_json(record));
         return results;
     } catch (const nlohmann::json::exception& e) {
         throw InputError(path, 0, fmt::format("not a `warpbench check --json` file: {}", e.what()));

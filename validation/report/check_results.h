@@ -6,26 +6,16 @@
 // (row-major), which the report draws as heatmaps.
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include "validation/checks/record.h"
 
 #include <map>
-#include <optional>
 #include <string>
 #include <vector>
 
 namespace wb::report {
 
-struct CheckRecord {
-    std::string name, kind, expected, reason;
-    bool passed = false;
-    std::optional<double> p_value, statistic;
-    int dof = 0;
-    uint64_t samples = 0;
-    double seconds = 0;
-    nlohmann::json histogram;  // null when absent
-
-    bool as_expected() const { return passed == (expected != "fail"); }
-};
+// The records `warpbench check` wrote, read back with the same serializer.
+using CheckRecord = checks::CheckRecord;
 
 struct CheckResults {
     std::string file;

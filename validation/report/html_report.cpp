@@ -175,15 +175,21 @@ std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
                   "render: higher is better, and twice the efficiency reaches the same error in half the time.</p></div>";
 }
 
-// Per scene: relMSE against time, efficiency bars and the equal-time table,
-// over the cases with a reference (a cross case's relMSE includes the noise
-// of the other render, so it says nothing about speed).
+// Per reference image: relMSE against time, efficiency bars and the
+// equal-time table, over the cases with a reference (a cross case's relMSE
+// includes the noise of the other render, so it says nothing about speed).
+// Cases share a plot when they estimate the same image -- the integrators
+// of one scene at one resolution -- not merely the same scene file: the
+// normals or depth of cbox are not rivals of its path tracers.
 std::string speed_section(const regress::SuiteResult& results) {
-    std::map<std::string, std::vector<const CaseResult*>> scenes;
+    std::map<std::string, std::vector<const CaseResult*>> groups;
     for (const CaseResult& c : results.cases)
-        if (c.verdict != Verdict::Error && c.kind != "cross") scenes[fs::path(c.scene).filename().string()].push_back(&c);
+        if (c.verdict != Verdict::Error && c.kind != "cross") groups[c.reference_image].push_back(&c);
     std::string html;
-    for (const auto& [scene, cases] : scenes) {
+    for (const auto& [reference, cases] : groups) {
+        const fs::path path(reference);
+        const std::string scene = fmt::format("{} \u2014 {}", fs::path(cases.front()->scene).filename().string(),
+                                              (path.parent_path().filename() / path.filename()).string());
         std::vector<PlotSeries> series;
         std::vector<Bar> bars;
         for (const CaseResult* c : cases) {
@@ -206,6 +212,8 @@ std::string metrics_table(const CaseResult& c) {
     std::string html = "<table class='metrics'>";
     html += row("pass fraction", fmt::format("{:.3f} % (need {:.2f} %)", 100 * c.pass_fraction, 100 * c.thresholds.required_pass_fraction));
     html += row("rejected", fmt::format("{} of {}", c.rejected, c.pixel_channels));
+    html += row("compared", c.thresholds.block_size > 1 ? fmt::format("means of {0}\u00d7{0} pixel blocks", c.thresholds.block_size)
+                                                       : std::string("per pixel"));
     html += row("per-test \u03b1 (\u0160id\u00e1k)", number(c.significance));
     html += row("smallest p", number(c.min_p_value));
     html += row("relMSE", number(c.metrics.relmse));

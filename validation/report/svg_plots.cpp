@@ -33,6 +33,12 @@ std::string decade_label(int exponent) {
     return fmt::format("1e{}", exponent);
 }
 
+// Width in pixels that a label needs at the plots' 11 px font: an upper
+// bound of 6.5 px per character (the widest lowercase letters and digits
+// of common sans-serif faces are about 0.6 em), so that no label is clipped
+// by the edge of its SVG.
+double label_width(const std::string& label) { return 6.5 * double(label.size()); }
+
 bool plottable(const regress::ConvergencePoint& p) { return p.seconds > 0 && p.relmse > 0 && std::isfinite(p.relmse); }
 
 std::string grid(const LogAxis& x, const LogAxis& y, double left, double right, double top, double bottom) {
@@ -55,7 +61,11 @@ std::string grid(const LogAxis& x, const LogAxis& y, double left, double right, 
 }  // namespace
 
 std::string convergence_plot_svg(const std::string& title, const std::vector<PlotSeries>& series) {
-    const double width = 460, height = 290, left = 58, right = width - 12, top = 30, bottom = height - 40;
+    double legend_width = 0;
+    for (const PlotSeries& s : series) legend_width = std::max(legend_width, 14 + label_width(s.label));
+    // The legend sits right of the plot area, never over the curves or cut off.
+    const double plot_width = 460, height = 290, left = 58, right = plot_width - 12, top = 30, bottom = height - 40;
+    const double width = plot_width + legend_width;
     double t_low = INFINITY, t_high = 0, e_low = INFINITY, e_high = 0;
     for (const PlotSeries& s : series)
         for (const auto& p : s.points)
@@ -84,7 +94,7 @@ std::string convergence_plot_svg(const std::string& title, const std::vector<Plo
         }
         svg += fmt::format("<path d='{}' fill='none' stroke='{}' stroke-width='2'/>{}", path, series_color(i), dots);
         svg += fmt::format("<rect x='{}' y='{}' width='10' height='10' fill='{}'/><text class='legend' x='{}' y='{}'>{}</text>",
-                           right - 150, top + 6 + 16 * double(i), series_color(i), right - 136, top + 15 + 16 * double(i),
+                           right + 8, top + 6 + 16 * double(i), series_color(i), right + 22, top + 15 + 16 * double(i),
                            xml_escape(series[i].label));
     }
     // The 1/t slope every unbiased Monte Carlo estimator follows eventually.
@@ -101,11 +111,15 @@ std::string convergence_plot_svg(const std::string& title, const std::vector<Plo
 }
 
 std::string bar_chart_svg(const std::string& title, const std::string& unit, const std::vector<Bar>& bars) {
-    const double row = 22, left = 170, right = 440, top = 30;
-    const double height = top + row * double(bars.size()) + 30, width = 460;
-    double low = INFINITY, high = 0;
-    for (const Bar& b : bars)
+    double low = INFINITY, high = 0, label_room = 0, value_room = 0;
+    for (const Bar& b : bars) {
         if (b.value > 0 && std::isfinite(b.value)) low = std::min(low, b.value), high = std::max(high, b.value);
+        label_room = std::max(label_room, label_width(b.label));
+        value_room = std::max(value_room, label_width(fmt::format("{:.3g}", b.value)));
+    }
+    // Names on the left and values after the longest bar both fit inside.
+    const double row = 22, left = 16 + label_room, right = left + 270, top = 30;
+    const double height = top + row * double(bars.size()) + 30, width = right + 8 + value_room;
     std::string svg = fmt::format("<svg class='plot' viewBox='0 0 {} {}' width='{}' height='{}' role='img'>"
                                   "<text class='plot-title' x='10' y='18'>{}</text>",
                                   width, height, width, height, xml_escape(title));

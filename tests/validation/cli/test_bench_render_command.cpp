@@ -1,46 +1,27 @@
 // `warpbench bench render` plumbing: the rows, the skipped Mitsuba rows and
 // the memory line are printed and the exit code is right. Timing targets
 // are never checked here: they belong to the benchmark's output.
+#include "tests/validation/regress/cli_process.h"
+
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace wb {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using CliResult = testing::SplitProcessResult;
 
 // Runs `warpbench bench render <args>` on the shipped scenes with a tiny budget.
 CliResult bench_render(const std::vector<std::string>& args) {
-    const fs::path dir = fs::temp_directory_path() / fmt::format("wb_bench_render_{}", ::getpid());
-    fs::create_directories(dir);
+    const fs::path dir = testing::fresh_directory("bench-render");
     std::string command = fmt::format(
         "'{0}' bench render --seconds 0.2 --threads 2 --scenes-dir '{1}/scenes' --mitsuba-script '{1}/scripts/mitsuba-bench'",
         WARPBENCH_CLI, WARPBENCH_SOURCE_DIR);
     for (const auto& a : args) command += fmt::format(" '{}'", a);
-    command += fmt::format(" >'{}/out.txt' 2>'{}/err.txt'", dir.string(), dir.string());
-    const int status = std::system(command.c_str());
-    CliResult result{WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(dir / "out.txt"), read_text(dir / "err.txt")};
+    CliResult result = testing::run_process_split(command, dir);
     fs::remove_all(dir);
     return result;
 }
@@ -86,13 +67,10 @@ TEST(BenchRenderCommand, UnknownSceneIsBadInput) {
 }
 
 TEST(BenchCommand, ChiSquareAndRenderAreSubcommands) {
-    const fs::path out = fs::temp_directory_path() / fmt::format("wb_bench_help_{}.txt", ::getpid());
-    const int status = std::system(fmt::format("'{}' bench --help >'{}' 2>&1", WARPBENCH_CLI, out.string()).c_str());
-    const std::string help = read_text(out);
-    fs::remove(out);
-    EXPECT_EQ(WEXITSTATUS(status), 0);
-    EXPECT_TRUE(contains(help, "chi2")) << help;
-    EXPECT_TRUE(contains(help, "render")) << help;
+    const testing::ProcessResult help = testing::run_warpbench("bench --help");
+    EXPECT_EQ(help.exit_code, 0);
+    EXPECT_TRUE(contains(help.output, "chi2")) << help.output;
+    EXPECT_TRUE(contains(help.output, "render")) << help.output;
 }
 
 }  // namespace

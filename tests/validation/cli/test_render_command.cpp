@@ -23,17 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CliResult {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string read_text(const fs::path& path) {
-    std::ifstream in(path);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using CliResult = testing::SplitProcessResult;
 
 // A sphere of radius 1 at the origin, seen from 5 units down -z.
 constexpr const char* SphereScene = R"(<scene version="3.0.0">
@@ -74,13 +64,7 @@ protected:
     CliResult run(const std::vector<std::string>& args) const {
         std::string command = fmt::format("cd '{}' && '{}'", dir_.string(), WARPBENCH_CLI);
         for (const auto& a : args) command += fmt::format(" '{}'", a);
-        command += " >stdout.txt 2>stderr.txt";
-        const int status = std::system(command.c_str());
-        CliResult result;
-        result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-        result.out = read_text(dir_ / "stdout.txt");
-        result.err = read_text(dir_ / "stderr.txt");
-        return result;
+        return testing::run_process_split(command, dir_);
     }
 
     fs::path dir_;

@@ -9,6 +9,7 @@
 #include <array>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -87,6 +88,21 @@ inline std::string read_text(const std::filesystem::path& p) {
     std::stringstream s;
     s << in.rdbuf();
     return s.str();
+}
+
+// A command's exit code with its stdout and stderr kept apart, for tests of
+// which stream a line goes to.
+struct SplitProcessResult {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+// Runs a shell command line with stdout and stderr going to stdout.txt and
+// stderr.txt in `directory` (left there for a failing test to be read).
+inline SplitProcessResult run_process_split(const std::string& command, const std::filesystem::path& directory) {
+    const std::filesystem::path out = directory / "stdout.txt", err = directory / "stderr.txt";
+    const int status = std::system((command + " >" + quoted(out) + " 2>" + quoted(err)).c_str());
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
 }
 
 // xmllint against the JUnit subset warpbench writes (validation/report/junit.xsd).

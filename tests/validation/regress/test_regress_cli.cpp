@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 
 const std::string Scene = std::string(WARPBENCH_SOURCE_DIR) + "/tests/validation/regress/scenes/spheres.xml";
 
-// Three cases: two with references in refs/, one cross-integrator case.
+// Three cases: two with references in refs/, one cross-integrator case
+// that compares 2x2 block means.
 fs::path write_suite(const fs::path& dir, const std::string& res_of_b = "24") {
     const nlohmann::json suite{
         {"defaults", {{"seed", 3}, {"defines", {{"res", "24"}}}}},
@@ -24,7 +25,8 @@ fs::path write_suite(const fs::path& dir, const std::string& res_of_b = "24") {
          {{{"name", "a"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 8}, {"reference", "refs/a.exr"}, {"reference_spp", 64}, {"progressive", true}},
           {{"name", "b"}, {"scene", Scene}, {"integrator", "depth"}, {"spp", 8}, {"reference", "refs/b.exr"}, {"reference_spp", 64},
            {"defines", {{"res", res_of_b}}}},
-          {{"name", "c"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 4}, {"against", {{"integrator", "normals"}, {"spp", 32}}}}}}};
+          {{"name", "c"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 4}, {"block", 2},
+           {"against", {{"integrator", "normals"}, {"spp", 32}}}}}}};
     std::ofstream(dir / "suite.json") << suite.dump(2);
     return dir / "suite.json";
 }
@@ -116,6 +118,18 @@ TEST(RegressCli, ShardsMergeIntoOneReportAndValidJUnit) {
     EXPECT_NE(junit.find("tests=\"3\" failures=\"0\" errors=\"0\""), std::string::npos) << junit;
     const ProcessResult lint = validate_junit(dir / "junit.xml");
     EXPECT_EQ(lint.exit_code, 0) << lint.output;
+
+    // The block size survives shard JSON -> merge -> JSON and reaches the report.
+    const auto block_of = [](const nlohmann::json& results, const std::string& name) {
+        for (const auto& c : results.at("cases"))
+            if (c.at("name") == name) return c.at("block_size").get<int>();
+        return -1;
+    };
+    EXPECT_EQ(block_of(one, "c"), 2);
+    const auto all = nlohmann::json::parse(read_text(dir / "all.json"));
+    EXPECT_EQ(block_of(all, "c"), 2);
+    EXPECT_EQ(block_of(all, "a"), 1);
+    EXPECT_NE(read_text(dir / "report/index.html").find("means of 2\u00d72 pixel blocks"), std::string::npos);
 
     // Merging a shard twice is bad input.
     EXPECT_EQ(run_warpbench("merge " + quoted(dir / "shard1.json") + " " + quoted(dir / "shard1.json")).exit_code, 2);

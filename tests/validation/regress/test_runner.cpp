@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <thread>
+
 namespace wb::regress {
 namespace {
 
@@ -90,6 +93,25 @@ TEST_F(Runner, ProgressiveLogsErrorFallingWithTime) {
     // Error variance falls as 1/spp: 128 times the samples, far less error.
     EXPECT_LT(r.convergence.back().relmse, r.convergence.front().relmse / 30);
     EXPECT_DOUBLE_EQ(r.convergence.back().relmse, r.metrics.relmse);
+}
+
+TEST_F(Runner, TimeRungsTooShortForOnePassAreNotLogged) {
+    // Each render first spends 0.15 s on setup, so the rungs of 0.05 s and
+    // 0.1 s (1/16 and 1/8 of 0.8 s) end before their first pass.
+    const SceneRenderer slow_start = [](const SuiteCase& c, const RenderSpec& spec) -> RenderFunction {
+        const RenderFunction render = synthetic_renderer(c, spec);
+        return [render](const RenderOptions& options) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(150));
+            return render(options);
+        };
+    };
+    SuiteCase c = synthetic_case(dir_, "unbiased");
+    c.test.budget = {0, 0.8};
+    c.progressive = true;
+    const CaseResult r = run_case(c, slow_start, options_);
+    ASSERT_FALSE(r.convergence.empty());
+    EXPECT_LE(r.convergence.size(), 3u);
+    for (const ConvergencePoint& p : r.convergence) EXPECT_GT(p.spp, 0u) << "a black rung at " << p.seconds << " s";
 }
 
 TEST_F(Runner, MissingReferenceIsAnErrorNamingIt) {

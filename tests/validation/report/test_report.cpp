@@ -58,8 +58,7 @@ CheckResults synthetic_checks() {
             r.passed = !(std::string(alpha) == "0.1" && std::string(theta) == "80");
             r.p_value = r.passed ? 0.4 : 1e-9;
             r.reason = r.passed ? "" : "chi2 rejects";
-            r.histogram = {{"res", {4, 2}}, {"observed", {1, 2, 3, 4, 5, 6, 7, 8}}, {"expected", {1, 2, 3, 4, 5, 6, 7, 7}},
-                           {"domain", "sphere"}};
+            r.histogram = {4, 2, {1, 2, 3, 4, 5, 6, 7, 8}, {1, 2, 3, 4, 5, 6, 7, 7}, "sphere"};
             checks.records.push_back(r);
         }
     CheckRecord warp;
@@ -127,7 +126,7 @@ TEST(Report, ManyChecksKeepIndexSmall) {
         r.kind = "chi2";
         r.passed = true;
         r.p_value = 0.5;
-        r.histogram = {{"res", {40, 20}}, {"observed", cells}, {"expected", cells}};
+        r.histogram = {40, 20, cells, cells, ""};
         checks.records.push_back(r);
     }
     for (int i = 0; i < 3000; ++i) {

@@ -41,6 +41,14 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+# Unity builds: eight sources per compiler run, so the heavy headers (Eigen,
+# fmt, nlohmann::json, CLI11, GoogleTest) are parsed and their templates
+# instantiated once per batch, not once per file; it halves CI's build time on
+# 2 cores. -DCMAKE_UNITY_BUILD=OFF for quicker one-file rebuilds while editing.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 add_subdirectory(renderer)
 add_subdirectory(validation)
 if(WARPBENCH_GUI)

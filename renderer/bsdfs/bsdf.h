@@ -60,6 +60,10 @@ struct BSDFQuery {
     BSDFQuery() = default;
     explicit BSDFQuery(const Vector3f& wi_) : wi(wi_) {}
     BSDFQuery(const Vector3f& wi_, const Vector3f& wo_, Measure m = Measure::SolidAngle) : wi(wi_), wo(wo_), measure(m) {}
+
+    // A solid-angle query with wi and wo both above the surface: the only
+    // kind a one-sided reflecting lobe answers with non-zero f and pdf.
+    bool solid_angle_above() const { return measure == Measure::SolidAngle && wi.z() > 0.0f && wo.z() > 0.0f; }
 };
 
 struct BSDFSample {

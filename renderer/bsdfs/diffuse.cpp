@@ -5,22 +5,16 @@
 #include "renderer/warps/warps.h"
 
 namespace wb {
-namespace {
-
-bool both_above(const BSDFQuery& rec) { return rec.wi.z() > 0.0f && rec.wo.z() > 0.0f; }
-
-}  // namespace
-
 Diffuse::Diffuse(const SceneNode& node) : Diffuse(read_albedo(node.props, "reflectance", Color3f::Constant(0.5f))) {}
 
 Color3f Diffuse::eval(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
+    if (!rec.solid_angle_above()) return Color3f::Zero();
     // Lambert: f = R / pi
     return reflectance_ * InvPi;
 }
 
 float Diffuse::pdf(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
+    if (!rec.solid_angle_above()) return 0.0f;
     return warp::square_to_cosine_hemisphere_pdf(rec.wo);
 }
 

@@ -8,12 +8,6 @@
 #include "renderer/warps/warps.h"
 
 namespace wb {
-namespace {
-
-bool both_above(const BSDFQuery& rec) { return rec.wi.z() > 0.0f && rec.wo.z() > 0.0f; }
-
-}  // namespace
-
 NoriMicrofacet::NoriMicrofacet(const SceneNode& node)
     : dist_(MicrofacetType::Beckmann, read_alpha(node.props, 0.1f), SmithG1::WalterRational),
       eta_(read_ior(node.props, "int_ior", 1.5046f) / read_ior(node.props, "ext_ior", 1.000277f)),
@@ -25,7 +19,7 @@ float NoriMicrofacet::coating_fresnel(const Vector3f& wi, const Vector3f&, const
 }
 
 Color3f NoriMicrofacet::eval(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
+    if (!rec.solid_angle_above()) return Color3f::Zero();
     const Vector3f h = half_vector(rec.wi, rec.wo).h;
     const float specular = ks_ * dist_.D(h) * coating_fresnel(rec.wi, rec.wo, h) * dist_.G(rec.wi, rec.wo, h) /
                            (4.0f * rec.wi.z() * rec.wo.z());
@@ -33,7 +27,7 @@ Color3f NoriMicrofacet::eval(const BSDFQuery& rec) const {
 }
 
 float NoriMicrofacet::pdf(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
+    if (!rec.solid_angle_above()) return 0.0f;
     const HalfVector hv = half_vector(rec.wi, rec.wo);
     // Reflection Jacobian J_h = 1 / (4 h.wo) (Walter et al. 2007, eq. 14)
     const float specular = hv.wo_h > 0.0f ? ks_ * dist_.pdf(hv.h) / (4.0f * hv.wo_h) : 0.0f;

@@ -5,19 +5,13 @@
 #include "renderer/bsdfs/shading.h"
 
 namespace wb {
-namespace {
-
-bool both_above(const BSDFQuery& rec) { return rec.wi.z() > 0.0f && rec.wo.z() > 0.0f; }
-
-}  // namespace
-
 RoughConductor::RoughConductor(const SceneNode& node)
     : RoughBSDF(node), reflectance_(read_albedo(node.props, "specular_reflectance", Color3f::Ones())) {
     require_material_none(node.props);
 }
 
 Color3f RoughConductor::eval(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return Color3f::Zero();
+    if (!rec.solid_angle_above()) return Color3f::Zero();
     const Vector3f h = half_vector(rec.wi, rec.wo).h;
     // Walter et al. 2007, eq. 20 with F = 1
     const float value = dist_.D(h) * dist_.G(rec.wi, rec.wo, h) / (4.0f * rec.wi.z() * rec.wo.z());
@@ -25,7 +19,7 @@ Color3f RoughConductor::eval(const BSDFQuery& rec) const {
 }
 
 float RoughConductor::pdf(const BSDFQuery& rec) const {
-    if (rec.measure != Measure::SolidAngle || !both_above(rec)) return 0.0f;
+    if (!rec.solid_angle_above()) return 0.0f;
     const HalfVector hv = half_vector(rec.wi, rec.wo);
     if (!(hv.wo_h > 0.0f)) return 0.0f;
     // Reflection Jacobian dω_h / dω_o = 1 / (4 |wo.h|) (Walter et al. 2007, eq. 14)

@@ -5,6 +5,7 @@
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/suite.h"
 #include "validation/checks/warp_checks.h"
+#include "validation/cli/load_average.h"
 #include "validation/cli/peak_rss.h"
 
 #include <fmt/format.h>
@@ -41,13 +42,6 @@ Timing timed(F&& work) {
     const double cpu0 = process_cpu_seconds();
     work();
     return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), process_cpu_seconds() - cpu0};
-}
-
-std::string load_average() {
-    std::ifstream in("/proc/loadavg");
-    double one = 0, five = 0, fifteen = 0;
-    if (!(in >> one >> five >> fifteen)) return "unknown";
-    return fmt::format("{:.2f} {:.2f} {:.2f} (1, 5, 15 min)", one, five, fifteen);
 }
 
 void time_case(const checks::Chi2Case& c, int repeats) {

@@ -5,6 +5,7 @@
 #include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 #include "validation/cli/mitsuba_run.h"
+#include "validation/cli/load_average.h"
 #include "validation/cli/peak_rss.h"
 #include "validation/cli/traversal_ceiling.h"
 #include "validation/compare/metrics.h"
@@ -73,13 +74,6 @@ struct Row {
     double relmse = 0;
     std::optional<double> jit_seconds;
 };
-
-std::string load_average() {
-    std::ifstream in("/proc/loadavg");
-    double one = 0, five = 0, fifteen = 0;
-    if (!(in >> one >> five >> fifteen)) return "unknown";
-    return fmt::format("{:.2f} {:.2f} {:.2f} (1, 5, 15 min)", one, five, fifteen);
-}
 
 double relmse(const Image& image, const Image& reference, const std::string& name) {
     return compare::compute_metrics(compare::ImagePair(image, reference, name, "reference")).relmse;

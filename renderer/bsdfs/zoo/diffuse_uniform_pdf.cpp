@@ -21,14 +21,12 @@ public:
     std::string to_string() const override { return "zoo/diffuse_uniform_pdf"; }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<DiffuseUniformPdf>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_diffuse_uniform_pdf() {
     return make_zoo_entry("diffuse_uniform_pdf", "diffuse",
                           "cosine-weighted diffuse sampling returns the uniform-hemisphere pdf 1/(2 pi)", "chi2",
-                          {{"reflectance", Color3f(0.5f, 0.5f, 0.5f)}}, &create, 30.0f);
+                          {{"reflectance", Color3f(0.5f, 0.5f, 0.5f)}}, &create_bug<DiffuseUniformPdf>, 30.0f);
 }
 
 }  // namespace wb

@@ -18,13 +18,11 @@ public:
     std::string to_string() const override { return "zoo/diffuse_weight_missing_cosine"; }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<DiffuseWeightMissingCosine>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_diffuse_weight_missing_cosine() {
     return make_zoo_entry("diffuse_weight_missing_cosine", "diffuse", "sample weight is f/pdf: the cos(theta_o) factor is missing",
-                          "consistency", {{"reflectance", Color3f(0.5f, 0.5f, 0.5f)}}, &create, 30.0f);
+                          "consistency", {{"reflectance", Color3f(0.5f, 0.5f, 0.5f)}}, &create_bug<DiffuseWeightMissingCosine>, 30.0f);
 }
 
 }  // namespace wb

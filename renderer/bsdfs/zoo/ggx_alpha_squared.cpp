@@ -18,14 +18,12 @@ protected:
     }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<GGXAlphaSquared>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_ggx_alpha_squared() {
     return make_zoo_entry("ggx_alpha_squared", "roughconductor", "GGX sampling uses alpha^2 where eval and pdf use alpha", "chi2",
                           {{"distribution", std::string("ggx")}, {"alpha", 0.5f}, {"sample_visible", false}},
-                          &create, 30.0f);
+                          &create_bug<GGXAlphaSquared>, 30.0f);
 }
 
 }  // namespace wb

@@ -20,8 +20,6 @@ protected:
     }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<MicrofacetFresnelWoN>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_microfacet_fresnel_wo_n() {
@@ -29,7 +27,7 @@ BSDFCatalogEntry zoo_microfacet_fresnel_wo_n() {
                           "Fresnel evaluated with wo.n instead of wi.m (breaks reciprocity)", "consistency",
                           {{"alpha", 0.3f}, {"kd", Color3f(0.0f, 0.0f, 0.0f)}, {"int_ior", 1.5046f},
                            {"ext_ior", 1.000277f}},
-                          &create, 75.0f);
+                          &create_bug<MicrofacetFresnelWoN>, 75.0f);
 }
 
 }  // namespace wb

@@ -21,13 +21,11 @@ public:
     std::string to_string() const override { return "zoo/microfacet_pdf_swapped"; }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<MicrofacetPdfSwapped>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_microfacet_pdf_swapped() {
     return make_zoo_entry("microfacet_pdf_swapped", "microfacet", "microfacet pdf evaluated with wi and wo swapped", "chi2",
-                          {{"alpha", 0.2f}, {"kd", Color3f(0.6f, 0.6f, 0.6f)}}, &create, 70.0f);
+                          {{"alpha", 0.2f}, {"kd", Color3f(0.6f, 0.6f, 0.6f)}}, &create_bug<MicrofacetPdfSwapped>, 70.0f);
 }
 
 }  // namespace wb

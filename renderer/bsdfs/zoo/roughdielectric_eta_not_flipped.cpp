@@ -16,8 +16,6 @@ protected:
     double relative_eta(float) const override { return eta(); }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<EtaNotFlipped>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_roughdielectric_eta_not_flipped() {
@@ -26,7 +24,7 @@ BSDFCatalogEntry zoo_roughdielectric_eta_not_flipped() {
                           "rough dielectric does not invert eta for light arriving from inside", "chi2",
                           {{"distribution", std::string("ggx")}, {"alpha", 0.3f}, {"int_ior", 1.5f},
                            {"ext_ior", 1.0f}},
-                          &create, 160.0f);
+                          &create_bug<EtaNotFlipped>, 160.0f);
 }
 
 }  // namespace wb

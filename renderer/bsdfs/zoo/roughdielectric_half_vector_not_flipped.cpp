@@ -18,8 +18,6 @@ protected:
     }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<HalfVectorNotFlipped>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_roughdielectric_half_vector_not_flipped() {
@@ -27,7 +25,7 @@ BSDFCatalogEntry zoo_roughdielectric_half_vector_not_flipped() {
                           "generalised half-vector of refraction not flipped to the +z side", "chi2",
                           {{"distribution", std::string("ggx")}, {"alpha", 0.3f}, {"int_ior", 1.5f},
                            {"ext_ior", 1.0f}},
-                          &create, 30.0f);
+                          &create_bug<HalfVectorNotFlipped>, 30.0f);
 }
 
 }  // namespace wb

@@ -18,8 +18,6 @@ protected:
     }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<JacobianMissingEta2>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_roughdielectric_jacobian_missing_eta2() {
@@ -27,7 +25,7 @@ BSDFCatalogEntry zoo_roughdielectric_jacobian_missing_eta2() {
                           "rough-dielectric refraction pdf misses the eta^2 of its Jacobian (Walter eq. 17)", "chi2",
                           {{"distribution", std::string("ggx")}, {"alpha", 0.3f}, {"int_ior", 1.5f},
                            {"ext_ior", 1.0f}},
-                          &create, 30.0f);
+                          &create_bug<JacobianMissingEta2>, 30.0f);
 }
 
 }  // namespace wb

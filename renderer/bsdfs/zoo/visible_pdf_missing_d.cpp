@@ -18,15 +18,13 @@ protected:
     }
 };
 
-std::unique_ptr<BSDF> create(const SceneNode& node) { return std::make_unique<VisiblePdfMissingD>(node); }
-
 }  // namespace
 
 BSDFCatalogEntry zoo_visible_pdf_missing_d() {
     return make_zoo_entry("visible_pdf_missing_d", "roughconductor", "visible-normal pdf G1 max(0, wi.m) D / cos_i is missing D",
                           "chi2",
                           {{"distribution", std::string("ggx")}, {"alpha", 0.3f}, {"sample_visible", true}},
-                          &create, 30.0f);
+                          &create_bug<VisiblePdfMissingD>, 30.0f);
 }
 
 }  // namespace wb

@@ -23,6 +23,13 @@ BSDFCatalogEntry zoo_roughdielectric_half_vector_not_flipped();
 // All of the above, in this order.
 std::vector<BSDFCatalogEntry> zoo_catalog();
 
+// The factory of every zoo entry: a bug is built from the scene node like the
+// correct BSDF it derives from.
+template <class Bug>
+std::unique_ptr<BSDF> create_bug(const SceneNode& node) {
+    return std::make_unique<Bug>(node);
+}
+
 // Builds a zoo entry; the description is the bug.
 BSDFCatalogEntry make_zoo_entry(std::string name, std::string base_type, std::string bug, std::string caught_by,
                                 std::vector<BSDFParam> defaults, BSDFCatalogEntry::Create create,

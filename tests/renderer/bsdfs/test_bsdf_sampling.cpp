@@ -14,7 +14,7 @@ using namespace wb::test;
 namespace {
 
 // Lobes near the poles are thin in z: the cell quadrature is finer in z.
-constexpr int ZCells = 10, PhiCells = 20, SubPhi = 12, SubZ = 48, Samples = 200000;
+constexpr int ZCells = 10, PhiCells = 20, SubPhi = 12, SubZ = 48, HistogramSamples = 200000;
 
 int cell_of(const Vector3f& w) {
     float phi = std::atan2(w.y(), w.x());
@@ -54,17 +54,17 @@ FitResult fit(const BSDF& bsdf, float theta) {
     const Vector3f wi = incident(theta);
     std::vector<double> observed(PhiCells * ZCells, 0.0);
     int valid = 0;
-    for_samples(bsdf, wi, Samples, [&](const Drawn& d) {
+    for_samples(bsdf, wi, HistogramSamples, [&](const Drawn& d) {
         if (d.s.pdf == 0.0f) return;
         ++valid;
         observed[cell_of(d.rec.wo)] += 1.0;
     }, 99);
     const std::vector<double> p = cell_integrals(bsdf, wi);
     FitResult r;
-    r.valid_fraction = double(valid) / Samples;
+    r.valid_fraction = double(valid) / HistogramSamples;
     for (size_t k = 0; k < p.size(); ++k) {
         r.pdf_integral += p[k];
-        const double expected = p[k] * Samples;
+        const double expected = p[k] * HistogramSamples;
         const double sigma = std::sqrt(expected) + 3.0;
         if (std::abs(observed[k] - expected) > 5.0 * sigma) ++r.bad_cells;
     }

@@ -8,13 +8,13 @@ using namespace wb::test;
 
 namespace {
 
-std::shared_ptr<SceneNode> parse(const std::string& name, const std::string& xml) {
+std::shared_ptr<SceneNode> parse_nori(const std::string& name, const std::string& xml) {
     return parse_scene_file(write_file(name, xml));
 }
 
 std::string nori(const std::string& body) { return "<scene>\n" + body + "\n</scene>\n"; }
 
-const char* const full_scene = R"(<scene>
+const char* const nori_full_scene = R"(<scene>
     <integrator type="simple">
         <point name="position" value="-0.25 1.6 0"/>
         <color name="energy" value="3.76e1, 3.76e1, 3.76e1"/>
@@ -79,7 +79,7 @@ const char* const full_scene = R"(<scene>
 }  // namespace
 
 TEST(LoadNori, ParsesEveryElementIntoCanonicalNames) {
-    const auto root = parse("nori_full.xml", full_scene);
+    const auto root = parse_nori("nori_full.xml", nori_full_scene);
     EXPECT_EQ(root->category, "scene");
 
     const auto integrator = root->children_of("integrator").at(0);
@@ -138,7 +138,7 @@ TEST(LoadNori, ParsesEveryElementIntoCanonicalNames) {
 }
 
 TEST(LoadNori, CameraDefaultsAreNoris) {
-    const auto root = parse("nori_defaults.xml", nori("<camera type=\"perspective\"/>\n<sampler type=\"independent\"/>"));
+    const auto root = parse_nori("nori_defaults.xml", nori("<camera type=\"perspective\"/>\n<sampler type=\"independent\"/>"));
     const auto sensor = root->children_of("sensor").at(0);
     EXPECT_FLOAT_EQ(sensor->props.get_float("fov"), 30.0f);
     EXPECT_FLOAT_EQ(sensor->props.get_float("near_clip"), 1e-4f);
@@ -152,7 +152,7 @@ TEST(LoadNori, CameraDefaultsAreNoris) {
 }
 
 TEST(LoadNori, ParsesTestFiles) {
-    const auto chi2 = parse("nori_chi2.xml", R"(<test type="chi2test">
+    const auto chi2 = parse_nori("nori_chi2.xml", R"(<test type="chi2test">
     <float name="significanceLevel" value="0.01"/>
     <integer name="sampleCount" value="100000"/>
     <bsdf type="microfacet">
@@ -166,7 +166,7 @@ TEST(LoadNori, ParsesTestFiles) {
     EXPECT_EQ(chi2->props.get_int("sample_count"), 100000);
     EXPECT_EQ(chi2->children_of("bsdf").at(0)->type, "microfacet");
 
-    const auto ttest = parse("nori_ttest.xml", R"(<test type="ttest">
+    const auto ttest = parse_nori("nori_ttest.xml", R"(<test type="ttest">
     <string name="angles" value="0, 30"/>
     <string name="references" value="0.1, 0.2"/>
     <bsdf type="diffuse"/>
@@ -186,7 +186,7 @@ TEST(LoadNori, ParsesTestFiles) {
 }
 
 TEST(LoadNori, ConvertsCamelCaseNames) {
-    const auto root = parse("nori_names.xml", nori(R"(<integrator type="ao">
+    const auto root = parse_nori("nori_names.xml", nori(R"(<integrator type="ao">
     <float name="minExpFrequency" value="1"/>
     <integer name="maxDepth" value="3"/>
     <string name="HDRFile" value="x"/>

@@ -129,7 +129,6 @@ struct SuiteCase {
     std::string message;  // what follows "suite.json[:line]: "
 };
 
-const std::string SpheresScene = std::string(WARPBENCH_SOURCE_DIR) + "/tests/validation/regress/scenes/spheres.xml";
 
 // `body` as the one case of a suite.
 std::string one_case(const std::string& body) { return R"({"cases": [{"name": "a", )" + body + "}]}"; }

@@ -11,6 +11,7 @@ namespace wb {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::contains;
 
 using CliResult = testing::SplitProcessResult;
 
@@ -26,7 +27,6 @@ CliResult bench_render(const std::vector<std::string>& args) {
     return result;
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 int count(const std::string& text, const std::string& part) {
     int n = 0;

@@ -22,6 +22,7 @@ namespace wb {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::contains;
 
 using CliResult = testing::SplitProcessResult;
 
@@ -70,7 +71,6 @@ protected:
     fs::path dir_;
 };
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
 TEST_F(RenderCommand, HelpExplainsEveryOption) {
     const CliResult top = run({"--help"});

@@ -111,6 +111,11 @@ inline ProcessResult validate_junit(const std::filesystem::path& file) {
                        quoted(file));
 }
 
+inline bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// The small two-sphere scene the regress and bad-input tests render.
+inline const std::string SpheresScene = std::string(WARPBENCH_SOURCE_DIR) + "/tests/validation/regress/scenes/spheres.xml";
+
 // A fresh, empty directory for one test.
 inline std::filesystem::path fresh_directory(const std::string& name) {
     const auto dir = std::filesystem::temp_directory_path() / ("warpbench-test-" + name + "-" + std::to_string(::getpid()));

@@ -14,7 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string Scene = std::string(WARPBENCH_SOURCE_DIR) + "/tests/validation/regress/scenes/spheres.xml";
 
 // Three cases: two with references in refs/, one cross-integrator case
 // that compares 2x2 block means.
@@ -22,10 +21,10 @@ fs::path write_suite(const fs::path& dir, const std::string& res_of_b = "24") {
     const nlohmann::json suite{
         {"defaults", {{"seed", 3}, {"defines", {{"res", "24"}}}}},
         {"cases",
-         {{{"name", "a"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 8}, {"reference", "refs/a.exr"}, {"reference_spp", 64}, {"progressive", true}},
-          {{"name", "b"}, {"scene", Scene}, {"integrator", "depth"}, {"spp", 8}, {"reference", "refs/b.exr"}, {"reference_spp", 64},
+         {{{"name", "a"}, {"scene", SpheresScene}, {"integrator", "normals"}, {"spp", 8}, {"reference", "refs/a.exr"}, {"reference_spp", 64}, {"progressive", true}},
+          {{"name", "b"}, {"scene", SpheresScene}, {"integrator", "depth"}, {"spp", 8}, {"reference", "refs/b.exr"}, {"reference_spp", 64},
            {"defines", {{"res", res_of_b}}}},
-          {{"name", "c"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 4}, {"block", 2},
+          {{"name", "c"}, {"scene", SpheresScene}, {"integrator", "normals"}, {"spp", 4}, {"block", 2},
            {"against", {{"integrator", "normals"}, {"spp", 32}}}}}}};
     std::ofstream(dir / "suite.json") << suite.dump(2);
     return dir / "suite.json";

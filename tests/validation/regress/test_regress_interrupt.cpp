@@ -13,15 +13,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string Scene = std::string(WARPBENCH_SOURCE_DIR) + "/tests/validation/regress/scenes/spheres.xml";
 
 nlohmann::json cross_case(const std::string& name, const nlohmann::json& budget) {
-    nlohmann::json c{{"name", name}, {"scene", Scene}, {"integrator", "normals"}, {"against", {{"integrator", "normals"}, {"spp", 4}}}};
+    nlohmann::json c{{"name", name}, {"scene", SpheresScene}, {"integrator", "normals"}, {"against", {{"integrator", "normals"}, {"spp", 4}}}};
     c.update(budget);
     return c;
 }
 
-fs::path write_suite(const fs::path& dir, const nlohmann::json& cases) {
+fs::path write_cases(const fs::path& dir, const nlohmann::json& cases) {
     std::ofstream(dir / "suite.json") << nlohmann::json{{"defaults", {{"defines", {{"res", "16"}}}}}, {"cases", cases}}.dump(2);
     return dir / "suite.json";
 }
@@ -35,7 +34,7 @@ bool has_temporary_files(const fs::path& dir) {
 TEST(RegressInterrupt, PublishesFinishedCasesAndExits130) {
     const fs::path dir = fresh_directory("regress-interrupt");
     // A quick case, then one that only Ctrl-C ends in time.
-    write_suite(dir, {cross_case("quick", {{"spp", 4}}), cross_case("endless", {{"seconds", 600}}), cross_case("never", {{"spp", 4}})});
+    write_cases(dir, {cross_case("quick", {{"spp", 4}}), cross_case("endless", {{"seconds", 600}}), cross_case("never", {{"spp", 4}})});
     const pid_t pid = spawn_warpbench(dir, {"regress", "--suite", "suite.json", "--json", "out/results.json"}, dir / "log.txt");
     ASSERT_GE(pid, 0);
     // The quick case's verdict line is printed once it is finished.
@@ -58,7 +57,7 @@ TEST(RegressInterrupt, LeavesTheReferenceBeingUpdatedUntouched) {
     std::ofstream(dir / "refs/a.exr") << "the old reference";
     std::ofstream(dir / "refs/a.json") << "{\"old\": true}";
     // The reference render is far longer than the test waits.
-    write_suite(dir, {{{"name", "a"}, {"scene", Scene}, {"integrator", "normals"}, {"spp", 4},
+    write_cases(dir, {{{"name", "a"}, {"scene", SpheresScene}, {"integrator", "normals"}, {"spp", 4},
                        {"reference", "refs/a.exr"}, {"reference_spp", 100000000}}});
     const pid_t pid = spawn_warpbench(dir, {"regress", "--update-references", "--suite", "suite.json", "--json", "r.json"},
                                       dir / "log.txt");

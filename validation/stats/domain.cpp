@@ -1,5 +1,7 @@
 #include "validation/stats/domain.h"
 
+#include "validation/stats/azimuth.h"
+
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -17,11 +19,6 @@ constexpr double UnitLengthTolerance = 1e-4;
 constexpr double DiskBoundaryTolerance = 1e-6;
 
 bool in_unit_interval(double v) { return v >= 0.0 && v <= 1.0; }
-
-double wrapped_azimuth(double y, double x) {
-    const double phi = std::atan2(y, x);
-    return phi < 0 ? phi + 2 * Pi : phi;
-}
 
 std::optional<Vec3> unit_or_nothing(const Vec3& x) {
     const double length = x.norm();
@@ -160,7 +157,7 @@ public:
         const auto d = unit_or_nothing(x);
         if (!d || sign_ * d->z() < 0) return std::nullopt;
         const Complex q = disk_point(d->x(), d->y(), sign_ * d->z());
-        const Complex w = (q - a_) / (1.0 - std::conj(a_) * q);
+        const Complex w = divide(q - a_, 1.0 - std::conj(a_) * q);
         const double v = std::min(std::norm(w), 1.0);
         const double y = std::min(v / (v + k_) * (1 + k_), 1.0);
         return Vec2(std::min(wrapped_azimuth(w.imag(), w.real()) / (2 * Pi), 1.0), y);
@@ -170,6 +167,10 @@ public:
 
 private:
     static constexpr double MaxCentreRadius = 0.999;
+    // n / d for the Moebius map, whose denominator stays away from 0 and
+    // infinity (|a| < 1, |w| <= 1): std::complex's division guards against
+    // both at four times the cost (__divdc3).
+    static Complex divide(const Complex& n, const Complex& d) { return n * std::conj(d) / std::norm(d); }
     // |q|^2 = 1 - z: the equal-area map, written without 0/0 at the pole.
     static Complex disk_point(double x, double y, double z) {
         const double scale = 1 / std::sqrt(1 + z);

@@ -69,7 +69,8 @@ double sample_beckmann_visible_slope_x(double c, double s, double u) {
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
         // Newton converges quadratically: after a step below 1e-4 the error
         // is ~1e-8 in x and below 2e-8 in the normalised CDF (measured over
-        // 0 <= theta < 90 degrees), under the 6e-8 resolution of a float u.
+        // incidences of 0, 27, 57, 74 and 89 degrees), under the 6e-8
+        // resolution of a float u.
         const bool converged = std::abs(next - x) <= 1e-4 * (1.0 + std::abs(x));
         x = next;
         if (converged || hi - lo <= 1e-12) break;

@@ -24,6 +24,36 @@ void share_sample_variance(double& variance_x, double n_x, double& variance_refe
     variance_reference = std::max(variance_reference, per_sample / n_reference);
 }
 
+// The mean per-sample variance (variance of the mean times the sample count)
+// over the (2 radius + 1)^2 pixels around each pixel, clipped at the border.
+// A lower bound on the pixel's own per-sample variance: a pixel whose few
+// samples all missed a light reports 0 +- 0 although its neighbours, which
+// share its estimator and nearly its integrand, show the spread that the
+// missing hits would have had (docs/validation.md, "Low spp against another
+// estimator").
+Image pooled_sample_variance(const Image& variance, const Image& samples, int radius) {
+    Image out(variance.width(), variance.height(), variance.channels());
+    for (int y = 0; y < variance.height(); ++y)
+        for (int x = 0; x < variance.width(); ++x) {
+            const int x0 = std::max(x - radius, 0), x1 = std::min(x + radius, variance.width() - 1);
+            const int y0 = std::max(y - radius, 0), y1 = std::min(y + radius, variance.height() - 1);
+            const double count = double((x1 - x0 + 1) * (y1 - y0 + 1));
+            for (int c = 0; c < variance.channel_count(); ++c) {
+                double total = 0;
+                for (int v = y0; v <= y1; ++v)
+                    for (int u = x0; u <= x1; ++u) total += double(variance.at(u, v, c)) * samples.at(u, v, 0);
+                out.at(x, y, c) = float(total / count);
+            }
+        }
+    return out;
+}
+
+// Raises a pixel's variance of the mean to its neighbourhood's per-sample
+// variance over its own sample count.
+void apply_neighbourhood_floor(double& variance, double pooled_per_sample, double samples) {
+    if (samples > 0) variance = std::max(variance, pooled_per_sample / samples);
+}
+
 double difference_variance(double x, double reference, double variance_x, double variance_reference,
                            const ZTestOptions& options) {
     const double noise_floor = options.relative_noise_floor * std::max(std::abs(x), std::abs(reference));
@@ -86,6 +116,10 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
     ZTestResult r;
     r.pixel_channels = 3 * size_t(b.test.width()) * size_t(b.test.height());
     r.significance = stats::sidak_significance(options.alpha, double(r.pixel_channels));
+    const bool pooled = options.neighbourhood_radius > 0;
+    const Image pooled_test = pooled ? pooled_sample_variance(b.test_variance, b.test_samples, options.neighbourhood_radius) : Image();
+    const Image pooled_reference =
+        pooled ? pooled_sample_variance(b.reference_variance, b.reference_samples, options.neighbourhood_radius) : Image();
     r.p_values = Image(images.width(), images.height(), RgbChannels);
     r.z = Image(images.width(), images.height(), RgbChannels);
     for (int y = 0; y < b.test.height(); ++y)
@@ -96,6 +130,11 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                 if (std::isfinite(test)) {
                     double variance_test = b.test_variance.at(x, y, c);
                     double variance_reference = b.reference_variance.at(x, y, c);
+                    if (pooled) {
+                        apply_neighbourhood_floor(variance_test, pooled_test.at(x, y, c), b.test_samples.at(x, y, 0));
+                        apply_neighbourhood_floor(variance_reference, pooled_reference.at(x, y, c),
+                                                  b.reference_samples.at(x, y, 0));
+                    }
                     share_sample_variance(variance_test, b.test_samples.at(x, y, 0), variance_reference,
                                           b.reference_samples.at(x, y, 0));
                     const double variance =

@@ -39,6 +39,12 @@ struct ZTestOptions {
     // applies again; see docs/validation.md, "Heavy-tailed pixels". Blocks
     // of at most 8 still locate a 16x16 defect.
     int block_size = 1;
+    // Each pixel's per-sample variance is taken as at least the mean over the
+    // (2 r + 1)^2 pixels around it (of the same image, at the block level;
+    // pixels without a sample count take no part); 0 turns it off. It keeps a
+    // low-spp render whose pixels missed a rare light from being judged by
+    // its 0 +- 0 (docs/validation.md, "Low spp against another estimator").
+    int neighbourhood_radius = 2;
 };
 
 struct ZTestResult {

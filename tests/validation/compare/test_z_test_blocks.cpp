@@ -26,10 +26,10 @@ Image render_rare_events(uint32_t spp, uint64_t seed) {
     return render(task, options).image;
 }
 
-TEST(ZTestBlocks, RarePixelsFailPerPixelButPassAsBlocks) {
-    // The reference comes from a low-variance estimator of the same mean (the
-    // way path_mis renders what path_mats finds rarely), so its per-sample
-    // variance cannot stand in for the test's.
+// The reference of the rare-event renders: mean 1 everywhere, from a
+// low-variance estimator (0.5 per-sample noise at 256 spp), the way path_mis
+// renders what path_mats finds rarely.
+Image low_variance_reference() {
     testing::SyntheticScene flat;
     flat.size = 32;
     flat.noise = 0.5f;
@@ -37,7 +37,14 @@ TEST(ZTestBlocks, RarePixelsFailPerPixelButPassAsBlocks) {
     for (int y = 0; y < 32; ++y)
         for (int x = 0; x < 32; ++x)
             reference.set_color(x, y, reference.color(x, y) / testing::smooth_pattern({x + 0.5f, y + 0.5f}, 32));
-    const ImagePair images(render_rare_events(16, 1), reference);
+    return reference;
+}
+
+TEST(ZTestBlocks, RarePixelsFailPerPixelButPassAsBlocks) {
+    // The reference comes from a low-variance estimator of the same mean (the
+    // way path_mis renders what path_mats finds rarely), so its per-sample
+    // variance cannot stand in for the test's.
+    const ImagePair images(render_rare_events(16, 1), low_variance_reference());
     const ZTestResult per_pixel = z_test(images);
     EXPECT_FALSE(per_pixel.passed) << "zero-hit pixels (0 +- 0 against 1 +- 0.25) should defeat the per-pixel test";
     ZTestOptions blocks;
@@ -46,6 +53,26 @@ TEST(ZTestBlocks, RarePixelsFailPerPixelButPassAsBlocks) {
     EXPECT_TRUE(r.passed) << r.reason;
     EXPECT_EQ(r.pixel_channels, 3u * 4u * 4u);
     EXPECT_EQ(r.p_values.width(), 32);  // maps stay at the image's resolution
+}
+
+TEST(ZTestNeighbourhood, PixelsThatMissedTheRareHitsBorrowTheirNeighboursSpread) {
+    // At 36 spp a quarter of the pixels see no hit: 0 +- 0 on their own, and
+    // 0 +- sqrt(0.1 / 36) with the reference's per-sample variance. The
+    // test's own neighbours show the spread that the missing hits would have
+    // had, so the pixel mean is judged against it.
+    const ImagePair images(render_rare_events(36, 3), low_variance_reference());
+    ZTestOptions own_pixel_only;
+    own_pixel_only.neighbourhood_radius = 0;
+    const ZTestResult alone = z_test(images, own_pixel_only);
+    EXPECT_FALSE(alone.passed);
+    EXPECT_LT(alone.pass_fraction, 0.9);
+    const ZTestResult pooled = z_test(images);
+    EXPECT_TRUE(pooled.passed) << pooled.reason;
+    // Biased by a factor 2, the same estimator is still rejected.
+    Image doubled = images.test;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) doubled.set_color(x, y, 2.0f * doubled.color(x, y));
+    EXPECT_FALSE(z_test(ImagePair(doubled, images.reference)).passed);
 }
 
 TEST(ZTestBlocks, StillCatchAFivePercentBlock) {

@@ -4,7 +4,7 @@
 
 namespace wb {
 
-AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : shape_(shape), directions_(shape), radiance_(radiance) {}
+AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : directions_(shape), radiance_(radiance) {}
 
 Color3f AreaEmitter::eval(const EmitterQuery& q) const {
     // One-sided: only light leaving toward the normal's side reaches ref.
@@ -20,11 +20,11 @@ EmitterSample AreaEmitter::sample(EmitterQuery& q, const Point2f& u) const {
 float AreaEmitter::pdf(const EmitterQuery& q) const { return directions_.pdf(q); }
 
 // Lambertian emission: pi L per unit area (Nori's and Mitsuba's convention).
-float AreaEmitter::power() const { return Pi * shape_.area() * luminance(radiance_); }
+float AreaEmitter::power() const { return Pi * directions_.shape().area() * luminance(radiance_); }
 
 std::string AreaEmitter::to_string() const {
     return fmt::format("AreaEmitter[radiance ({}, {}, {}) on {}]", radiance_.x(), radiance_.y(), radiance_.z(),
-                       shape_.to_string());
+                       directions_.shape().to_string());
 }
 
 }  // namespace wb

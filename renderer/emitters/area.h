@@ -22,7 +22,6 @@ public:
     const Color3f& radiance() const { return radiance_; }
 
 private:
-    const Shape& shape_;
     ShapeDirectionSampler directions_;
     Color3f radiance_;
 };

@@ -18,6 +18,8 @@ public:
     // sample cost 2 % of a cbox render).
     explicit ShapeDirectionSampler(const Shape& shape);
 
+    const Shape& shape() const { return shape_; }
+
     // Fills q.wi, q.p, q.n and q.distance; returns the solid-angle density
     // of q.wi, or 0 when the sample is unusable (ref on the sampled point,
     // or the point seen exactly edge-on).

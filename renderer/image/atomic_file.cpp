@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <vector>
 
 namespace wb {
@@ -43,6 +45,16 @@ void write_file_atomically(const std::string& path, const std::function<void(con
         std::remove(temp.c_str());
         throw InputError(path, 0, fmt::format("cannot write output file: {}", std::strerror(error)));
     }
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+    std::error_code error;
+    std::filesystem::create_directories(std::filesystem::absolute(path).parent_path(), error);
+    write_file_atomically(path, [&](const std::string& temp) {
+        std::ofstream out(temp, std::ios::binary);
+        out << text;
+        if (!out) throw InputError(path, 0, "cannot write the file");
+    });
 }
 
 }  // namespace wb

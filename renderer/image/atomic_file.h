@@ -14,6 +14,11 @@ namespace wb {
 // exceptions thrown by `write` propagate after the cleanup.
 void write_file_atomically(const std::string& path, const std::function<void(const std::string& temp_path)>& write);
 
+// Text outputs (JSON, XML, HTML): `text` written atomically, parent
+// directories created. Throws InputError naming `path` when it cannot be
+// written.
+void write_text_file(const std::string& path, const std::string& text);
+
 // Throws InputError naming `path` when no file can be created beside it
 // (to fail before a long render rather than after it).
 void check_can_write_beside(const std::string& path);

@@ -23,20 +23,6 @@ std::vector<double> values_of(const nlohmann::json& array) {
     return values;
 }
 
-std::string xml_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
 // Four significant digits, whole numbers without a decimal point: the
 // heatmaps need no more, and the JSON of a full run stays a few MB.
 nlohmann::json rounded(const std::vector<double>& values) {
@@ -140,27 +126,6 @@ nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary
               {"per_test_significance", summary.per_test_significance}}}};
 }
 
-std::string to_junit(const std::vector<CheckRecord>& records, const RunSummary& summary) {
-    std::string xml = fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuite name=\"warpbench check\" tests=\"{}\" failures=\"{}\" time=\"{:.3f}\">\n",
-                                  summary.total, summary.unexpected, summary.seconds);
-    for (const CheckRecord& r : records) {
-        xml += fmt::format("  <testcase classname=\"{}\" name=\"{}\" time=\"{:.3f}\"", r.kind, xml_escape(r.name), r.seconds);
-        if (r.as_expected()) {
-            xml += "/>\n";
-            continue;
-        }
-        const std::string message = r.expected == "fail" ? "zoo bug not caught" : r.reason;
-        xml += fmt::format(">\n    <failure message=\"{}\"/>\n  </testcase>\n", xml_escape(message));
-    }
-    return xml + "</testsuite>\n";
-}
 
-void write_text_file(const std::string& path, const std::string& text) {
-    write_file_atomically(path, [&](const std::string& temp) {
-        std::ofstream out(temp, std::ios::binary);
-        out << text;
-        if (!out) throw InputError(path, 0, "cannot write the file");
-    });
-}
 
 }  // namespace wb::checks

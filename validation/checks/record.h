@@ -63,9 +63,6 @@ nlohmann::json to_json(const Chi2Histogram& h);
 // nlohmann::json::exception on a malformed record.
 CheckRecord record_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary);
-std::string to_junit(const std::vector<CheckRecord>& records, const RunSummary& summary);
 
-// Writes text to path through a temporary file and a rename.
-void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace wb::checks

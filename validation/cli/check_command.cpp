@@ -1,6 +1,9 @@
 // warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
-#include "validation/checks/suite.h"
 #include "validation/cli/check_command.h"
+
+#include "renderer/image/atomic_file.h"
+#include "validation/checks/suite.h"
+#include "validation/report/junit.h"
 
 #include <fmt/format.h>
 
@@ -32,8 +35,11 @@ int run_check(const CheckOptions& o) {
     const auto& s = result.summary;
     fmt::print("{} tests, {} as expected, {} unexpected; zoo {}/{} caught; per-test significance {:.3g}; {:.1f} s\n",
                s.total, s.total - s.unexpected, s.unexpected, zoo_caught, zoo, s.per_test_significance, s.seconds);
-    if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(result.records, s).dump(1) + "\n");
-    if (!o.junit.empty()) checks::write_text_file(o.junit, checks::to_junit(result.records, s));
+    if (!o.json.empty()) write_text_file(o.json, checks::to_json(result.records, s).dump(1) + "\n");
+    if (!o.junit.empty()) {
+        const report::CheckResults checks{o.junit, result.records};
+        report::write_junit(o.junit, {}, &checks);
+    }
     return s.ok() ? ExitOk : ExitFailure;
 }
 

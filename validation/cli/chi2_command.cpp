@@ -1,6 +1,7 @@
 // warpbench chi2 (--warp NAME | --bsdf TYPE) [--param key=value]... [--theta DEG]
 //   [--phi DEG] [--samples N] [--res N] [--seed K] [--json FILE] [--dump DIR]
 #include "renderer/core/log.h"
+#include "renderer/image/atomic_file.h"
 #include "renderer/image/exr.h"
 #include "renderer/image/png.h"
 #include "validation/checks/chi2_request.h"
@@ -83,7 +84,7 @@ int run_chi2(const Chi2Options& o) {
                r.integral, r.integral_error, r.statistic, r.dof, r.pooled_cells);
     fmt::print("  p-value    {:.4g}\n  seconds    {:.3f}\n  verdict    {}{}\n", r.p_value, r.seconds,
                r.accepted ? "accepted" : "rejected", r.reason.empty() ? "" : ": " + r.reason);
-    if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(checks::chi2_record(c.name, r)).dump(2) + "\n");
+    if (!o.json.empty()) write_text_file(o.json, checks::to_json(checks::chi2_record(c.name, r)).dump(2) + "\n");
     if (!o.dump.empty() && !r.observed.empty() && !r.expected.empty()) dump_result(o.dump, r);
     return r.accepted ? ExitOk : ExitFailure;
 }

@@ -1,5 +1,6 @@
 #include "validation/cli/test_command.h"
 
+#include "renderer/image/atomic_file.h"
 #include "renderer/scene/scene.h"
 #include "validation/checks/nori_tests.h"
 
@@ -26,7 +27,7 @@ int run_test(const TestOptions& o) {
     }
     checks::RunSummary summary = checks::summarize(all);
     summary.seed = o.seed;
-    if (!o.json.empty()) checks::write_text_file(o.json, checks::to_json(all, summary).dump(1) + "\n");
+    if (!o.json.empty()) write_text_file(o.json, checks::to_json(all, summary).dump(1) + "\n");
     return summary.ok() ? ExitOk : ExitFailure;
 }
 

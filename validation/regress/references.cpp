@@ -1,6 +1,6 @@
 #include "validation/regress/references.h"
 
-#include "validation/regress/text_file.h"
+#include "renderer/image/atomic_file.h"
 
 #include <nlohmann/json.hpp>
 

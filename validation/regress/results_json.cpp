@@ -1,6 +1,6 @@
 #include "validation/regress/results_json.h"
 
-#include "validation/regress/text_file.h"
+#include "renderer/image/atomic_file.h"
 
 #include <filesystem>
 #include <fstream>

@@ -1,6 +1,6 @@
 #include "validation/report/check_data.h"
 
-#include "validation/regress/text_file.h"
+#include "renderer/image/atomic_file.h"
 #include "validation/report/check_matrix.h"
 #include "validation/report/report_assets.h"
 
@@ -27,7 +27,7 @@ json write_check_data(const fs::path& report_directory, const CheckResults& chec
         cell["histogram"] = nullptr;
         if (r.histogram.complete()) {
             const std::string file = fmt::format("data/checks/{}.js", i);
-            regress::write_text_file((report_directory / file).string(), histogram_script(i, checks::to_json(r.histogram)));
+            write_text_file((report_directory / file).string(), histogram_script(i, checks::to_json(r.histogram)));
             cell["histogram"] = file;
         }
         cells[std::to_string(i)] = cell;

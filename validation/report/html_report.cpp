@@ -1,9 +1,9 @@
 #include "validation/report/html_report.h"
 
+#include "renderer/image/atomic_file.h"
 #include "renderer/image/exr.h"
 #include "validation/compare/comparison.h"
 #include "validation/compare/false_color.h"
-#include "validation/regress/text_file.h"
 #include "validation/report/check_data.h"
 #include "validation/report/check_matrix.h"
 #include "validation/report/junit.h"
@@ -91,7 +91,7 @@ CaseFiles write_case_files(const fs::path& directory, const CaseResult& c) {
         files.png_directory = "cases/" + c.name;
         files.pngs = compare::write_comparison_images((directory / files.png_directory).string(), images, comparison);
         files.data_script = "data/" + c.name + ".js";
-        regress::write_text_file((directory / files.data_script).string(), case_data_script(c.name, images, comparison));
+        write_text_file((directory / files.data_script).string(), case_data_script(c.name, images, comparison));
         files.has_images = true;
     } catch (const InputError& e) {
         warn("report: no images for case '{}': {}", c.name, e.what());
@@ -313,7 +313,7 @@ std::string write_html_report(const std::string& directory, const regress::Suite
                         client_data(results, checks ? write_check_data(dir, *checks) : nlohmann::json::object()), scripts,
                         ReportScript);
     const std::string index = (dir / "index.html").string();
-    regress::write_text_file(index, html);
+    write_text_file(index, html);
     return index;
 }
 

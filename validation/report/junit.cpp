@@ -1,6 +1,6 @@
 #include "validation/report/junit.h"
 
-#include "validation/regress/text_file.h"
+#include "renderer/image/atomic_file.h"
 
 namespace wb::report {
 
@@ -70,13 +70,14 @@ std::string junit_xml(const regress::SuiteResult& regress, const CheckResults* c
     std::string xml = fmt::format("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                                   "<testsuites name=\"warpbench\" tests=\"{}\" failures=\"{}\" errors=\"{}\">\n",
                                   tests, failures, regress.count(regress::Verdict::Error));
-    xml += regress_suite(regress);
+    // `check --junit` has no regression cases: no empty suite for them.
+    if (!checks || !regress.cases.empty()) xml += regress_suite(regress);
     if (checks) xml += check_suite(*checks);
     return xml + "</testsuites>\n";
 }
 
 void write_junit(const std::string& path, const regress::SuiteResult& regress, const CheckResults* checks) {
-    regress::write_text_file(path, junit_xml(regress, checks));
+    write_text_file(path, junit_xml(regress, checks));
 }
 
 }  // namespace wb::report

@@ -237,7 +237,8 @@ TEST(Report, JUnitSchemaRejectsMalformedFiles) {
     records[0].passed = true;
     records[1].name = "bsdf <odd> & \"quoted\"";
     records[1].kind = "chi2";
-    std::ofstream(dir / "check.xml") << checks::to_junit(records, checks::summarize(records));
+    const CheckResults results{"", records};
+    std::ofstream(dir / "check.xml") << junit_xml({}, &results);
     EXPECT_EQ(wb::testing::validate_junit(dir / "check.xml").exit_code, 0) << wb::testing::read_text(dir / "check.xml");
 }
 

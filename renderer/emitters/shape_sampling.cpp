@@ -38,10 +38,10 @@ std::optional<VisibleCone> visible_cone(const Sphere& sphere, const Point3f& ref
     const float r2 = sphere.radius() * sphere.radius();
     // Inside (or on) the sphere every direction sees it: no cone.
     if (d2 <= r2 * (1.0f + 1e-4f)) return std::nullopt;
-    const float sin2_max = r2 / d2;
+    const float d = std::sqrt(d2), inv_d = 1.0f / d;
+    const float sin2_max = r2 * inv_d * inv_d;
     const float cos_max = std::sqrt(1.0f - sin2_max);
-    const float d = std::sqrt(d2);
-    return VisibleCone{to_center / d, d, sin2_max / (1.0f + cos_max)};
+    return VisibleCone{to_center * inv_d, d, sin2_max / (1.0f + cos_max)};
 }
 
 float cone_pdf(const VisibleCone& cone) { return 1.0f / (2.0f * Pi * cone.one_minus_cos_max); }
@@ -59,10 +59,12 @@ float sample_cone(const Sphere& sphere, const VisibleCone& cone, EmitterQuery& q
     const float along = cone.center_distance * cos_theta;
     const float off_axis2 = sqr(cone.center_distance * sin_theta);
     const float t = along - safe_sqrt(r * r - off_axis2);
-    const Vector3f outward = (q.ref + t * q.wi - sphere.center()).normalized();
+    const Vector3f radial = q.ref + t * q.wi - sphere.center();
+    const Vector3f outward = radial * (1.0f / radial.norm());
     q.p = sphere.center() + r * outward;
     q.n = sphere.flip_normals() ? Vector3f(-outward) : outward;
-    q.distance = (q.p - q.ref).norm();
+    // The projection moved the point by a rounding error only: t is its distance.
+    q.distance = t;
     return cone_pdf(cone);
 }
 

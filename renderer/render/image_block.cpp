@@ -29,14 +29,16 @@ void ImageBlock::put(const Point2f& film, const Color3f& value) {
     if (x0 > x1 || y0 > y1) return;
 
     weights_x_.resize(static_cast<size_t>(x1 - x0 + 1));
-    weights_y_.resize(static_cast<size_t>(y1 - y0 + 1));
     for (int x = x0; x <= x1; ++x) weights_x_[x - x0] = filter_.eval(static_cast<float>(x) - p.x());
-    for (int y = y0; y <= y1; ++y) weights_y_[y - y0] = filter_.eval(static_cast<float>(y) - p.y());
 
     // Separable filter: w(dx, dy) = f(dx) f(dy).
-    for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x)
-            pixels_[index(x, y)].add(value, static_cast<double>(weights_x_[x - x0]) * weights_y_[y - y0]);
+    const Eigen::Array3d sample = value.cast<double>();
+    for (int y = y0; y <= y1; ++y) {
+        const double weight_y = filter_.eval(static_cast<float>(y) - p.y());
+        if (weight_y == 0.0) continue;
+        ShiftedSums* row = &pixels_[index(x0, y)];
+        for (int x = x0; x <= x1; ++x) row[x - x0].add(sample, weight_y * weights_x_[x - x0]);
+    }
 }
 
 }  // namespace wb

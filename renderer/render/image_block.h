@@ -44,7 +44,7 @@ private:
     Point2i offset_;
     Vector2i size_;
     std::vector<ShiftedSums> pixels_;
-    std::vector<float> weights_x_, weights_y_;  // scratch for put()
+    std::vector<float> weights_x_;  // scratch for put()
 };
 
 }  // namespace wb

@@ -100,9 +100,8 @@ private:
 // which the film then merges with Chan's pairwise rule.
 class ShiftedSums {
 public:
-    void add(const Color3f& x, double w) {
+    void add(const Eigen::Array3d& value, double w) {
         if (w == 0.0) return;
-        const Eigen::Array3d value = x.cast<double>();
         if (weight_sq_ == 0.0) shift_ = value;
         const Eigen::Array3d d = value - shift_;
         weight_ += w;

@@ -157,15 +157,35 @@ Scene::~Scene() = default;
 
 bool Scene::intersect(const Ray3f& ray, Intersection& its) const {
     ++rays_.local();
+    if (logging_rays_) [[unlikely]]
+        ray_logs_.local().nearest.push_back(ray);
     return accel_->intersect(ray, its);
 }
 bool Scene::occluded(const Ray3f& ray) const {
     ++rays_.local();
+    if (logging_rays_) [[unlikely]]
+        ray_logs_.local().shadow.push_back(ray);
     return accel_->occluded(ray);
 }
 uint64_t Scene::rays_traced() const { return rays_.combine(std::plus<>()); }
 void Scene::reset_ray_count() {
     for (uint64_t& count : rays_) count = 0;
+}
+
+void Scene::start_ray_log() {
+    ray_logs_.clear();
+    logging_rays_ = true;
+}
+
+RayLog Scene::take_ray_log() {
+    logging_rays_ = false;
+    RayLog all;
+    for (RayLog& log : ray_logs_) {
+        all.nearest.insert(all.nearest.end(), log.nearest.begin(), log.nearest.end());
+        all.shadow.insert(all.shadow.end(), log.shadow.begin(), log.shadow.end());
+    }
+    ray_logs_.clear();
+    return all;
 }
 
 void Scene::set_integrator(std::unique_ptr<Integrator> integrator) {

@@ -20,6 +20,13 @@ namespace wb {
 class Accel;
 class Shape;
 
+// The rays a render traced, in the order each thread traced them.
+struct RayLog {
+    std::vector<Ray3f> nearest;  // intersect()
+    std::vector<Ray3f> shadow;   // occluded()
+    size_t size() const { return nearest.size() + shadow.size(); }
+};
+
 // Render settings read from the scene file (the sensor's sampler).
 struct RenderSettings {
     uint32_t spp = 4;  // Mitsuba's independent sampler default
@@ -39,6 +46,12 @@ public:
     // all threads (for rays-per-second figures).
     uint64_t rays_traced() const;
     void reset_ray_count();
+    // While logging, intersect() and occluded() also keep every ray they are
+    // given (per thread), so that `warpbench bench render` can trace a
+    // render's own rays again without the rest of the render.
+    void start_ray_log();
+    // Stops logging and returns the rays, thread by thread, then cleared.
+    RayLog take_ray_log();
     // The ray-query structure itself: queries through it are not counted.
     const Accel& accel() const { return *accel_; }
 
@@ -72,6 +85,8 @@ private:
     // by thread id cost 4 % of a cbox render (two lookups per path vertex).
     mutable tbb::enumerable_thread_specific<uint64_t, tbb::cache_aligned_allocator<uint64_t>, tbb::ets_key_per_instance>
         rays_{0};
+    bool logging_rays_ = false;
+    mutable tbb::enumerable_thread_specific<RayLog> ray_logs_;
     std::unique_ptr<Camera> camera_;
     std::unique_ptr<Integrator> integrator_;
     std::vector<std::unique_ptr<Shape>> shapes_;

@@ -154,6 +154,31 @@ void print_ceiling(const Scene& scene, const Row& ours, const BenchRenderOptions
                100 * TargetCeilingFraction, verdict(fraction, TargetCeilingFraction));
 }
 
+// What our render would reach if everything but traversal were free: the
+// bound on any renderer that traces the same rays one at a time.
+void print_traversal_share(Scene& scene, const Row& ours, const std::optional<Row>& scalar,
+                           const BenchRenderOptions& o) {
+    const OwnRayTraversal own = measure_own_ray_traversal(scene, std::clamp(o.seconds / 10, 0.1, 2.0), o.seed);
+    const double share = own.share();
+    fmt::print("       our own rays ({} from 1-thread renders) traced alone: {:.3f} Mrays/s on 1 thread; traversal is "
+               "{:.0f}% of our render time\n",
+               own.rays, own.rays_per_second() * 1e-6, 100 * share);
+    if (!(share > 0)) return;
+    const double bound = ours.samples_per_second / share;
+    fmt::print("       with shading free: at most {:.3f} Msamples/s, {:.3f} Mrays/s", bound * 1e-6,
+               *ours.rays_per_second / share * 1e-6);
+    fmt::print("\n");
+    if (!scalar) return;
+    // Seconds per sample: the target's budget, of which traversal takes
+    // share / ours; the rest is what shading may keep of its (1 - share) / ours.
+    const double needed = TargetScalarSpeedup * scalar->samples_per_second;
+    const double shading_left = (1 / needed - share / ours.samples_per_second) /
+                                ((1 - share) / ours.samples_per_second);
+    fmt::print("       {:.0f}x scalar_rgb = {:.3f} Msamples/s: {}\n", TargetScalarSpeedup, needed * 1e-6,
+               shading_left <= 0 ? std::string("beyond the bound, even with free shading")
+                                 : fmt::format("needs all but traversal to take {:.0f}% of its time now", 100 * shading_left));
+}
+
 // Renders one scene with every renderer; returns the image bytes it held.
 uint64_t bench_scene(const std::string& name, const BenchRenderOptions& o) {
     const BenchScene files = find_scene(o.scenes_dir, name);
@@ -169,6 +194,7 @@ uint64_t bench_scene(const std::string& name, const BenchRenderOptions& o) {
     }
     print_ratios(ours.row, llvm, scalar);
     print_ceiling(*scene, ours.row, o);
+    print_traversal_share(*scene, ours.row, scalar, o);
     return bytes;
 }
 

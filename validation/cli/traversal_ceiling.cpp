@@ -1,6 +1,7 @@
 #include "validation/cli/traversal_ceiling.h"
 
 #include "renderer/core/pcg32.h"
+#include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 #include "renderer/shapes/accel.h"
 #include "renderer/warps/warps.h"
@@ -45,7 +46,42 @@ size_t trace_all(const Accel& accel, const std::vector<Ray3f>& rays) {
         std::plus<>());
 }
 
+// Traces the logged rays once, as the render did; returns the seconds.
+double trace_alone(const Accel& accel, const RayLog& log) {
+    const auto start = std::chrono::steady_clock::now();
+    size_t hits = 0;
+    for (const Ray3f& ray : log.nearest) hits += accel.nearest_distance(ray) < Infinity;
+    for (const Ray3f& ray : log.shadow) hits += accel.occluded(ray);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    // Keeps the loops from being optimised away.
+    if (hits > log.size()) throw std::logic_error("more hits than rays");
+    return seconds;
+}
+
+// Few enough samples per logged render that its rays stay in tens of MiB.
+constexpr uint32_t LoggedSpp = 2;
+
 }  // namespace
+
+OwnRayTraversal measure_own_ray_traversal(Scene& scene, double seconds, uint64_t seed) {
+    OwnRayTraversal result;
+    RenderOptions options;
+    options.spp = LoggedSpp;
+    options.threads = 1;
+    options.with_variance = false;
+    for (uint64_t pass = 0; result.render_seconds < seconds; ++pass) {
+        // The same seed traces the same rays: the timed render does not pay
+        // for the logging, the logged one is not timed.
+        options.seed = seed + pass;
+        result.render_seconds += render(scene, options).seconds;
+        scene.start_ray_log();
+        render(scene, options);
+        const RayLog log = scene.take_ray_log();
+        result.traversal_seconds += trace_alone(scene.accel(), log);
+        result.rays += log.size();
+    }
+    return result;
+}
 
 TraversalCeiling measure_traversal_ceiling(const Scene& scene, double seconds, int threads) {
     const std::vector<Ray3f> rays = random_rays(scene.bbox());

@@ -42,6 +42,10 @@ TEST(BenchRenderCommand, PrintsOurRowsTheCeilingAndMemoryWithoutMitsuba) {
     EXPECT_TRUE(contains(r.out, "veach  warpbench path")) << r.out;
     EXPECT_EQ(count(r.out, "ceiling: Embree rtcIntersect1"), 2) << r.out;
     EXPECT_EQ(count(r.out, "of it (target >= 70%"), 2) << r.out;
+    EXPECT_EQ(count(r.out, "traced alone: "), 2) << r.out;
+    EXPECT_EQ(count(r.out, "% of our render time"), 2) << r.out;
+    EXPECT_EQ(count(r.out, "with shading free: at most "), 2) << r.out;
+    EXPECT_FALSE(contains(r.out, "3x scalar_rgb =")) << "needs the scalar_rgb row: " << r.out;
     EXPECT_TRUE(contains(r.out, "peak RSS: ")) << r.out;
     EXPECT_TRUE(contains(r.out, "image buffers + 64 MiB")) << r.out;
     EXPECT_FALSE(contains(r.out, "llvm_ad_rgb")) << r.out;

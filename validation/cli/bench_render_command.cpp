@@ -160,9 +160,10 @@ void print_traversal_share(Scene& scene, const Row& ours, const std::optional<Ro
                            const BenchRenderOptions& o) {
     const OwnRayTraversal own = measure_own_ray_traversal(scene, std::clamp(o.seconds / 10, 0.1, 2.0), o.seed);
     const double share = own.share();
-    fmt::print("       our own rays ({} from 1-thread renders) traced alone: {:.3f} Mrays/s on 1 thread; traversal is "
-               "{:.0f}% of our render time\n",
-               own.rays, own.rays_per_second() * 1e-6, 100 * share);
+    fmt::print("       our own rays ({} from 1-thread renders, {:.0f}% hit or blocked) traced alone: {:.3f} Mrays/s on 1 "
+               "thread; traversal is {:.0f}% of our render time\n",
+               own.rays, 100.0 * static_cast<double>(own.hits) / static_cast<double>(std::max<uint64_t>(own.rays, 1)),
+               own.rays_per_second() * 1e-6, 100 * share);
     if (!(share > 0)) return;
     const double bound = ours.samples_per_second / share;
     fmt::print("       with shading free: at most {:.3f} Msamples/s, {:.3f} Mrays/s", bound * 1e-6,

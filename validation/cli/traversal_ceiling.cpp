@@ -11,6 +11,7 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <utility>
 #include <vector>
 
 namespace wb::cli {
@@ -46,16 +47,14 @@ size_t trace_all(const Accel& accel, const std::vector<Ray3f>& rays) {
         std::plus<>());
 }
 
-// Traces the logged rays once, as the render did; returns the seconds.
-double trace_alone(const Accel& accel, const RayLog& log) {
+// Traces the logged rays once, as the render did: the seconds it took and
+// how many rays hit (nearest) or were blocked (shadow).
+std::pair<double, uint64_t> trace_alone(const Accel& accel, const RayLog& log) {
     const auto start = std::chrono::steady_clock::now();
-    size_t hits = 0;
+    uint64_t hits = 0;
     for (const Ray3f& ray : log.nearest) hits += accel.nearest_distance(ray) < Infinity;
     for (const Ray3f& ray : log.shadow) hits += accel.occluded(ray);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    // Keeps the loops from being optimised away.
-    if (hits > log.size()) throw std::logic_error("more hits than rays");
-    return seconds;
+    return {std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), hits};
 }
 
 // Few enough samples per logged render that its rays stay in tens of MiB.
@@ -77,8 +76,10 @@ OwnRayTraversal measure_own_ray_traversal(Scene& scene, double seconds, uint64_t
         scene.start_ray_log();
         render(scene, options);
         const RayLog log = scene.take_ray_log();
-        result.traversal_seconds += trace_alone(scene.accel(), log);
+        const auto [seconds_alone, hits] = trace_alone(scene.accel(), log);
+        result.traversal_seconds += seconds_alone;
         result.rays += log.size();
+        result.hits += hits;
     }
     return result;
 }

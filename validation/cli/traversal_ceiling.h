@@ -33,6 +33,7 @@ struct OwnRayTraversal {
     double render_seconds = 0;     // the logged renders, one thread
     double traversal_seconds = 0;  // their rays alone, one thread
     uint64_t rays = 0;
+    uint64_t hits = 0;  // nearest-hit rays that hit, shadow rays that were blocked
     double share() const { return render_seconds > 0 ? traversal_seconds / render_seconds : 0; }
     double rays_per_second() const { return traversal_seconds > 0 ? static_cast<double>(rays) / traversal_seconds : 0; }
 };

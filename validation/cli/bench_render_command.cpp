@@ -71,12 +71,15 @@ struct Row {
     uint64_t spp = 0;
     double samples_per_second = 0;
     std::optional<double> rays_per_second;
-    double relmse = 0;
+    compare::ImageMetrics error;
     std::optional<double> jit_seconds;
+    // relMSE against the truth: the reference's own noise taken out when it
+    // has variance channels (ours do), else pbrt's relMSE as it is.
+    double relmse() const { return error.relmse_without_reference_noise.value_or(error.relmse); }
 };
 
-double relmse(const Image& image, const Image& reference, const std::string& name) {
-    return compare::compute_metrics(compare::ImagePair(image, reference, name, "reference")).relmse;
+compare::ImageMetrics error_of(const Image& image, const Image& reference, const std::string& name) {
+    return compare::compute_metrics(compare::ImagePair(image, reference, name, "reference"));
 }
 
 int resolved_threads(int threads) {
@@ -99,7 +102,7 @@ OurRender render_ours(Scene& scene, const Image& reference, const BenchRenderOpt
     const RenderResult result = render(scene, options);
     Row row{fmt::format("warpbench {}", scene.integrator().type()), result.seconds, result.spp,
             result.samples_per_second, static_cast<double>(scene.rays_traced()) / result.seconds,
-            relmse(result.image, reference, "warpbench"), std::nullopt};
+            error_of(result.image, reference, "warpbench"), std::nullopt};
     return {row, result.buffer_bytes};
 }
 
@@ -112,32 +115,42 @@ std::optional<Row> render_mitsuba(const BenchScene& scene, const std::string& va
     }
     buffer_bytes += run.image.buffer_bytes();
     return Row{fmt::format("mitsuba {} {}", run.version, variant), run.render_seconds, run.spp,
-               run.samples_per_second, std::nullopt, relmse(run.image, reference, variant), run.jit_seconds};
+               run.samples_per_second, std::nullopt, error_of(run.image, reference, variant), run.jit_seconds};
 }
 
 void print_header() {
-    fmt::print("{:<7}{:<27}{:>8}{:>8}{:>13}{:>10}{:>12}{:>8}\n", "scene", "renderer", "seconds", "spp", "Msamples/s",
-               "Mrays/s", "relMSE", "JIT s");
+    fmt::print("{:<7}{:<27}{:>8}{:>8}{:>13}{:>10}{:>12}{:>12}{:>8}\n", "scene", "renderer", "seconds", "spp", "Msamples/s",
+               "Mrays/s", "relMSE", "own relMSE", "JIT s");
 }
 
 void print_row(const std::string& scene, const Row& r) {
-    fmt::print("{:<7}{:<27}{:>8.2f}{:>8}{:>13.3f}{:>10}{:>12.4g}{:>8}\n", scene, r.renderer, r.seconds, r.spp,
+    const auto& own = r.error.relmse_without_reference_noise;
+    fmt::print("{:<7}{:<27}{:>8.2f}{:>8}{:>13.3f}{:>10}{:>12.4g}{:>12}{:>8}\n", scene, r.renderer, r.seconds, r.spp,
                r.samples_per_second * 1e-6, r.rays_per_second ? fmt::format("{:.3f}", *r.rays_per_second * 1e-6) : "-",
-               r.relmse, r.jit_seconds ? fmt::format("{:.2f}", *r.jit_seconds) : "-");
+               r.error.relmse, own ? fmt::format("{:.4g}", *own) : "-",
+               r.jit_seconds ? fmt::format("{:.2f}", *r.jit_seconds) : "-");
 }
 
 std::string verdict(double value, double target) { return value >= target ? "met" : "MISSED"; }
 
+// Which relMSE a ratio compares, and the plain one beside it.
+std::string noise_note(const Row& ours, const Row& theirs) {
+    if (!ours.error.relmse_without_reference_noise || !theirs.error.relmse_without_reference_noise) return "";
+    return fmt::format(" (own relMSE, the reference's noise taken out; plain relMSE: {:.2f})",
+                       theirs.error.relmse / ours.error.relmse);
+}
+
 void print_ratios(const Row& ours, const std::optional<Row>& llvm, const std::optional<Row>& scalar) {
     if (llvm) {
-        const double ratio = llvm->relmse / ours.relmse;
-        fmt::print("       relMSE llvm_ad_rgb / ours at equal time: {:.2f} (target >= {:.0f}: {})\n", ratio,
-                   TargetRelMseRatio, verdict(ratio, TargetRelMseRatio));
+        const double ratio = llvm->relmse() / ours.relmse();
+        fmt::print("       relMSE llvm_ad_rgb / ours at equal time: {:.2f}{} (target >= {:.0f}: {})\n", ratio,
+                   noise_note(ours, *llvm), TargetRelMseRatio, verdict(ratio, TargetRelMseRatio));
         fmt::print("       samples/s ours / llvm_ad_rgb: {:.2f}\n", ours.samples_per_second / llvm->samples_per_second);
     }
     if (scalar) {
         const double ratio = ours.samples_per_second / scalar->samples_per_second;
-        fmt::print("       relMSE scalar_rgb / ours at equal time: {:.2f}\n", scalar->relmse / ours.relmse);
+        fmt::print("       relMSE scalar_rgb / ours at equal time: {:.2f}{}\n", scalar->relmse() / ours.relmse(),
+                   noise_note(ours, *scalar));
         fmt::print("       samples/s ours / scalar_rgb: {:.2f} (target >= {:.0f}: {})\n", ratio, TargetScalarSpeedup,
                    verdict(ratio, TargetScalarSpeedup));
     }
@@ -216,6 +229,8 @@ int run_bench_render(const BenchRenderOptions& o) {
                load_average());
     fmt::print("relMSE: mean over pixels and channels of (x - ref)^2 / (ref + 0.01)^2 (pbrt) against the scene's "
                "committed reference;\n"
+               "own relMSE: the same with each term's reference variance subtracted (the error against the truth; the "
+               "reference's own noise would otherwise dominate long renders);\n"
                "Mrays/s counts nearest-hit and shadow rays; Mitsuba's seconds exclude its JIT compilation "
                "(JIT s) and scene loading.\n");
     if (o.no_mitsuba) fmt::print("Mitsuba rows skipped: --no-mitsuba\n");

@@ -6,7 +6,7 @@ namespace wb::compare {
 
 ImageMetrics compute_metrics(const ImagePair& images) {
     ImageMetrics m;
-    double sum_relative_squared = 0, sum_squared = 0, sum_absolute = 0;
+    double sum_relative_squared = 0, sum_reference_noise = 0, sum_squared = 0, sum_absolute = 0;
     double luminance_test = 0, luminance_reference = 0;
     size_t finite = 0;
     for (int y = 0; y < images.height(); ++y)
@@ -22,6 +22,8 @@ ImageMetrics compute_metrics(const ImagePair& images) {
                 const double difference = double(test[c]) - double(reference[c]);
                 const double denominator = double(reference[c]) + RelativeErrorEpsilon;
                 sum_relative_squared += difference * difference / (denominator * denominator);
+                if (images.has_reference_variance)
+                    sum_reference_noise += images.reference_variance.color(x, y)[c] / (denominator * denominator);
                 sum_squared += difference * difference;
                 sum_absolute += std::abs(difference);
                 ++finite;
@@ -34,6 +36,7 @@ ImageMetrics compute_metrics(const ImagePair& images) {
         }
     const double count = finite > 0 ? double(finite) : 1.0;
     m.relmse = sum_relative_squared / count;
+    if (images.has_reference_variance) m.relmse_without_reference_noise = (sum_relative_squared - sum_reference_noise) / count;
     m.mse = sum_squared / count;
     m.mae = sum_absolute / count;
     const double pixels = images.pixel_count() > 0 ? double(images.pixel_count()) : 1.0;

@@ -5,6 +5,7 @@
 #include "validation/compare/image_pair.h"
 
 #include <cstddef>
+#include <optional>
 
 namespace wb::compare {
 
@@ -15,6 +16,13 @@ inline constexpr double RelativeErrorEpsilon = 0.01;
 struct ImageMetrics {
     // relMSE = mean of (x - ref)^2 / (ref + 0.01)^2 (pbrt-v4, imgtool).
     double relmse = 0;
+    // relMSE of the test image alone, with the reference's own noise taken
+    // out: for independent renders E[(x - ref)^2] = E[(x - truth)^2] +
+    // Var[ref], so each term subtracts the variance of the reference pixel's
+    // mean. Unbiased up to the noise of the denominator; can come out
+    // negative when the test is far less noisy than the reference. Only
+    // when the reference has variance channels.
+    std::optional<double> relmse_without_reference_noise;
     double mse = 0;
     double mae = 0;
     double max_abs_error = 0;

@@ -52,6 +52,32 @@ TEST(Metrics, MatchPbrtDefinitions) {
     EXPECT_NEAR(m.mean_luminance_test, (1.0 + luminance(Color3f(2, 1, 1))) / 2.0, 1e-6);
 }
 
+// Against a reference as noisy as the test, pbrt's relMSE counts both
+// images' noise (about twice the test's own error); taking the reference's
+// variance out leaves the test's error against the truth.
+TEST(Metrics, ReferenceNoiseTakenOutLeavesTheTestsOwnError) {
+    testing::SyntheticScene noisy;
+    noisy.noise = 1.0f;
+    testing::SyntheticScene exact;
+    exact.noise = 0.0f;
+    const Image truth = testing::render_synthetic(exact, 64, 9);
+    const Image test = testing::render_synthetic(noisy, 16, 1);
+    const Image reference = testing::render_synthetic(noisy, 16, 2);
+
+    const double own_error = compute_metrics(ImagePair(test, truth)).relmse;
+    const ImageMetrics m = compute_metrics(ImagePair(test, reference));
+    ASSERT_TRUE(m.relmse_without_reference_noise.has_value());
+    EXPECT_GT(m.relmse, 1.7 * own_error);
+    EXPECT_NEAR(*m.relmse_without_reference_noise, own_error, 0.1 * own_error);
+
+    // Without variance channels there is nothing to take out.
+    const Image plain = testing::render_synthetic(noisy, 16, 2);
+    Image colour_only(plain.width(), plain.height(), {"R", "G", "B"});
+    for (int y = 0; y < plain.height(); ++y)
+        for (int x = 0; x < plain.width(); ++x) colour_only.set_color(x, y, plain.color(x, y));
+    EXPECT_FALSE(compute_metrics(ImagePair(test, colour_only)).relmse_without_reference_noise.has_value());
+}
+
 TEST(ImagePair, SizeMismatchIsItsOwnError) {
     const Image a = constant_image(4, 4, 1.0f), b = constant_image(4, 5, 1.0f);
     EXPECT_THROW(ImagePair(a, b), SizeMismatch);

@@ -7,6 +7,9 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+#include <sstream>
+
 namespace wb {
 namespace {
 
@@ -28,6 +31,17 @@ CliResult bench_render(const std::vector<std::string>& args) {
 }
 
 
+// The whitespace-separated fields of the first line that starts with `start`.
+std::vector<std::string> row_fields(const std::string& text, const std::string& start) {
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+        if (line.rfind(start, 0) == 0) {
+            std::istringstream words(line);
+            return {std::istream_iterator<std::string>(words), std::istream_iterator<std::string>()};
+        }
+    return {};
+}
+
 int count(const std::string& text, const std::string& part) {
     int n = 0;
     for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
@@ -40,6 +54,14 @@ TEST(BenchRenderCommand, PrintsOurRowsTheCeilingAndMemoryWithoutMitsuba) {
     EXPECT_TRUE(contains(r.out, "Mitsuba rows skipped: --no-mitsuba")) << r.out;
     EXPECT_TRUE(contains(r.out, "cbox   warpbench path")) << r.out;
     EXPECT_TRUE(contains(r.out, "veach  warpbench path")) << r.out;
+    // The shipped references carry variance: our rows get an own relMSE.
+    EXPECT_TRUE(contains(r.out, "relMSE  own relMSE")) << r.out;
+    for (const std::string scene : {"cbox", "veach"}) {
+        const std::vector<std::string> row = row_fields(r.out, scene + " ");
+        ASSERT_GE(row.size(), 3u) << r.out;
+        EXPECT_EQ(row.back(), "-") << "no JIT seconds for us: " << r.out;
+        EXPECT_NO_THROW((void)std::stod(row[row.size() - 2])) << "own relMSE of " << scene << ": " << r.out;
+    }
     EXPECT_EQ(count(r.out, "ceiling: Embree rtcIntersect1"), 2) << r.out;
     EXPECT_EQ(count(r.out, "of it (target >= 70%"), 2) << r.out;
     EXPECT_EQ(count(r.out, "traced alone: "), 2) << r.out;

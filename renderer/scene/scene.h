@@ -20,7 +20,8 @@ namespace wb {
 class Accel;
 class Shape;
 
-// The rays a render traced, in the order each thread traced them.
+// The rays a render traced, thread after thread, each kind in the order
+// its thread traced them.
 struct RayLog {
     std::vector<Ray3f> nearest;  // intersect()
     std::vector<Ray3f> shadow;   // occluded()

@@ -179,9 +179,8 @@ void print_traversal_share(Scene& scene, const Row& ours, const std::optional<Ro
                own.rays_per_second() * 1e-6, 100 * share);
     if (!(share > 0)) return;
     const double bound = ours.samples_per_second / share;
-    fmt::print("       with shading free: at most {:.3f} Msamples/s, {:.3f} Mrays/s", bound * 1e-6,
+    fmt::print("       with shading free: at most {:.3f} Msamples/s, {:.3f} Mrays/s\n", bound * 1e-6,
                *ours.rays_per_second / share * 1e-6);
-    fmt::print("\n");
     if (!scalar) return;
     // Seconds per sample: the target's budget, of which traversal takes
     // share / ours; the rest is what shading may keep of its (1 - share) / ours.

@@ -29,6 +29,9 @@ double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
 void print(const compare::Comparison& c, bool variance) {
     const compare::ImageMetrics& m = c.metrics;
     std::printf("relMSE %.6g  MSE %.6g  MAE %.6g\n", m.relmse, m.mse, m.mae);
+    if (m.relmse_without_reference_noise)
+        std::printf("relMSE without the reference's noise %.6g (each term minus Var[ref] / (ref + 0.01)^2)\n",
+                    *m.relmse_without_reference_noise);
     std::printf("max |error| %.6g at (%d, %d)\n", m.max_abs_error, m.max_error_x, m.max_error_y);
     std::printf("mean luminance %.6g (test) %.6g (reference)\n", m.mean_luminance_test, m.mean_luminance_reference);
     std::printf("z-test%s: %.3f %% of %zu pixel-channels pass at p >= %.3g (smallest p %.3g), %zu NaN/Inf\n",

@@ -30,7 +30,7 @@ TraversalCeiling measure_traversal_ceiling(const Scene& scene, double seconds, i
 // The rays are the render's own, so this is the time a renderer tracing
 // them one at a time cannot go below, whatever its shading costs.
 struct OwnRayTraversal {
-    double render_seconds = 0;     // the logged renders, one thread
+    double render_seconds = 0;     // the timed renders (not logging), one thread
     double traversal_seconds = 0;  // their rays alone, one thread
     uint64_t rays = 0;
     uint64_t hits = 0;  // nearest-hit rays that hit, shadow rays that were blocked

@@ -39,6 +39,8 @@ TEST(DiffCli, ExitCodesFollowIdiff) {
     ProcessResult r = run_warpbench("diff " + quoted(f.test) + " " + quoted(f.reference));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     EXPECT_NE(r.output.find("relMSE"), std::string::npos);
+    // The reference carries variance channels, so its noise can be taken out.
+    EXPECT_NE(r.output.find("relMSE without the reference's noise "), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("PASS (z)"), std::string::npos) << r.output;
 
     r = run_warpbench("diff " + quoted(f.test) + " " + quoted(f.perturbed) + " --out " + quoted(f.dir / "out"));

@@ -1,12 +1,5 @@
 #include "validation/checks/record.h"
 
-#include "renderer/core/log.h"
-#include "renderer/image/atomic_file.h"
-
-#include <fmt/format.h>
-
-#include <fstream>
-
 namespace wb::checks {
 namespace {
 
@@ -125,7 +118,5 @@ nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary
               {"seed", summary.seed},
               {"per_test_significance", summary.per_test_significance}}}};
 }
-
-
 
 }  // namespace wb::checks

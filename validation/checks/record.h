@@ -64,5 +64,4 @@ nlohmann::json to_json(const Chi2Histogram& h);
 CheckRecord record_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const std::vector<CheckRecord>& records, const RunSummary& summary);
 
-
 }  // namespace wb::checks

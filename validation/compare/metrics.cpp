@@ -12,6 +12,8 @@ ImageMetrics compute_metrics(const ImagePair& images) {
     for (int y = 0; y < images.height(); ++y)
         for (int x = 0; x < images.width(); ++x) {
             const Color3f test = images.test.color(x, y), reference = images.reference.color(x, y);
+            const Color3f reference_variance =
+                images.has_reference_variance ? images.reference_variance.color(x, y) : Color3f::Zero();
             if (test.allFinite()) luminance_test += luminance(test);
             luminance_reference += luminance(reference);
             for (int c = 0; c < 3; ++c) {
@@ -22,8 +24,7 @@ ImageMetrics compute_metrics(const ImagePair& images) {
                 const double difference = double(test[c]) - double(reference[c]);
                 const double denominator = double(reference[c]) + RelativeErrorEpsilon;
                 sum_relative_squared += difference * difference / (denominator * denominator);
-                if (images.has_reference_variance)
-                    sum_reference_noise += images.reference_variance.color(x, y)[c] / (denominator * denominator);
+                sum_reference_noise += reference_variance[c] / (denominator * denominator);
                 sum_squared += difference * difference;
                 sum_absolute += std::abs(difference);
                 ++finite;

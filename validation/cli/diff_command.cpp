@@ -26,7 +26,14 @@ double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
     return m.relmse;
 }
 
-void print(const compare::Comparison& c, bool variance) {
+// What the z-test counts as noise, when that is less than both images' noise.
+const char* z_test_caveat(const compare::ImagePair& images) {
+    if (!images.has_test_variance && !images.has_reference_variance) return " (no variance channels: float round-off only)";
+    if (!images.has_test_variance) return " (the test has no variance channels: its own noise is not counted; render it with --variance)";
+    return "";
+}
+
+void print(const compare::Comparison& c, const char* z_caveat) {
     const compare::ImageMetrics& m = c.metrics;
     std::printf("relMSE %.6g  MSE %.6g  MAE %.6g\n", m.relmse, m.mse, m.mae);
     if (m.relmse_without_reference_noise)
@@ -35,7 +42,7 @@ void print(const compare::Comparison& c, bool variance) {
     std::printf("max |error| %.6g at (%d, %d)\n", m.max_abs_error, m.max_error_x, m.max_error_y);
     std::printf("mean luminance %.6g (test) %.6g (reference)\n", m.mean_luminance_test, m.mean_luminance_reference);
     std::printf("z-test%s: %.3f %% of %zu pixel-channels pass at p >= %.3g (smallest p %.3g), %zu NaN/Inf\n",
-                variance ? "" : " (no variance channels: float round-off only)", 100 * c.z_test.pass_fraction,
+                z_caveat, 100 * c.z_test.pass_fraction,
                 c.z_test.pixel_channels, c.z_test.significance, c.z_test.min_p_value, c.z_test.nonfinite);
 }
 
@@ -74,7 +81,7 @@ int run_diff(DiffArguments args) {
         const bool variance = images.has_test_variance || images.has_reference_variance;
         if (args.metric.empty()) args.metric = variance ? "z" : "relmse";
         const compare::Comparison c = compare::compare(images);
-        print(c, variance);
+        print(c, z_test_caveat(images));
         if (!args.out.empty()) write_outputs(args, images, c);
         const int code = verdict(args, c);
         static const char* names[] = {"PASS", "WARNING", "FAILURE"};

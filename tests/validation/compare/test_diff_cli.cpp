@@ -118,6 +118,12 @@ TEST(DiffCli, SeparateVarianceFilesDriveTheZTest) {
     r = run_warpbench("diff " + pair + " --test-variance " + quoted(f.dir / "t_var.exr"));
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find("WARNING (z)"), std::string::npos) << r.output;
+    // Only the reference's variance: the test's noise is missing, and the
+    // output says so and how to add it.
+    r = run_warpbench("diff " + pair + " --ref-variance " + quoted(f.dir / "r_var.exr"));
+    EXPECT_NE(r.output.find("the test has no variance channels: its own noise is not counted; render it with --variance"),
+              std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("no variance channels: float round-off only"), std::string::npos) << r.output;
     // A variance file of another size is a size mismatch, a missing one a file error.
     EXPECT_EQ(run_warpbench("diff " + pair + " --ref-variance " + quoted(f.small)).exit_code, 3);
     EXPECT_EQ(run_warpbench("diff " + pair + " --ref-variance " + quoted(f.dir / "nowhere.exr")).exit_code, 4);

@@ -176,15 +176,16 @@ std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
 }
 
 // Per reference image: relMSE against time, efficiency bars and the
-// equal-time table, over the cases with a reference (a cross case's relMSE
-// includes the noise of the other render, so it says nothing about speed).
+// equal-time table, over the cases rendered against a reference (a cross
+// case's relMSE includes the noise of the other render, so it says nothing
+// about speed; a `diff` compares files and has no render time).
 // Cases share a plot when they estimate the same image -- the integrators
 // of one scene at one resolution -- not merely the same scene file: the
 // normals or depth of cbox are not rivals of its path tracers.
 std::string speed_section(const regress::SuiteResult& results) {
     std::map<std::string, std::vector<const CaseResult*>> groups;
     for (const CaseResult& c : results.cases)
-        if (c.verdict != Verdict::Error && c.kind != "cross") groups[c.reference_image].push_back(&c);
+        if (c.verdict != Verdict::Error && c.kind != "cross" && c.seconds > 0) groups[c.reference_image].push_back(&c);
     std::string html;
     for (const auto& [reference, cases] : groups) {
         const fs::path path(reference);
@@ -201,7 +202,7 @@ std::string speed_section(const regress::SuiteResult& results) {
                             convergence_plot_svg("relMSE against time (log-log)", series),
                             bar_chart_svg("efficiency 1 / (relMSE \u00b7 s)", "1/s", bars), equal_time_table(cases));
     }
-    if (html.empty()) return "<p class='muted'>No case with a reference was rendered.</p>";
+    if (html.empty()) return "<p class='muted'>No case was rendered against a reference here.</p>";
     return "<p class='muted'>Cases with <code>\"progressive\": true</code> render 1, 2, 4, \u2026 spp (or 1/16 \u2026 1 "
            "of their time) and log relMSE against seconds: an unbiased estimator follows the dashed 1/t slope; a "
            "flattening curve means bias. Other cases give one point.</p>" + html;

@@ -47,6 +47,10 @@ TEST(DiffCli, ExitCodesFollowIdiff) {
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("FAILURE"), std::string::npos);
     EXPECT_TRUE(fs::exists(f.dir / "out/index.html"));
+    // Two files compared: no render time, so no speed plot or equal-time table.
+    const std::string page = read_text(f.dir / "out/index.html");
+    EXPECT_NE(page.find("No case was rendered against a reference here."), std::string::npos);
+    EXPECT_EQ(page.find("Equal time:"), std::string::npos);
 
     // One wild pixel: rejected, but 99.75 % of pixel-channels pass -- a warning.
     Image one_off = read_exr(f.test.string()).image;

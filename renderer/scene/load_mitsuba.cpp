@@ -1,5 +1,6 @@
 // Mitsuba 3 dialect (the subset documented in issue 2): <default> parameters
 // with $name substitution, objects with id / <ref>, typed properties.
+#include "renderer/scene/default_bsdf.h"
 #include "renderer/scene/loaders.h"
 #include "renderer/scene/xml_grammar.h"
 #include "renderer/scene/xml_values.h"
@@ -124,6 +125,8 @@ private:
         node->name = xml.attribute("name").value();
         node->props.set_location(doc_.where(xml));
         parse_children(xml, *node);
+        if (category == "shape" && !has_bsdf_child(*node))
+            default_bsdfs_.add_to(*node, has_emitter_child(*node) ? 0.0f : 0.5f);
         if (!node->id.empty() && !ids_.emplace(node->id, node).second)
             doc_.fail(xml, fmt::format("the id '{}' is used twice", node->id));
         return node;
@@ -142,6 +145,7 @@ private:
     const XmlDocument& doc_;
     SceneDefines params_;
     std::map<std::string, std::shared_ptr<SceneNode>> ids_;
+    DefaultBSDFs default_bsdfs_;
 };
 
 }  // namespace

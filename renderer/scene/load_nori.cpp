@@ -2,6 +2,7 @@
 // Mitsuba's (intIOR -> int_ior, albedo -> reflectance, ...) and its camera is
 // reshaped into a Mitsuba-style sensor with film and rfilter children, so that
 // nothing downstream knows which dialect a file was written in.
+#include "renderer/scene/default_bsdf.h"
 #include "renderer/scene/loaders.h"
 #include "renderer/scene/xml_grammar.h"
 #include "renderer/scene/xml_values.h"
@@ -113,6 +114,7 @@ private:
         if (film) finish_camera(*node, std::move(film));
         if (category == "scene") move_sampler_into_sensor(*node);
         if (category == "sampler") set_default(*node, "sample_count", int64_t{1});
+        if (category == "shape" && !has_bsdf_child(*node)) default_bsdfs_.add_to(*node, 0.5f);
         return node;
     }
 
@@ -153,6 +155,7 @@ private:
     }
 
     const XmlDocument& doc_;
+    DefaultBSDFs default_bsdfs_;
 };
 
 }  // namespace

@@ -77,8 +77,8 @@ private:
 
     void build_shape(const SceneNode& node) {
         std::unique_ptr<Shape> shape = create_shape(node);
-        const SceneNode* bsdf = single_child(node, "bsdf", false);
-        shape->set_bsdf(bsdf ? bsdf_for(*bsdf) : default_bsdf());
+        // The loaders give every shape its dialect's default BSDF (default_bsdf.h).
+        shape->set_bsdf(bsdf_for(*single_child(node, "bsdf", true)));
         if (const SceneNode* emitter = single_child(node, "emitter", false)) {
             const auto shared = find_child(node, emitter);
             shape->set_area_emitter({non_negative_color(*emitter, "radiance", std::nullopt), shared});
@@ -123,19 +123,6 @@ private:
         return built_bsdfs_[&node] = scene_.bsdfs_.back().get();
     }
 
-    // Shapes without a BSDF are diffuse with reflectance 0.5, as in Mitsuba and Nori.
-    const BSDF* default_bsdf() {
-        if (!default_bsdf_) {
-            SceneNode node;
-            node.category = "bsdf";
-            node.type = "diffuse";
-            node.props.set("reflectance", Color3f(Color3f::Constant(0.5f)));
-            scene_.bsdfs_.push_back(create_bsdf(node));
-            default_bsdf_ = scene_.bsdfs_.back().get();
-        }
-        return default_bsdf_;
-    }
-
     // One warning per property nobody read. BSDF nodes are reported by
     // create_bsdf itself; nodes the build skipped are not reported.
     void warn_unused_properties(const SceneNode& node) {
@@ -148,7 +135,6 @@ private:
     Scene& scene_;
     const std::string& integrator_override_;
     std::map<const SceneNode*, const BSDF*> built_bsdfs_;
-    const BSDF* default_bsdf_ = nullptr;
     std::set<const SceneNode*> visited_, skipped_;
 };
 

@@ -49,9 +49,10 @@ TEST(SceneBuild, BuildsCameraShapesMaterialsAndEmitters) {
     EXPECT_EQ(scene->settings().seed, 9u);
     ASSERT_EQ(scene->shapes().size(), 3u);
     for (const auto& shape : scene->shapes()) EXPECT_NE(shape->bsdf(), nullptr);
-    // The shapes without a BSDF share the default diffuse one.
-    EXPECT_EQ(scene->shapes()[0]->bsdf(), scene->shapes()[2]->bsdf());
-    EXPECT_NE(scene->shapes()[0]->bsdf(), scene->shapes()[1]->bsdf());
+    // The emitting sphere without a BSDF is black (Mitsuba), the rectangle
+    // without one diffuse 0.5; each differs from the explicit 0.9.
+    EXPECT_NE(scene->shapes()[0]->bsdf(), scene->shapes()[2]->bsdf());
+    EXPECT_NE(scene->shapes()[1]->bsdf(), scene->shapes()[2]->bsdf());
     ASSERT_TRUE(scene->shapes()[0]->area_emitter().has_value());
     EXPECT_TRUE(scene->shapes()[0]->area_emitter()->radiance.isApprox(Color3f(1, 2, 3)));
     EXPECT_FALSE(scene->shapes()[1]->area_emitter().has_value());
@@ -194,4 +195,51 @@ TEST(SceneBuild, EmptySceneHasNothingToHit) {
     Intersection its;
     EXPECT_FALSE(scene->intersect(scene->camera().generate_ray({16, 8}), its));
     EXPECT_FALSE(scene->occluded(Ray3f({0, 0, 0}, {0, 0, 1})));
+}
+
+namespace {
+
+// f of a shape's BSDF for normal incidence and exit (reflectance / pi for diffuse).
+float normal_reflection(const Shape& shape) {
+    return shape.bsdf()->eval(BSDFQuery(Vector3f(0, 0, 1), Vector3f(0, 0, 1))).x() * Pi;
+}
+
+}  // namespace
+
+// Mitsuba 3 gives a BSDF-less shape diffuse 0.5, but a black diffuse when it
+// emits (so a light's surface reflects nothing); an explicit BSDF is kept.
+// Shapes given the same default share one BSDF.
+TEST(SceneBuild, MitsubaDefaultBsdfIsBlackOnEmitters) {
+    const auto scene = load("emitter_bsdf.xml", scene_with(R"(<shape type="sphere">
+<emitter type="area"><rgb name="radiance" value="1"/></emitter></shape>
+<shape type="rectangle"/>
+<shape type="rectangle"><emitter type="area"><rgb name="radiance" value="1"/></emitter>
+<bsdf type="diffuse"><rgb name="reflectance" value="0.25"/></bsdf></shape>
+<shape type="cube"/>
+<shape type="cube"><emitter type="area"><rgb name="radiance" value="2"/></emitter></shape>)"));
+    ASSERT_EQ(scene->shapes().size(), 5u);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[0]), 0.0f);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[1]), 0.5f);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[2]), 0.25f);
+    EXPECT_EQ(scene->shapes()[1]->bsdf(), scene->shapes()[3]->bsdf());
+    EXPECT_EQ(scene->shapes()[0]->bsdf(), scene->shapes()[4]->bsdf());
+}
+
+// Nori gives every mesh without a BSDF a diffuse of albedo 0.5, emitters
+// included (Mesh::activate in Nori's mesh.cpp).
+TEST(SceneBuild, NoriDefaultBsdfIsDiffuseHalfOnEmitters) {
+    const auto scene = load("nori_emitter_bsdf.xml", R"(<scene>
+<integrator type="normals"/>
+<camera type="perspective"><integer name="width" value="8"/><integer name="height" value="8"/></camera>
+<mesh type="sphere"><emitter type="area"><color name="radiance" value="1, 1, 1"/></emitter></mesh>
+<mesh type="sphere"><point name="center" value="3, 0, 0"/></mesh>
+<mesh type="sphere"><point name="center" value="6, 0, 0"/><bsdf type="diffuse"><color name="albedo" value="0.25, 0.25, 0.25"/></bsdf>
+<emitter type="area"><color name="radiance" value="1, 1, 1"/></emitter></mesh>
+</scene>
+)");
+    ASSERT_EQ(scene->shapes().size(), 3u);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[0]), 0.5f);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[1]), 0.5f);
+    EXPECT_FLOAT_EQ(normal_reflection(*scene->shapes()[2]), 0.25f);
+    EXPECT_EQ(scene->shapes()[0]->bsdf(), scene->shapes()[1]->bsdf());
 }

@@ -66,11 +66,22 @@ std::optional<float> parse_float(const std::string& text) {
     return value;
 }
 
+std::vector<BSDFCatalogEntry>& mutable_catalog() {
+    static std::vector<BSDFCatalogEntry> catalog = build_catalog();
+    return catalog;
+}
+
 }  // namespace
 
-const std::vector<BSDFCatalogEntry>& bsdf_catalog() {
-    static const std::vector<BSDFCatalogEntry> catalog = build_catalog();
-    return catalog;
+const std::vector<BSDFCatalogEntry>& bsdf_catalog() { return mutable_catalog(); }
+
+void register_bsdf_entry(BSDFCatalogEntry entry) {
+    if (find_bsdf_entry(entry.type)) throw InputError(fmt::format("bsdf type '{}' is registered twice", entry.type));
+    mutable_catalog().push_back(std::move(entry));
+}
+
+void unregister_bsdf_entries_of(const std::string& path) {
+    std::erase_if(mutable_catalog(), [&](const BSDFCatalogEntry& e) { return !e.plugin.empty() && e.plugin == path; });
 }
 
 const BSDFCatalogEntry* find_bsdf_entry(const std::string& type) {

@@ -5,8 +5,10 @@
 #pragma once
 
 #include "renderer/bsdfs/bsdf.h"
+#include "renderer/plugins/declared_param.h"
 #include "renderer/scene/scene_node.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <utility>
@@ -20,13 +22,17 @@ struct BSDFParam {
 };
 
 struct BSDFCatalogEntry {
-    using Create = std::unique_ptr<BSDF> (*)(const SceneNode& node);
+    using Create = std::function<std::unique_ptr<BSDF>(const SceneNode& node)>;
 
     std::string type;         // "roughdielectric", "zoo/diffuse_uniform_pdf"
     std::string description;  // one line
     std::vector<BSDFParam> defaults;
     std::string child_type;  // nested BSDF for wrappers (twosided), else empty
-    Create create = nullptr;
+    Create create;
+    // Plugin entries only: the library's path and its declared parameters
+    // (kinds, ranges), from which `check` builds its sweep.
+    std::string plugin;
+    std::vector<DeclaredParam> declared;
     // Zoo entries only.
     bool zoo = false;
     std::string base_type;  // the correct type the variant is derived from
@@ -35,7 +41,14 @@ struct BSDFCatalogEntry {
     float theta_deg = 30.0f;  // an incidence angle at which the bug shows
 };
 
+// Built-ins first, then the BSDFs of loaded plugins in load order.
+// Registering or unregistering invalidates references into it.
 const std::vector<BSDFCatalogEntry>& bsdf_catalog();
+// Adds a plugin's BSDF (renderer/plugins/plugin_registry.cpp); its type
+// must be new.
+void register_bsdf_entry(BSDFCatalogEntry entry);
+// Removes the entries of the plugin loaded from `path`.
+void unregister_bsdf_entries_of(const std::string& path);
 // nullptr when the type is unknown.
 const BSDFCatalogEntry* find_bsdf_entry(const std::string& type);
 // Comma-separated list of the known type names (for error messages).

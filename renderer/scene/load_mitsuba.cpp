@@ -101,6 +101,8 @@ private:
             } else if (const auto kind = grammar.property_kind(tag)) {
                 parent.props.set(doc_.required_attribute(child, "name"), parse_property_value(doc_, child, *kind),
                                  doc_.where(child));
+            } else if (tag == "plugin") {
+                parent.children.push_back(parse_plugin_element(doc_, child, parent.category));
             } else if (tag == "ref") {
                 parent.children.push_back(resolve_reference(child, parent));
             } else if (const auto category = grammar.category_of(tag)) {

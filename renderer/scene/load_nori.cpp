@@ -104,6 +104,8 @@ private:
                 const std::string name = canonical_property_name(doc_.required_attribute(child, "name"));
                 SceneNode& owner = (film && (name == "width" || name == "height")) ? *film : *node;
                 owner.props.set(name, parse_property_value(doc_, child, *kind), doc_.where(child));
+            } else if (std::string_view(child.name()) == "plugin") {
+                node->children.push_back(parse_plugin_element(doc_, child, category));
             } else if (const auto child_category = grammar.category_of(child.name())) {
                 auto child_node = parse_object(child, category, *child_category);
                 (film && *child_category == "rfilter" ? *film : *node).children.push_back(std::move(child_node));

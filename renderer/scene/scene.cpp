@@ -4,6 +4,7 @@
 
 #include "renderer/bsdfs/factory.h"
 #include "renderer/emitters/factory.h"
+#include "renderer/plugins/plugin_registry.h"
 #include "renderer/shapes/accel.h"
 #include "renderer/shapes/factory.h"
 
@@ -21,6 +22,7 @@ public:
             root.fail(fmt::format("expected a scene, but the root is a {} (<test> files are run by the validation "
                                   "commands, not rendered)", root.category));
         scene_.source_file_ = root.location().file;
+        for (const auto& node : root.children_of("plugin")) load_plugin_of(*node);
         build_sensor(single_child(root, "sensor", true));
         build_integrator(single_child(root, "integrator", false));
         for (const auto& node : root.children) {
@@ -46,6 +48,16 @@ private:
         if (nodes.empty() && required)
             parent.fail(fmt::format("the {} has no {}: expected exactly one", parent.category, category));
         return nodes.empty() ? nullptr : nodes[0].get();
+    }
+
+    // A <plugin> first, so that the BSDFs it holds are known by name.
+    static void load_plugin_of(const SceneNode& node) {
+        const std::string path = resolve_relative_path(node, node.props.get_string("filename"));
+        try {
+            load_plugin(path);
+        } catch (const InputError& e) {
+            node.props.fail("filename", e.what());
+        }
     }
 
     void build_sensor(const SceneNode* sensor) {

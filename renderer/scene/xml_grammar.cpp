@@ -57,4 +57,14 @@ void Grammar::check_child(const XmlDocument& doc, const pugi::xml_node& node, co
                                node.parent().name(), join_alternatives(tags)));
 }
 
+std::shared_ptr<SceneNode> parse_plugin_element(const XmlDocument& doc, const pugi::xml_node& node,
+                                                const std::string& parent_category) {
+    if (parent_category != "scene") doc.fail(node, "<plugin> belongs directly inside <scene>");
+    auto plugin = std::make_shared<SceneNode>();
+    plugin->category = "plugin";
+    plugin->props.set_location(doc.where(node));
+    plugin->props.set("filename", doc.required_attribute(node, "filename"), doc.where(node));
+    return plugin;
+}
+
 }  // namespace wb

@@ -4,6 +4,7 @@
 // the list of what was expected.
 #pragma once
 
+#include "renderer/scene/scene_node.h"
 #include "renderer/scene/xml_document.h"
 
 #include <map>
@@ -35,6 +36,13 @@ struct Grammar {
     void check_child(const XmlDocument& doc, const pugi::xml_node& node, const std::string& parent_category,
                      const std::string& child_category) const;
 };
+
+// <plugin filename="lib.so"/>, Warpbench's element of both dialects: the
+// library whose BSDFs the scene uses (docs/plugins.md). Directly inside
+// <scene>; a node of category "plugin" with the property filename, which the
+// builder resolves relative to the scene file and loads first.
+std::shared_ptr<SceneNode> parse_plugin_element(const XmlDocument& doc, const pugi::xml_node& node,
+                                                const std::string& parent_category);
 
 // "a, b or c"
 std::string join_alternatives(const std::vector<std::string>& items);

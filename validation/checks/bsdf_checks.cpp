@@ -79,6 +79,21 @@ BsdfSetup make_bsdf_setup(const std::string& type, const std::vector<std::pair<s
     return s;
 }
 
+std::vector<float> chi2_thetas(bool transmissive) {
+    std::vector<float> thetas = {0, 60, 89};
+    if (transmissive) thetas.insert(thetas.end(), {120, 179});
+    return thetas;
+}
+
+std::vector<float> stability_thetas(bool transmissive) {
+    std::vector<float> thetas = {0, 30, 60, 80, 85, 89, 89.9f};
+    if (transmissive)
+        for (float t : std::vector<float>(thetas)) thetas.push_back(180 - t);
+    thetas.push_back(90);
+    if (!transmissive) thetas.push_back(100);
+    return thetas;
+}
+
 Vector3f incident_direction(float theta_deg, float phi_deg) {
     // Exactly on the normal and on the horizon, not what cos/sin round to.
     if (theta_deg == 0) return {0, 0, 1};
@@ -226,6 +241,8 @@ CheckOutcome check_stability(const BsdfSetup& setup, const Vector3f& wi, uint64_
         else if (bad_value(s.weight.maxCoeff(), AbsurdWeight) || bad_value(s.weight.minCoeff(), AbsurdWeight))
             what = fmt::format("weight ({}, {}, {})", s.weight.x(), s.weight.y(), s.weight.z());
         else if (s.pdf > 0 && !rec.wo.allFinite()) what = "wo is not finite";
+        else if (s.pdf > 0 && !(std::abs(rec.wo.norm() - 1.0f) <= 1e-3f))
+            what = fmt::format("wo is not a unit vector (length {})", rec.wo.norm());
         else if (s.pdf > 0 && rec.measure == Measure::SolidAngle) {
             const float p = bsdf.pdf(rec);
             const Color3f f = bsdf.eval(rec);

@@ -30,6 +30,14 @@ BsdfSetup make_bsdf_setup(const std::string& type, const std::vector<std::pair<s
 // that do not transmit): what decides whether chi2 needs the lobe domain.
 double refraction_lobe_width(const BsdfSetup& setup);
 
+// Incidence angles (degrees) of the chi2 and consistency sweeps: 0, 60, 89,
+// and from inside 120, 179 for transmissive BSDFs.
+std::vector<float> chi2_thetas(bool transmissive);
+// Those of the stability sweep: outside angles up to 89.9, their mirror
+// images from inside (transmissive), the horizon, and for reflectors a
+// direction below the surface.
+std::vector<float> stability_thetas(bool transmissive);
+
 // Incident direction for theta (degrees from +z; > 90 means from inside) and phi.
 Vector3f incident_direction(float theta_deg, float phi_deg = 0);
 

@@ -74,6 +74,7 @@ nlohmann::json to_json(const CheckRecord& r) {
             {"seconds", r.seconds},
             {"reason", r.reason}};
     if (r.histogram.complete()) j["histogram"] = to_json(r.histogram);
+    if (!r.plugin.empty()) j["plugin"] = r.plugin;
     return j;
 }
 
@@ -94,6 +95,7 @@ CheckRecord record_from_json(const nlohmann::json& j) {
     r.samples = j.value("samples", uint64_t(0));
     r.seconds = j.value("seconds", 0.0);
     r.reason = j.value("reason", "");
+    r.plugin = j.value("plugin", "");
     if (j.contains("histogram") && j["histogram"].is_object()) {
         const nlohmann::json& h = j["histogram"];
         r.histogram.res_x = h.at("res").at(0).get<int>();

@@ -36,6 +36,7 @@ struct CheckRecord {
     double seconds = 0;
     std::string reason;
     Chi2Histogram histogram;  // chi2 records only
+    std::string plugin;       // the library of a plugin's object, else empty
 
     bool as_expected() const { return passed == (expected == "pass"); }
 };
@@ -53,7 +54,7 @@ RunSummary summarize(const std::vector<CheckRecord>& records);
 
 // The one serializer of records, used by `check --json`, `chi2 --json` and
 // the report's cell data: {name, kind, expected, passed, p_value,
-// statistic, dof, samples, seconds, reason [, histogram]} (non-finite
+// statistic, dof, samples, seconds, reason [, histogram] [, plugin]} (non-finite
 // numbers as null; the histogram only when complete, see to_json below).
 nlohmann::json to_json(const CheckRecord& r);
 // {"res": [x, y], "observed": [...], "expected": [...], "domain"}, counts

@@ -3,6 +3,7 @@
 #include "renderer/bsdfs/catalog.h"
 #include "renderer/core/pcg32.h"
 #include "validation/checks/bsdf_checks.h"
+#include "validation/checks/plugin_suite.h"
 #include "validation/checks/warp_checks.h"
 #include "validation/stats/special_functions.h"
 
@@ -15,14 +16,6 @@ namespace wb::checks {
 namespace {
 
 using Params = std::vector<std::pair<std::string, std::string>>;
-
-// Seeds derive from the test's name (FNV-1a), so adding a test does not
-// change the numbers of the others.
-uint64_t test_seed(uint64_t seed, const std::string& name) {
-    uint64_t h = 0xcbf29ce484222325ULL;
-    for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ULL;
-    return hash_combine(seed, h);
-}
 
 double now_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -74,8 +67,7 @@ std::vector<BsdfConfiguration> bsdf_sweep(const BSDFCatalogEntry& e, bool transm
         !rough ? std::vector<std::string>{""}
         : level == SuiteLevel::Quick ? std::vector<std::string>{"0.001", "0.1", "0.5"}
                                      : std::vector<std::string>{"0.001", "0.01", "0.1", "0.5"};
-    std::vector<float> thetas = {0, 60, 89};
-    if (transmissive) thetas.insert(thetas.end(), {120, 179});
+    const std::vector<float> thetas = chi2_thetas(transmissive);
     std::vector<BsdfConfiguration> out;
     for (const Params& variant : discrete_variants(e)) {
         for (const auto& alpha : alphas)
@@ -103,13 +95,7 @@ std::vector<BsdfConfiguration> stability_sweep(const BSDFCatalogEntry& e) {
     std::vector<std::string> alphas = {""}, iors = {""};
     if (rough) alphas = {"0.0001", "0.001", "0.01", "0.05", "0.1", "0.3", "0.6", "1"};
     if (refractive) iors = {"1.0001", "1.01", "1.33", "1.5", "2.4"};
-    // Outside angles, their mirror images from inside (IOR sweeps only), and
-    // the horizon; reflectors also get a direction below the surface.
-    std::vector<float> thetas = {0, 30, 60, 80, 85, 89, 89.9f};
-    if (refractive)
-        for (float t : std::vector<float>(thetas)) thetas.push_back(180 - t);
-    thetas.push_back(90);
-    if (!refractive) thetas.push_back(100);
+    const std::vector<float> thetas = stability_thetas(refractive);
     std::vector<BsdfConfiguration> out;
     for (const Params& variant : discrete_variants(e))
         for (const auto& alpha : alphas)
@@ -176,6 +162,12 @@ std::vector<CheckRecord> parallel_records(size_t n, F&& fn) {
 
 }  // namespace
 
+uint64_t test_seed(uint64_t seed, const std::string& name) {
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (unsigned char c : name) h = (h ^ c) * 0x100000001b3ULL;
+    return hash_combine(seed, h);
+}
+
 SuiteBudget suite_budget(SuiteLevel level) {
     switch (level) {
         case SuiteLevel::Quick: return {100'000, 5'000, 2'000};
@@ -185,6 +177,7 @@ SuiteBudget suite_budget(SuiteLevel level) {
 }
 
 SuiteResult run_suite(const SuiteOptions& options) {
+    if (!options.plugin.empty()) return run_plugin_suite(options);
     const double start = now_seconds();
     const SuiteBudget budget = suite_budget(options.level);
     SuiteResult result;

@@ -20,6 +20,13 @@ struct SuiteOptions {
     double significance = 0.01;
     // Called after each record, in suite order (progress output).
     std::function<void(const CheckRecord&)> on_record;
+
+    // A plugin library: the suite is then that library's BSDFs and warps
+    // only, over sweeps built from their declared parameters (plugin_suite.h).
+    std::string plugin;
+    // Plugin suites: only the records whose name matches this regex
+    // (ECMAScript, searched); the Sidak correction counts what remains.
+    std::string only;
 };
 
 struct SuiteResult {
@@ -28,6 +35,10 @@ struct SuiteResult {
 };
 
 SuiteResult run_suite(const SuiteOptions& options);
+
+// The seed of the test named `name` in a run of seed `seed`: derived from
+// the name (FNV-1a), so adding a test does not change the others' numbers.
+uint64_t test_seed(uint64_t seed, const std::string& name);
 
 // Sample counts per level (documented in docs/validation.md).
 struct SuiteBudget {

@@ -1,6 +1,9 @@
 #include "validation/checks/warp_checks.h"
 
+#include "renderer/bsdfs/catalog.h"
 #include "renderer/core/log.h"
+#include "renderer/plugins/plugin_registry.h"
+#include "renderer/warps/plugin_warp.h"
 #include "renderer/warps/warps.h"
 #include "renderer/warps/zoo/warp_zoo.h"
 #include "validation/checks/lobe_domain.h"
@@ -147,6 +150,31 @@ const std::vector<WarpDefinition>& definitions() {
 
 std::string format_param(float v) { return fmt::format("{:g}", v); }
 
+// A plugin's warp (renderer/warps/plugin_warp.h), binned on the domain it
+// declares; hemispheres on the whole sphere, so that a sample below the
+// horizon lands in a cell that expects nothing and fails the test.
+Chi2Case plugin_warp_case(const PluginWarpRef& ref, ParamList& params) {
+    Properties props({"<parameters>", 0});
+    for (const auto& [key, text] : params.values()) props.set(key, parse_param_value(text));
+    auto warp = std::make_shared<const PluginWarp>(ref.lib, ref.index, props);
+    if (const auto unused = props.unqueried(); !unused.empty())
+        throw InputError(fmt::format("parameter {}: warp '{}' ({}) declares no such parameter", unused.front(),
+                                     warp->name(), ref.lib->path()));
+    params.values().clear();
+    auto planar = [&](std::unique_ptr<stats::Domain> domain) {
+        return planar_case([warp](const Point2f& u) { return Point2f(warp->sample(u).head<2>()); },
+                           [warp](const Point2f& p) { return warp->pdf(Vector3f(p.x(), p.y(), 0)); }, std::move(domain));
+    };
+    switch (warp->domain()) {
+        case WB_DOMAIN_SQUARE: return planar(stats::make_square_domain());
+        case WB_DOMAIN_SYMMETRIC_SQUARE: return planar(stats::make_symmetric_square_domain());
+        case WB_DOMAIN_DISK: return planar(stats::make_disk_domain());
+        default:
+            return spherical_case([warp](const Point2f& u) { return warp->sample(u); },
+                                  [warp](const Vector3f& d) { return warp->pdf(d); });
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> warp_names() {
@@ -160,8 +188,17 @@ Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_d
     for (const auto& d : definitions())
         if (d.name == name) def = &d;
     if (!def) {
+        if (const auto plugin = find_plugin_warp(name)) {
+            std::string label = "warp " + name;
+            for (const auto& [key, text] : params.values()) label += fmt::format(" {}={}", key, text);
+            Chi2Case c = plugin_warp_case(*plugin, params);
+            c.name = label;
+            return c;
+        }
         std::string known;
         for (const auto& n : warp_names()) known += (known.empty() ? "" : ", ") + n;
+        for (const auto& lib : loaded_plugins())
+            for (int i = 0; i < lib->table().warp_count; ++i) known += fmt::format(", {}", lib->table().warps[i].name);
         throw InputError(fmt::format("unknown warp '{}': expected one of {}", name, known));
     }
     WarpArgs a;

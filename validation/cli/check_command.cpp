@@ -1,8 +1,11 @@
 // warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
+//                 [--plugin LIB [--only REGEX] [--plugin-timeout S] [--no-isolate]]
 #include "validation/cli/check_command.h"
 
+#include "renderer/core/log.h"
 #include "renderer/image/atomic_file.h"
-#include "validation/checks/suite.h"
+#include "validation/checks/plugin_suite.h"
+#include "validation/cli/isolated_checks.h"
 #include "validation/report/junit.h"
 
 #include <fmt/format.h>
@@ -14,18 +17,34 @@ struct CheckOptions {
     uint64_t seed = 1;
     bool quick = false, full = false, verbose = false;
     std::string json, junit;
+    std::string plugin, only;
+    double plugin_timeout = 60, significance = 0.01;
+    bool no_isolate = false;
+    // Set only in the child processes of an isolated plugin run.
+    std::string child_object, child_resume_after;
 };
+
+checks::SuiteResult run_selected_suite(const CheckOptions& o, const checks::SuiteOptions& options) {
+    if (o.plugin.empty()) return checks::run_suite(options);
+    if (o.no_isolate) return checks::run_plugin_suite(options);
+    return run_isolated_plugin_suite(options, o.plugin_timeout);
+}
 
 int run_check(const CheckOptions& o) {
     checks::SuiteOptions options;
     options.seed = o.seed;
     options.level = o.quick ? checks::SuiteLevel::Quick : o.full ? checks::SuiteLevel::Full : checks::SuiteLevel::Default;
+    options.plugin = o.plugin;
+    options.only = o.only;
+    options.significance = o.significance;
+    if (!o.child_object.empty()) return run_plugin_suite_child(options, o.child_object, o.child_resume_after);
+    if (!o.only.empty() && o.plugin.empty()) throw InputError("--only selects records of a --plugin run: give --plugin LIB");
     options.on_record = [&](const checks::CheckRecord& r) {
         if (r.as_expected() && !o.verbose) return;
         fmt::print("{} {:<12} {}{}\n", r.as_expected() ? "ok  " : "FAIL", r.kind, r.name,
                    r.reason.empty() ? "" : "\n       " + r.reason);
     };
-    const checks::SuiteResult result = checks::run_suite(options);
+    const checks::SuiteResult result = run_selected_suite(o, options);
     int zoo = 0, zoo_caught = 0;
     for (const auto& r : result.records)
         if (r.expected == "fail") {
@@ -54,6 +73,18 @@ Subcommand add_check_command(CLI::App& app) {
     sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
     sub->add_option("--json", o->json, "write every record and a summary as JSON");
     sub->add_option("--junit", o->junit, "write a JUnit XML report");
+    sub->add_option("--plugin", o->plugin,
+                    "check the BSDFs and warps of this plugin library instead (docs/plugins.md); any failing record "
+                    "exits 1");
+    sub->add_option("--only", o->only, "with --plugin: only the records whose name matches this regex");
+    sub->add_option("--plugin-timeout", o->plugin_timeout, "with --plugin: seconds one record may take (default 60)")
+        ->check(CLI::PositiveNumber);
+    sub->add_flag("--no-isolate", o->no_isolate,
+                  "with --plugin: run the plugin in this process (a crash then ends the run)");
+    sub->add_option("--significance", o->significance, "family-wise significance of the run (default 0.01)")
+        ->check(CLI::Range(0.0, 1.0));
+    sub->add_option("--child-object", o->child_object)->group("");
+    sub->add_option("--child-resume-after", o->child_resume_after)->group("");
     return {sub, [o] { return run_check(*o); }};
 }
 

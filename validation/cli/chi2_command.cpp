@@ -7,6 +7,8 @@
 #include "validation/checks/chi2_request.h"
 #include "validation/checks/record.h"
 #include "validation/cli/chi2_command.h"
+#include "validation/cli/child_process.h"
+#include "validation/cli/plugin_option.h"
 
 #include <filesystem>
 
@@ -20,6 +22,9 @@ struct Chi2Options {
     uint64_t samples = 1'000'000, seed = 0;
     double significance = 0.01;
     int res = 0;  // 0: the domain's default grid
+    std::vector<std::string> plugins;
+    bool no_isolate = false;
+    double plugin_timeout = 600;
 };
 
 std::vector<std::pair<std::string, std::string>> parse_params(const std::vector<std::string>& list) {
@@ -65,7 +70,51 @@ void dump_result(const std::string& dir, const stats::Chi2Result& r) {
     dump_table(dir, "difference", difference, r.res_x, r.res_y, true);
 }
 
+std::vector<std::string> child_args(const Chi2Options& o) {
+    std::vector<std::string> args{"chi2", "--no-isolate", "--theta", fmt::format("{:.9g}", o.theta), "--phi",
+                                  fmt::format("{:.9g}", o.phi), "--samples", std::to_string(o.samples), "--seed",
+                                  std::to_string(o.seed), "--significance", fmt::format("{:.17g}", o.significance)};
+    auto add = [&](const char* flag, const std::string& value) {
+        if (!value.empty()) args.insert(args.end(), {flag, value});
+    };
+    for (const std::string& p : o.plugins) add("--plugin", p);
+    for (const std::string& p : o.params) add("--param", p);
+    add("--warp", o.warp);
+    add("--bsdf", o.bsdf);
+    add("--json", o.json);
+    add("--dump", o.dump);
+    if (o.res > 0) add("--res", std::to_string(o.res));
+    return args;
+}
+
+// With a plugin the test runs in a child process: a plugin that crashes or
+// hangs fails the test instead of ending the command.
+int run_chi2_isolated(const Chi2Options& o) {
+    const ChildOutcome outcome = run_self(child_args(o), o.plugin_timeout, [](const std::string& line) {
+        fmt::print("{}\n", line);
+        std::fflush(stdout);
+    });
+    if (outcome.timed_out || outcome.signal != 0) {
+        const std::string what = o.warp.empty() ? "bsdf " + o.bsdf : "warp " + o.warp;
+        const std::string reason = fmt::format("the plugin's child process {} during the chi2 test of {}",
+                                               outcome.describe(o.plugin_timeout), what);
+        fmt::print("  verdict    rejected: {}\n", reason);
+        if (!o.json.empty()) {
+            checks::CheckRecord r;
+            r.name = what;
+            r.kind = "chi2";
+            r.reason = reason;
+            r.plugin = o.plugins.front();
+            write_text_file(o.json, checks::to_json(r).dump(2) + "\n");
+        }
+        return ExitFailure;
+    }
+    return outcome.exit_code;
+}
+
 int run_chi2(const Chi2Options& o) {
+    if (!o.plugins.empty() && !o.no_isolate) return run_chi2_isolated(o);
+    load_plugins(o.plugins);
     checks::Chi2Request request;
     request.warp = o.warp;
     request.bsdf = o.bsdf;
@@ -94,8 +143,8 @@ int run_chi2(const Chi2Options& o) {
 Subcommand add_chi2_command(CLI::App& app) {
     auto o = std::make_shared<Chi2Options>();
     CLI::App* sub = app.add_subcommand("chi2", "chi-square test of one warp or BSDF against its pdf");
-    sub->add_option("--warp", o->warp, "warp name (square, tent, ..., ggx_visible)");
-    sub->add_option("--bsdf", o->bsdf, "BSDF type from the catalogue (zoo/... included)");
+    sub->add_option("--warp", o->warp, "warp name (square, tent, ..., ggx_visible, or a plugin's)");
+    sub->add_option("--bsdf", o->bsdf, "BSDF type from the catalogue (zoo/... and plugins' included)");
     sub->add_option("--param", o->params, "parameter key=value (repeatable)");
     sub->add_option("--theta", o->theta, "incidence angle in degrees (> 90: from inside)");
     sub->add_option("--phi", o->phi, "incidence azimuth in degrees");
@@ -106,6 +155,10 @@ Subcommand add_chi2_command(CLI::App& app) {
     sub->add_option("--significance", o->significance, "reject when p is below this")->check(CLI::Range(0.0, 1.0));
     sub->add_option("--json", o->json, "write the record as JSON");
     sub->add_option("--dump", o->dump, "write observed/expected/difference tables (EXR + PNG) to DIR");
+    add_plugin_option(sub, o->plugins);
+    sub->add_flag("--no-isolate", o->no_isolate, "with --plugin: test in this process (a crash then ends it)");
+    sub->add_option("--plugin-timeout", o->plugin_timeout, "with --plugin: seconds without output before the test is "
+                    "killed (default 600)")->check(CLI::PositiveNumber);
     return {sub, [o] { return run_chi2(*o); }};
 }
 

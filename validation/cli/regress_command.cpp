@@ -2,6 +2,7 @@
 
 #include "validation/cli/interrupt.h"
 #include "validation/cli/results_output.h"
+#include "validation/cli/plugin_option.h"
 #include "validation/regress/selection.h"
 
 #include <cstdio>
@@ -21,6 +22,7 @@ struct RegressArguments {
     bool update_references = false;
     bool quiet = false;
     ResultOutputs outputs;
+    std::vector<std::string> plugins;
 };
 
 // Renders go beside the JSON (so that a shard's JSON travels with them),
@@ -41,6 +43,7 @@ void print_case(const regress::CaseResult& c) {
 }
 
 int run_regress(const RegressArguments& args) {
+    load_plugins(args.plugins);
     const regress::Suite suite = regress::load_suite(args.suite);
     const std::vector<regress::SuiteCase> cases =
         regress::select_cases(suite, regress::parse_shard(args.shard), args.only);
@@ -81,6 +84,7 @@ Subcommand add_regress_command(CLI::App& app) {
     cmd->add_option("--renders", args->renders, "where the test renders go (default: beside --json, or in --report)");
     cmd->add_flag("--update-references", args->update_references,
                   "re-render the references of the selected cases (never done otherwise)");
+    add_plugin_option(cmd, args->plugins);
     cmd->add_flag("--quiet", args->quiet, "print only one line per case");
     add_output_options(*cmd, args->outputs);
     cmd->footer(

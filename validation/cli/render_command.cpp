@@ -10,6 +10,7 @@
 #include "validation/cli/error_log.h"
 #include "validation/cli/interrupt.h"
 #include "validation/cli/progress_display.h"
+#include "validation/cli/plugin_option.h"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -38,6 +39,7 @@ struct RenderArguments {
     std::optional<double> time;
     std::string reference;
     std::string error_log;
+    std::vector<std::string> plugins;
 };
 
 SceneDefines parse_defines(const std::vector<std::string>& defines) {
@@ -107,6 +109,7 @@ void write_outputs(const fs::path& exr, const RenderResult& result, const Render
 }
 
 int run_render(const RenderArguments& args) {
+    load_plugins(args.plugins);
     // The scene first: a bad one must not leave an output directory behind.
     std::unique_ptr<Scene> scene = load_scene(args.scene, parse_defines(args.defines));
     if (!args.integrator.empty()) scene->set_integrator(create_integrator(args.integrator));
@@ -148,6 +151,7 @@ Subcommand add_render_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "Output .exr path (default out/<scene-file-stem>.exr)");
     cmd->add_option("--spp", args->spp, "Samples per pixel (default: the scene's sampler sample_count)")
         ->check(CLI::Range(1u, 1u << 30));
+    add_plugin_option(cmd, args->plugins);
     cmd->add_option("--integrator", args->integrator,
                     fmt::format("Use this integrator instead of the scene's ({})", fmt::join(integrator_names(), ", ")));
     cmd->add_option("--threads", args->threads, "Worker threads; 0 uses all cores (the image does not depend on it)")

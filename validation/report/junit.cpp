@@ -55,7 +55,9 @@ std::string check_suite(const CheckResults& checks) {
     for (const CheckRecord& r : checks.records) {
         const std::string message =
             r.as_expected() ? "" : fmt::format("expected {}, {}: {}", r.expected, r.passed ? "passed" : "failed", r.reason);
-        cases += testcase("check." + r.kind, r.name, r.seconds, message.empty() ? "" : outcome("failure", message));
+        const std::string classname = r.plugin.empty() ? "check." + r.kind : "plugin." + r.kind;
+        const std::string name = r.plugin.empty() ? r.name : fmt::format("{} [{}]", r.name, r.plugin);
+        cases += testcase(classname, name, r.seconds, message.empty() ? "" : outcome("failure", message));
         seconds += r.seconds;
     }
     return fmt::format("  <testsuite name=\"check\" tests=\"{}\" failures=\"{}\" errors=\"0\" time=\"{:.3f}\">\n{}  </testsuite>\n",

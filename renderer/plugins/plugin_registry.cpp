@@ -1,0 +1,85 @@
+#include "renderer/plugins/plugin_registry.h"
+
+#include "renderer/bsdfs/catalog.h"
+#include "renderer/bsdfs/plugin_bsdf.h"
+
+#include <filesystem>
+#include <mutex>
+
+namespace wb {
+namespace {
+
+std::mutex registry_mutex;
+
+std::vector<std::shared_ptr<const PluginLibrary>>& libraries() {
+    static std::vector<std::shared_ptr<const PluginLibrary>> libs;
+    return libs;
+}
+
+std::string absolute_path(const std::string& path) {
+    std::error_code ec;
+    return std::filesystem::absolute(path, ec).lexically_normal().string();
+}
+
+BSDFCatalogEntry catalog_entry(const std::shared_ptr<const PluginLibrary>& lib, int index) {
+    const wb_bsdf_type& type = lib->table().bsdfs[index];
+    BSDFCatalogEntry e;
+    e.type = type.name;
+    e.description = type.description ? type.description : "";
+    e.plugin = lib->path();
+    e.declared = lib->bsdf_params(index);
+    for (const DeclaredParam& p : e.declared) e.defaults.push_back({p.name, p.default_value});
+    e.create = [lib, index](const SceneNode& node) -> std::unique_ptr<BSDF> {
+        return std::make_unique<PluginBSDF>(lib, index, node);
+    };
+    return e;
+}
+
+}  // namespace
+
+std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
+                                                 const std::function<bool(const std::string&)>& is_reserved_warp) {
+    const std::lock_guard lock(registry_mutex);
+    const std::string absolute = absolute_path(path);
+    for (const auto& lib : libraries())
+        if (lib->path() == absolute) return lib;
+    std::shared_ptr<const PluginLibrary> lib = PluginLibrary::load(absolute);
+    const wb_plugin& t = lib->table();
+    for (int i = 0; i < t.bsdf_count; ++i)
+        if (const BSDFCatalogEntry* other = find_bsdf_entry(t.bsdfs[i].name))
+            plugin_error(lib->path(), fmt::format("BSDF '{}' has the name of {}: expected a name of its own",
+                                                  t.bsdfs[i].name,
+                                                  other->plugin.empty() ? "a built-in BSDF"
+                                                                        : "a BSDF of " + other->plugin));
+    for (int i = 0; i < t.warp_count; ++i) {
+        bool taken = is_reserved_warp && is_reserved_warp(t.warps[i].name);
+        for (const auto& other : libraries())
+            for (int j = 0; j < other->table().warp_count; ++j)
+                taken |= std::string(other->table().warps[j].name) == t.warps[i].name;
+        if (taken)
+            plugin_error(lib->path(), fmt::format("warp '{}' has the name of a built-in or already loaded warp: "
+                                                  "expected a name of its own", t.warps[i].name));
+    }
+    for (int i = 0; i < t.bsdf_count; ++i) register_bsdf_entry(catalog_entry(lib, i));
+    libraries().push_back(lib);
+    return lib;
+}
+
+void unload_plugin(const std::string& path) {
+    const std::lock_guard lock(registry_mutex);
+    const std::string absolute = absolute_path(path);
+    auto& libs = libraries();
+    for (auto it = libs.begin(); it != libs.end(); ++it)
+        if ((*it)->path() == absolute) {
+            unregister_bsdf_entries_of(absolute);
+            libs.erase(it);
+            return;
+        }
+}
+
+std::vector<std::shared_ptr<const PluginLibrary>> loaded_plugins() {
+    const std::lock_guard lock(registry_mutex);
+    return libraries();
+}
+
+}  // namespace wb

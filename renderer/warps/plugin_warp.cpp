@@ -1,0 +1,36 @@
+#include "renderer/warps/plugin_warp.h"
+
+#include "renderer/plugins/plugin_registry.h"
+
+namespace wb {
+
+PluginWarp::PluginWarp(std::shared_ptr<const PluginLibrary> lib, int index, const Properties& props)
+    : lib_(std::move(lib)), type_(lib_->table().warps[index]) {
+    const std::vector<wb_param_value> values = read_param_values(lib_->warp_params(index), props);
+    object_ = create_plugin_object(type_.create, values, fmt::format("plugin warp '{}' ({})", type_.name, lib_->path()),
+                                   props.location());
+}
+
+PluginWarp::~PluginWarp() { type_.destroy(object_); }
+
+Vector3f PluginWarp::sample(const Point2f& u) const {
+    const wb_vec3 p = type_.sample(object_, u.x(), u.y());
+    return {p.x, p.y, p.z};
+}
+
+float PluginWarp::pdf(const Vector3f& p) const { return type_.pdf(object_, {p.x(), p.y(), p.z()}); }
+
+std::optional<Point2f> PluginWarp::inverse(const Vector3f& p) const {
+    float u1 = 0, u2 = 0;
+    if (!type_.inverse || !type_.inverse(object_, {p.x(), p.y(), p.z()}, &u1, &u2)) return std::nullopt;
+    return Point2f(u1, u2);
+}
+
+std::optional<PluginWarpRef> find_plugin_warp(const std::string& name) {
+    for (const auto& lib : loaded_plugins())
+        for (int i = 0; i < lib->table().warp_count; ++i)
+            if (name == lib->table().warps[i].name) return PluginWarpRef{lib, i};
+    return std::nullopt;
+}
+
+}  // namespace wb

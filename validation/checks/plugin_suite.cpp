@@ -1,0 +1,218 @@
+#include "validation/checks/plugin_suite.h"
+
+#include "renderer/plugins/plugin_registry.h"
+#include "validation/checks/bsdf_checks.h"
+#include "validation/checks/warp_checks.h"
+#include "validation/stats/special_functions.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <regex>
+
+namespace wb::checks {
+namespace {
+
+using Setting = std::map<std::string, std::string>;
+
+double monotonic_seconds() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Points of [min, max] for a float parameter: the ends, and between them
+// evenly spaced (in log space when logarithmic) interior points.
+std::vector<float> float_points(const DeclaredParam& p, SuiteLevel level) {
+    const int interior = level == SuiteLevel::Quick ? 0 : level == SuiteLevel::Full ? 3 : 1;
+    std::vector<float> points;
+    for (int i = 0; i <= interior + 1; ++i) {
+        const double t = double(i) / (interior + 1);
+        points.push_back(p.logarithmic ? float(p.min * std::pow(double(p.max) / p.min, t))
+                                       : float(p.min + (double(p.max) - p.min) * t));
+    }
+    return points;
+}
+
+std::string setting_label(const Setting& s) {
+    std::string label;
+    for (const auto& [k, v] : s) label += fmt::format(" {}={}", k, v);
+    return label;
+}
+
+std::vector<std::pair<std::string, std::string>> as_params(const Setting& s) { return {s.begin(), s.end()}; }
+
+CheckRecord plugin_failed_record(const std::string& name, const std::string& kind, const std::string& reason) {
+    CheckRecord r;
+    r.name = name;
+    r.kind = kind;
+    r.reason = reason;
+    return r;
+}
+
+CheckRecord plugin_outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o) {
+    CheckRecord r = plugin_failed_record(name, kind, o.reason);
+    r.passed = o.passed;
+    r.statistic = o.statistic;
+    r.samples = o.samples;
+    return r;
+}
+
+CheckRecord run_chi2_case(const std::string& name, const Chi2Case& c, const SuiteOptions& options, uint64_t seed,
+                          double significance) {
+    stats::Chi2Config config;
+    config.samples = suite_budget(options.level).chi2_samples;
+    config.res_x = c.res_x;
+    config.res_y = c.res_y;
+    config.seed = seed;
+    config.significance = significance;
+    return chi2_record(name, stats::chi2_test(c.sample, c.pdf, *c.domain, config));
+}
+
+void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, int index, const SuiteOptions& options) {
+    const wb_bsdf_type& type = lib.table().bsdfs[index];
+    const std::string name = type.name;
+    const bool transmissive = (type.flags & WB_BSDF_TRANSMISSIVE) != 0, dirac = (type.flags & WB_BSDF_DIRAC) != 0;
+    const SuiteBudget budget = suite_budget(options.level);
+    for (const Setting& s : declared_sweep(lib.bsdf_params(index), options.level)) {
+        for (float theta : chi2_thetas(transmissive)) {
+            const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
+            if (!dirac)
+                tasks.push_back({name, "bsdf " + config, true, [=](uint64_t seed, double significance) {
+                                     const Chi2Case c = make_bsdf_case(make_bsdf_setup(name, as_params(s)),
+                                                                       incident_direction(theta), seed);
+                                     return run_chi2_case("bsdf " + config, c, options, seed, significance);
+                                 }});
+            tasks.push_back({name, "consistency " + config, false, [=](uint64_t seed, double) {
+                                 return plugin_outcome_record("consistency " + config, "consistency",
+                                                       check_consistency(make_bsdf_setup(name, as_params(s)),
+                                                                         incident_direction(theta),
+                                                                         budget.consistency_samples, seed));
+                             }});
+        }
+        for (float theta : stability_thetas(transmissive)) {
+            const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
+            tasks.push_back({name, "stability " + config, false, [=](uint64_t seed, double) {
+                                 return plugin_outcome_record("stability " + config, "stability",
+                                                       check_stability(make_bsdf_setup(name, as_params(s)),
+                                                                       incident_direction(theta),
+                                                                       budget.stability_samples, seed));
+                             }});
+        }
+    }
+}
+
+void add_warp_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, int index, const SuiteOptions& options) {
+    const std::string name = lib.table().warps[index].name;
+    for (const Setting& s : declared_sweep(lib.warp_params(index), options.level)) {
+        const std::string record = "warp " + name + setting_label(s);
+        tasks.push_back({name, record, true, [=](uint64_t seed, double significance) {
+                             return run_chi2_case(record, make_warp_case(name, ParamList(s), 0, 0, seed), options, seed,
+                                                  significance);
+                         }});
+    }
+}
+
+}  // namespace
+
+std::string record_kind_of(const std::string& record_name) {
+    const std::string first = record_name.substr(0, record_name.find(' '));
+    return first == "bsdf" || first == "warp" ? "chi2" : first;
+}
+
+std::vector<Setting> declared_sweep(const std::vector<DeclaredParam>& params, SuiteLevel level) {
+    std::vector<Setting> out{{}};
+    for (const DeclaredParam& p : params) {
+        std::vector<std::string> values;
+        switch (p.kind) {
+            case DeclaredParam::Kind::Float:
+                for (float v : float_points(p, level)) values.push_back(fmt::format("{:g}", v));
+                break;
+            case DeclaredParam::Kind::Bool: values = {"true", "false"}; break;
+            case DeclaredParam::Kind::Choice: values = p.choices; break;
+            case DeclaredParam::Kind::Rgb: break;  // colours scale values; their default is checked
+        }
+        const std::string default_text = std::visit(
+            [](const auto& v) -> std::string {
+                using T = std::decay_t<decltype(v)>;
+                if constexpr (std::is_same_v<T, std::string>) return v;
+                else if constexpr (std::is_same_v<T, bool>) return v ? "true" : "false";
+                else if constexpr (std::is_same_v<T, float>) return fmt::format("{:g}", v);
+                else return "";
+            },
+            p.default_value);
+        // The all-defaults setting already covers the default of a bool or choice.
+        for (const std::string& v : values)
+            if (p.kind == DeclaredParam::Kind::Float || v != default_text) out.push_back({{p.name, v}});
+    }
+    return out;
+}
+
+void load_plugin_for_checks(const std::string& path) {
+    const std::vector<std::string> builtin = warp_names();
+    load_plugin(path, [&](const std::string& name) {
+        return std::find(builtin.begin(), builtin.end(), name) != builtin.end();
+    });
+}
+
+std::vector<PluginTask> plugin_tasks(const SuiteOptions& options) {
+    load_plugin_for_checks(options.plugin);
+    std::shared_ptr<const PluginLibrary> lib = load_plugin(options.plugin);
+    std::vector<PluginTask> tasks;
+    for (int i = 0; i < lib->table().bsdf_count; ++i) add_bsdf_tasks(tasks, *lib, i, options);
+    for (int i = 0; i < lib->table().warp_count; ++i) add_warp_tasks(tasks, *lib, i, options);
+    return tasks;
+}
+
+std::vector<PluginTask> filter_tasks(std::vector<PluginTask> tasks, const std::string& only) {
+    if (only.empty()) return tasks;
+    std::regex pattern;
+    try {
+        pattern = std::regex(only);
+    } catch (const std::regex_error& e) {
+        throw InputError(fmt::format("--only '{}': not a regular expression ({})", only, e.what()));
+    }
+    std::erase_if(tasks, [&](const PluginTask& t) { return !std::regex_search(t.name, pattern); });
+    return tasks;
+}
+
+double plugin_significance(const std::vector<PluginTask>& tasks, const SuiteOptions& options) {
+    const auto statistical = std::count_if(tasks.begin(), tasks.end(), [](const PluginTask& t) { return t.statistical; });
+    return stats::sidak_significance(options.significance, double(std::max<std::ptrdiff_t>(statistical, 1)));
+}
+
+std::vector<CheckRecord> run_plugin_tasks(const std::vector<PluginTask>& tasks, const SuiteOptions& options,
+                                          double significance, const std::function<void(const std::string&)>& on_start) {
+    const std::string library = load_plugin(options.plugin)->path();
+    std::vector<CheckRecord> records;
+    for (const PluginTask& t : tasks) {
+        if (on_start) on_start(t.name);
+        const double t0 = monotonic_seconds();
+        CheckRecord r;
+        try {
+            r = t.run(test_seed(options.seed, t.name), significance);
+        } catch (const std::exception& e) {
+            r = plugin_failed_record(t.name, record_kind_of(t.name), fmt::format("could not run: {}", e.what()));
+        }
+        r.seconds = monotonic_seconds() - t0;
+        r.plugin = library;
+        if (options.on_record) options.on_record(r);
+        records.push_back(std::move(r));
+    }
+    return records;
+}
+
+SuiteResult run_plugin_suite(const SuiteOptions& options) {
+    const double start = monotonic_seconds();
+    const std::vector<PluginTask> tasks = filter_tasks(plugin_tasks(options), options.only);
+    const double significance = plugin_significance(tasks, options);
+    SuiteResult result;
+    result.records = run_plugin_tasks(tasks, options, significance);
+    result.summary = summarize(result.records);
+    result.summary.seconds = monotonic_seconds() - start;
+    result.summary.per_test_significance = significance;
+    result.summary.seed = options.seed;
+    return result;
+}
+
+}  // namespace wb::checks

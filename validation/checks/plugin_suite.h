@@ -1,0 +1,59 @@
+// The suite of `warpbench check --plugin LIB`: every BSDF and warp of one
+// plugin library over a sweep built from its declared parameters.
+//
+// The sweep varies one parameter at a time from the declared defaults: each
+// float at both ends of its range and between (geometrically when declared
+// logarithmic), each value of a bool or choice. BSDFs are checked at every
+// setting and incidence angle like built-ins (chi2 unless Dirac,
+// consistency, stability); warps by chi2.
+#pragma once
+
+#include "renderer/plugins/declared_param.h"
+#include "validation/checks/suite.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wb::checks {
+
+// The settings of the one-at-a-time sweep, the all-defaults one first (an
+// empty map); values as key=value text.
+std::vector<std::map<std::string, std::string>> declared_sweep(const std::vector<DeclaredParam>& params,
+                                                                 SuiteLevel level);
+
+// One record to produce: its name, the object it belongs to and how to run it.
+struct PluginTask {
+    std::string object;  // the BSDF or warp name
+    std::string name;
+    bool statistical = false;  // counts in the Sidak correction (chi2)
+    std::function<CheckRecord(uint64_t seed, double significance)> run;
+};
+
+// Every task of the suite of `options.plugin` (loaded first), in suite
+// order: the BSDFs in table order, then the warps.
+std::vector<PluginTask> plugin_tasks(const SuiteOptions& options);
+
+// Runs `tasks` one at a time; each task's exceptions become its failed
+// record. `on_start` (optional) is called with each task's name first.
+std::vector<CheckRecord> run_plugin_tasks(const std::vector<PluginTask>& tasks, const SuiteOptions& options,
+                                          double significance,
+                                          const std::function<void(const std::string&)>& on_start = {});
+
+// The Sidak-corrected per-test level of `tasks` for options.significance.
+double plugin_significance(const std::vector<PluginTask>& tasks, const SuiteOptions& options);
+
+// Keeps the tasks whose name matches `only` (everything when empty).
+std::vector<PluginTask> filter_tasks(std::vector<PluginTask> tasks, const std::string& only);
+
+// plugin_tasks + filter_tasks + run_plugin_tasks in this process.
+SuiteResult run_plugin_suite(const SuiteOptions& options);
+
+// The kind of a plugin record from its name: "bsdf ..." and "warp ..." are
+// chi2 records, "consistency ..." and "stability ..." their own kinds.
+std::string record_kind_of(const std::string& record_name);
+
+// Loads a plugin for the checks: its warps must not shadow built-in warps.
+void load_plugin_for_checks(const std::string& path);
+
+}  // namespace wb::checks

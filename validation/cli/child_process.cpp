@@ -1,0 +1,119 @@
+#include "validation/cli/child_process.h"
+
+#include "renderer/core/log.h"
+
+#include <fmt/format.h>
+#include <poll.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <chrono>
+#include <cstring>
+
+extern char** environ;
+
+namespace wb::cli {
+namespace {
+
+// Splits what arrives on a pipe into lines.
+struct LineBuffer {
+    std::string pending;
+    template <typename F>
+    void feed(const char* data, size_t n, F&& on_line) {
+        pending.append(data, n);
+        for (size_t nl; (nl = pending.find('\n')) != std::string::npos;) {
+            on_line(pending.substr(0, nl));
+            pending.erase(0, nl + 1);
+        }
+    }
+};
+
+constexpr size_t StderrTailBytes = 2000;
+
+}  // namespace
+
+std::string ChildOutcome::describe(double idle_timeout) const {
+    if (timed_out) return fmt::format("timed out: no progress for {:g} s, killed", idle_timeout);
+    if (signal != 0) {
+        const char* name = sigabbrev_np(signal);
+        return fmt::format("killed by signal {} (SIG{}{})", signal, name ? name : "?",
+                           signal == SIGABRT ? ": abort(), e.g. an uncaught C++ exception" : "");
+    }
+    return fmt::format("exited with status {}", exit_code);
+}
+
+ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
+                      const std::function<void(const std::string&)>& on_line) {
+    int out_pipe[2], err_pipe[2];
+    if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe() failed");
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
+    posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
+    for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) posix_spawn_file_actions_addclose(&actions, fd);
+
+    std::vector<std::string> storage{"/proc/self/exe"};
+    storage.insert(storage.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& s : storage) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(out_pipe[1]);
+    close(err_pipe[1]);
+    if (spawned != 0) {
+        close(out_pipe[0]);
+        close(err_pipe[0]);
+        throw std::runtime_error(fmt::format("cannot start a child process: {}", std::strerror(spawned)));
+    }
+
+    ChildOutcome outcome;
+    LineBuffer out, err;
+    std::array<pollfd, 2> fds{{{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}}};
+    using Clock = std::chrono::steady_clock;
+    auto last_progress = Clock::now();
+    int open_fds = 2;
+    while (open_fds > 0) {
+        const double idle = std::chrono::duration<double>(Clock::now() - last_progress).count();
+        if (idle >= idle_timeout) {
+            kill(pid, SIGKILL);
+            outcome.timed_out = true;
+            break;
+        }
+        const int wait_ms = int(std::min(1000.0, (idle_timeout - idle) * 1000) + 1);
+        if (poll(fds.data(), fds.size(), wait_ms) < 0 && errno != EINTR) break;
+        for (size_t i = 0; i < fds.size(); ++i) {
+            if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
+            char buffer[4096];
+            const ssize_t n = read(fds[i].fd, buffer, sizeof buffer);
+            if (n <= 0) {
+                close(fds[i].fd);
+                fds[i].fd = -1;
+                --open_fds;
+            } else if (i == 0) {
+                last_progress = Clock::now();
+                out.feed(buffer, size_t(n), on_line);
+            } else {
+                (void)write(STDERR_FILENO, buffer, size_t(n));
+                outcome.stderr_tail.append(buffer, size_t(n));
+                if (outcome.stderr_tail.size() > StderrTailBytes)
+                    outcome.stderr_tail.erase(0, outcome.stderr_tail.size() - StderrTailBytes);
+            }
+        }
+    }
+    for (pollfd& f : fds)
+        if (f.fd >= 0) close(f.fd);
+    int status = 0;
+    waitpid(pid, &status, 0);
+    if (!outcome.timed_out) {
+        if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
+        else if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
+    }
+    return outcome;
+}
+
+}  // namespace wb::cli

@@ -1,0 +1,113 @@
+#include "validation/cli/isolated_checks.h"
+
+#include "renderer/plugins/plugin_registry.h"
+#include "validation/checks/plugin_suite.h"
+#include "validation/cli/child_process.h"
+#include "validation/cli/command.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+
+namespace wb::cli {
+namespace {
+
+constexpr const char* StartTag = "start\t";
+constexpr const char* RecordTag = "record\t";
+
+const char* level_flag(checks::SuiteLevel level) {
+    return level == checks::SuiteLevel::Quick ? "--quick" : level == checks::SuiteLevel::Full ? "--full" : "";
+}
+
+std::vector<std::string> child_args(const checks::SuiteOptions& options, const std::string& object,
+                                    const std::string& resume_after) {
+    std::vector<std::string> args{"check", "--plugin", options.plugin, "--seed", std::to_string(options.seed),
+                                  "--significance", fmt::format("{:.17g}", options.significance),
+                                  "--child-object", object, "--child-resume-after", resume_after};
+    if (*level_flag(options.level)) args.emplace_back(level_flag(options.level));
+    if (!options.only.empty()) args.insert(args.end(), {"--only", options.only});
+    return args;
+}
+
+std::string last_line(const std::string& text) {
+    const size_t end = text.find_last_not_of('\n');
+    if (end == std::string::npos) return "";
+    const size_t start = text.find_last_of('\n', end);
+    return text.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+}
+
+}  // namespace
+
+checks::SuiteResult run_isolated_plugin_suite(const checks::SuiteOptions& options, double idle_timeout) {
+    const auto start = std::chrono::steady_clock::now();
+    const std::vector<checks::PluginTask> tasks = checks::filter_tasks(checks::plugin_tasks(options), options.only);
+    std::vector<std::string> objects;
+    for (const auto& t : tasks)
+        if (objects.empty() || objects.back() != t.object) objects.push_back(t.object);
+
+    checks::SuiteResult result;
+    auto emit = [&](checks::CheckRecord r) {
+        if (options.on_record) options.on_record(r);
+        result.records.push_back(std::move(r));
+    };
+    const std::string library = tasks.empty() ? options.plugin : load_plugin(options.plugin)->path();
+    for (const std::string& object : objects) {
+        std::string resume_after;
+        for (;;) {
+            std::string running;
+            const ChildOutcome outcome =
+                run_self(child_args(options, object, resume_after), idle_timeout, [&](const std::string& line) {
+                    if (line.rfind(StartTag, 0) == 0) {
+                        running = line.substr(std::strlen(StartTag));
+                    } else if (line.rfind(RecordTag, 0) == 0) {
+                        emit(checks::record_from_json(nlohmann::json::parse(line.substr(std::strlen(RecordTag)))));
+                        running.clear();
+                    }
+                });
+            if (outcome.clean()) break;
+            checks::CheckRecord r;
+            r.name = running.empty() ? fmt::format("{} (setup)", object) : running;
+            r.kind = running.empty() ? "crash" : checks::record_kind_of(running);
+            r.plugin = library;
+            const std::string tail = last_line(outcome.stderr_tail);
+            r.reason = fmt::format("the plugin's child process {} {}{}", outcome.describe(idle_timeout),
+                                   running.empty() ? "before its first record" : "in this configuration",
+                                   tail.empty() ? "" : "; its last error line: " + tail);
+            emit(std::move(r));
+            if (running.empty()) break;
+            resume_after = running;
+        }
+    }
+    result.summary = checks::summarize(result.records);
+    result.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    result.summary.per_test_significance = checks::plugin_significance(tasks, options);
+    result.summary.seed = options.seed;
+    return result;
+}
+
+int run_plugin_suite_child(const checks::SuiteOptions& options, const std::string& object,
+                           const std::string& resume_after) {
+    const std::vector<checks::PluginTask> all = checks::filter_tasks(checks::plugin_tasks(options), options.only);
+    const double significance = checks::plugin_significance(all, options);
+    std::vector<checks::PluginTask> mine;
+    bool resumed = resume_after.empty();
+    for (const auto& t : all) {
+        if (t.object != object) continue;
+        if (resumed) mine.push_back(t);
+        resumed |= t.name == resume_after;
+    }
+    checks::SuiteOptions child = options;
+    child.on_record = [](const checks::CheckRecord& r) {
+        std::fputs(fmt::format("{}{}\n", RecordTag, checks::to_json(r).dump()).c_str(), stdout);
+        std::fflush(stdout);
+    };
+    checks::run_plugin_tasks(mine, child, significance, [](const std::string& name) {
+        std::fputs(fmt::format("{}{}\n", StartTag, name).c_str(), stdout);
+        std::fflush(stdout);
+    });
+    return ExitOk;
+}
+
+}  // namespace wb::cli

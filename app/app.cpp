@@ -46,6 +46,8 @@ Application::Application(const GuiOptions& options) {
     workbench_.options = options;
     if (options.reset_settings) Settings::reset();
     if (!workbench_.unattended()) settings_.load();
+    // Plugins first: a bad one is an input error before any window opens.
+    workbench_.plugins = std::make_unique<PluginWatcher>(options.plugins);
 
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) throw NoDisplayError(glfw_error.empty() ? "cannot initialise GLFW" : glfw_error);
@@ -144,6 +146,9 @@ void Application::save_settings() {
 }
 
 void Application::draw_frame() {
+    // A rebuilt plugin is reloaded before the views look at the selection;
+    // the selection (names and parameters) is kept and every view recomputes.
+    if (workbench_.plugins->poll()) workbench_.selection.touch();
     for (auto& v : views_) v->update();
     const ImGuiViewport* viewport = ImGui::GetMainViewport();
     ImGui::SetNextWindowPos(viewport->WorkPos);
@@ -158,6 +163,9 @@ void Application::draw_frame() {
     ImGui::TextColored(ImVec4(0.55f, 0.8f, 1.0f, 1.0f), "Warpbench");
     ImGui::SameLine();
     ImGui::TextDisabled("— is my sampling code right?");
+    if (const std::string& status = workbench_.plugins->status(); !status.empty())
+        ImGui::TextColored(workbench_.plugins->failed() ? ImVec4(1.0f, 0.45f, 0.4f, 1.0f) : ImVec4(0.5f, 0.9f, 0.5f, 1.0f),
+                           "%s", status.c_str());
     ImGui::Separator();
     views_[static_cast<std::size_t>(active_view_)]->draw_sidebar();
     ImGui::EndChild();

@@ -9,6 +9,11 @@ namespace {
 // The parameters a warp reads, from the selection.
 std::vector<std::pair<std::string, std::string>> warp_params(const Selection& s) {
     std::vector<std::pair<std::string, std::string>> out;
+    if (const auto declared = declared_parameters(s)) {
+        for (const DeclaredParam& d : *declared)
+            if (auto it = s.extra.find(d.name); it != s.extra.end()) out.emplace_back(*it);
+        return out;
+    }
     const auto all = s.parameters();
     for (const auto& name : warp_parameters(s.name))
         if (auto it = all.find(name); it != all.end()) out.emplace_back(*it);

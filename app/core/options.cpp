@@ -56,6 +56,9 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
         ->check(CLI::Range(0.1, 600.0));
     app.add_option("--size", size, "Window size WIDTHxHEIGHT (default 1280x800)");
     app.add_flag("--reset-settings", o.reset_settings, "Forget saved settings and window layout");
+    app.add_option("--plugin", o.plugins,
+                   "Plugin library whose BSDFs and warps join every view; reloaded when the file is rebuilt "
+                   "(repeatable; docs/plugins.md)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

@@ -33,6 +33,7 @@ struct GuiOptions {
     int frames = 3;
     int width = 1280, height = 800;
     bool reset_settings = false;
+    std::vector<std::string> plugins;  // --plugin LIB (repeatable), watched and reloaded when rebuilt
 };
 
 // Parses argv; throws wb::InputError on bad input, or returns nullopt

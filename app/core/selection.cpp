@@ -1,6 +1,7 @@
 #include "app/core/selection.h"
 
 #include "app/core/settings.h"
+#include "app/core/subject.h"
 #include "renderer/core/log.h"
 
 #include <fmt/format.h>
@@ -50,6 +51,9 @@ void Selection::apply(const SelectionOptions& o) {
         else if (key == "sample_visible") sample_visible = value == "true" || value == "1";
         else extra[key] = value;
     }
+    // A plugin's controls read `extra` alone (its declared parameters).
+    if (declared_parameters(*this))
+        for (const auto& kv : o.params) extra[kv.substr(0, kv.find('='))] = kv.substr(kv.find('=') + 1);
     if (o.theta) theta = static_cast<float>(*o.theta);
     if (o.phi) phi = static_cast<float>(*o.phi);
     if (o.samples) samples = *o.samples;

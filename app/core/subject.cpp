@@ -3,6 +3,8 @@
 #include "renderer/bsdfs/catalog.h"
 #include "renderer/bsdfs/factory.h"
 #include "renderer/core/log.h"
+#include "renderer/plugins/plugin_registry.h"
+#include "renderer/warps/plugin_warp.h"
 #include "renderer/warps/warps.h"
 #include "renderer/warps/zoo/warp_zoo.h"
 #include "validation/checks/bsdf_checks.h"
@@ -106,6 +108,39 @@ private:
     WarpParameters params_;
 };
 
+// A plugin's warp; hemispheres are drawn on the sphere.
+class PluginWarpSubject final : public Subject {
+public:
+    explicit PluginWarpSubject(std::unique_ptr<PluginWarp> warp) : warp_(std::move(warp)) {}
+    SubjectDomain domain() const override {
+        switch (warp_->domain()) {
+            case WB_DOMAIN_SQUARE: return SubjectDomain::Square;
+            case WB_DOMAIN_SYMMETRIC_SQUARE: return SubjectDomain::SymmetricSquare;
+            case WB_DOMAIN_DISK: return SubjectDomain::Disk;
+            default: return SubjectDomain::Sphere;
+        }
+    }
+    SubjectPoint sample(float, const Point2f& u) const override {
+        const Vector3f p = warp_->sample(u);
+        return {p, 1.0f, p.allFinite()};
+    }
+    float value(const Vector3f& p) const override { return warp_->pdf(p); }
+    std::string description() const override {
+        return fmt::format("warp {} [plugin {}]", warp_->name(), warp_->library().name());
+    }
+
+private:
+    std::unique_ptr<PluginWarp> warp_;
+};
+
+// The values of `declared` parameters among the selection's extras.
+Properties properties_of(const std::map<std::string, std::string>& values, const std::vector<DeclaredParam>& declared) {
+    Properties props({"<gui>", 0});
+    for (const DeclaredParam& d : declared)
+        if (auto it = values.find(d.name); it != values.end()) props.set(d.name, parse_param_value(it->second));
+    return props;
+}
+
 class BSDFSubject final : public Subject {
 public:
     BSDFSubject(std::unique_ptr<BSDF> bsdf, const Vector3f& wi, float eta) : bsdf_(std::move(bsdf)), wi_(wi), eta_(eta) {}
@@ -136,10 +171,27 @@ private:
 std::vector<std::string> warp_names() {
     std::vector<std::string> names;
     for (const auto& w : warp_table()) names.emplace_back(w.name);
+    for (const auto& lib : loaded_plugins())
+        for (int i = 0; i < lib->table().warp_count; ++i) names.emplace_back(lib->table().warps[i].name);
     return names;
 }
 
+std::optional<std::vector<DeclaredParam>> declared_parameters(const Selection& s) {
+    if (s.is_bsdf) {
+        const auto entry = find_bsdf_entry(s.name);
+        if (entry && !entry->plugin.empty()) return entry->declared;
+    } else if (const auto warp = find_plugin_warp(s.name)) {
+        return warp->lib->warp_params(warp->index);
+    }
+    return std::nullopt;
+}
+
 std::vector<std::string> warp_parameters(const std::string& name) {
+    if (const auto warp = find_plugin_warp(name)) {
+        std::vector<std::string> names;
+        for (const DeclaredParam& p : warp->lib->warp_params(warp->index)) names.push_back(p.name);
+        return names;
+    }
     if (name.find("beckmann") != std::string::npos || name.find("ggx") != std::string::npos) {
         if (name.find("visible") != std::string::npos) return {"alpha", "incident"};
         return {"alpha"};
@@ -150,7 +202,8 @@ std::vector<std::string> warp_parameters(const std::string& name) {
 
 std::vector<BSDFName> bsdf_names() {
     std::vector<BSDFName> names;
-    for (const auto& e : bsdf_catalog()) {
+    for (const auto& entry : bsdf_catalog()) {
+        const BSDFCatalogEntry& e = *entry;
         BSDFName n{e.type, e.zoo ? e.bug : e.description, e.zoo, {}};
         for (const auto& p : e.defaults) n.parameters.push_back(p.name);
         names.push_back(std::move(n));
@@ -162,8 +215,14 @@ std::vector<BSDFName> bsdf_names() {
 // "unused property" warnings for the sliders of other types).
 std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection& s) {
     std::vector<std::pair<std::string, std::string>> out;
-    const BSDFCatalogEntry* entry = find_bsdf_entry(s.name);
+    const auto entry = find_bsdf_entry(s.name);
     if (!entry) return out;
+    if (!entry->plugin.empty()) {
+        // A plugin's controls are its declared parameters, kept in `extra`.
+        for (const DeclaredParam& d : entry->declared)
+            if (auto it = s.extra.find(d.name); it != s.extra.end()) out.emplace_back(it->first, it->second);
+        return out;
+    }
     const auto params = s.parameters();
     for (const auto& d : entry->defaults)
         if (auto it = params.find(d.name); it != params.end()) out.emplace_back(it->first, it->second);
@@ -188,6 +247,11 @@ std::unique_ptr<Subject> make_subject(const Selection& s) {
         params.wi = wi;
         if (auto it = s.extra.find("cos_theta_max"); it != s.extra.end()) params.cos_theta_max = std::stof(it->second);
         return std::make_unique<WarpSubject>(w, params);
+    }
+    if (const auto warp = find_plugin_warp(s.name)) {
+        const Properties props = properties_of(s.extra, warp->lib->warp_params(warp->index));
+        auto subject = std::make_unique<PluginWarpSubject>(std::make_unique<PluginWarp>(warp->lib, warp->index, props));
+        return subject;
     }
     std::string known;
     for (const auto& n : warp_names()) known += (known.empty() ? "" : ", ") + n;

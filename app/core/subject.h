@@ -7,6 +7,7 @@
 
 #include "app/core/selection.h"
 #include "renderer/bsdfs/bsdf.h"
+#include "renderer/plugins/declared_param.h"
 
 #include <memory>
 #include <optional>
@@ -41,7 +42,7 @@ public:
 // Throws wb::InputError for an unknown name or a bad parameter.
 std::unique_ptr<Subject> make_subject(const Selection& selection);
 
-// Names for the pickers.
+// Names for the pickers (built-ins, then the loaded plugins' warps).
 std::vector<std::string> warp_names();
 // What a warp reads: "alpha", "cos_theta_max", "incident".
 std::vector<std::string> warp_parameters(const std::string& name);
@@ -51,6 +52,10 @@ struct BSDFName {
     std::vector<std::string> parameters;  // those the type reads
 };
 std::vector<BSDFName> bsdf_names();
+
+// The declared parameters of a plugin's BSDF or warp (the selection panel
+// draws a control for each); nothing for built-ins.
+std::optional<std::vector<DeclaredParam>> declared_parameters(const Selection& selection);
 
 // The selection's parameters restricted to those the BSDF type reads (no
 // "unused property" warnings for the sliders of other types), plus extras.

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "app/core/options.h"
+#include "app/core/plugin_watcher.h"
 #include "app/core/selection.h"
 #include "app/gl/shader.h"
 
@@ -26,6 +27,9 @@ struct Programs {
 
 struct Workbench {
     GuiOptions options;
+    // The --plugin libraries, reloaded when rebuilt; its status line is shown
+    // under the title.
+    std::unique_ptr<PluginWatcher> plugins;
     Selection selection;
     Programs programs;
     std::function<void(const std::string&)> show_view;

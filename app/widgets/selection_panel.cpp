@@ -1,7 +1,9 @@
 #include "app/widgets/selection_panel.h"
 
 #include "app/core/subject.h"
+#include "renderer/bsdfs/catalog.h"
 
+#include <fmt/format.h>
 #include <imgui.h>
 
 #include <algorithm>
@@ -98,6 +100,58 @@ bool draw_parameters(Selection& s, const std::vector<std::string>& params) {
     return changed;
 }
 
+std::string text_of(const Properties::Value& v) {
+    if (const float* f = std::get_if<float>(&v)) return fmt::format("{:g}", *f);
+    if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+    if (const Color3f* c = std::get_if<Color3f>(&v)) return fmt::format("{:g},{:g},{:g}", c->x(), c->y(), c->z());
+    if (const std::string* str = std::get_if<std::string>(&v)) return *str;
+    return "";
+}
+
+// One control per declared parameter of a plugin's BSDF or warp, each value
+// kept as text in `values` (the declared default until it is changed).
+bool draw_declared_parameters(const std::vector<DeclaredParam>& params, std::map<std::string, std::string>& values) {
+    bool changed = false;
+    for (const DeclaredParam& p : params) {
+        std::string& text = values.try_emplace(p.name, text_of(p.default_value)).first->second;
+        const Properties::Value value = parse_param_value(text);
+        bool edited = false;
+        switch (p.kind) {
+            case DeclaredParam::Kind::Float: {
+                float f = std::holds_alternative<float>(value) ? std::get<float>(value) : std::get<float>(p.default_value);
+                edited = p.logarithmic ? log_slider(p.name.c_str(), &f, p.min, p.max)
+                                       : ImGui::SliderFloat(p.name.c_str(), &f, p.min, p.max, "%.4g");
+                if (edited) text = fmt::format("{:g}", std::clamp(f, p.min, p.max));
+                break;
+            }
+            case DeclaredParam::Kind::Bool: {
+                bool b = text == "true";
+                if ((edited = ImGui::Checkbox(p.name.c_str(), &b))) text = b ? "true" : "false";
+                break;
+            }
+            case DeclaredParam::Kind::Rgb: {
+                Color3f c = std::holds_alternative<Color3f>(value) ? std::get<Color3f>(value) : std::get<Color3f>(p.default_value);
+                if ((edited = ImGui::ColorEdit3(p.name.c_str(), c.data(), ImGuiColorEditFlags_Float)))
+                    text = text_of(c);
+                break;
+            }
+            case DeclaredParam::Kind::Choice:
+                if (ImGui::BeginCombo(p.name.c_str(), text.c_str())) {
+                    for (const std::string& choice : p.choices)
+                        if (ImGui::Selectable(choice.c_str(), choice == text)) {
+                            text = choice;
+                            edited = true;
+                        }
+                    ImGui::EndCombo();
+                }
+                break;
+        }
+        if (!p.description.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", p.description.c_str());
+        changed |= edited;
+    }
+    return changed;
+}
+
 }  // namespace
 
 bool log_slider(const char* label, float* value, float lo, float hi, const char* format) {
@@ -108,7 +162,13 @@ bool draw_selection_panel(Selection& s, const SelectionPanelOptions& options) {
     ImGui::PushItemWidth(-110);
     std::vector<std::string> params;
     bool changed = draw_picker(s, params);
-    changed |= draw_parameters(s, params);
+    if (const auto declared = declared_parameters(s)) {
+        changed |= draw_declared_parameters(*declared, s.extra);
+        // A plugin BSDF still takes the incident direction.
+        if (s.is_bsdf) changed |= draw_parameters(s, {"incident"});
+    } else {
+        changed |= draw_parameters(s, params);
+    }
     ImGui::Separator();
     if (options.show_samples) {
         int exponent = static_cast<int>(std::lround(std::log2(static_cast<double>(std::max<uint64_t>(s.samples, 1)))));

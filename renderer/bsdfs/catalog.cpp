@@ -10,6 +10,8 @@
 #include "renderer/bsdfs/zoo/zoo.h"
 
 #include <charconv>
+#include <mutex>
+#include <shared_mutex>
 
 namespace wb {
 namespace {
@@ -66,35 +68,47 @@ std::optional<float> parse_float(const std::string& text) {
     return value;
 }
 
-std::vector<BSDFCatalogEntry>& mutable_catalog() {
-    static std::vector<BSDFCatalogEntry> catalog = build_catalog();
+std::shared_mutex catalog_mutex;
+
+BSDFCatalog& mutable_catalog() {
+    static BSDFCatalog catalog = [] {
+        BSDFCatalog c;
+        for (BSDFCatalogEntry& e : build_catalog()) c.push_back(std::make_shared<const BSDFCatalogEntry>(std::move(e)));
+        return c;
+    }();
     return catalog;
 }
 
 }  // namespace
 
-const std::vector<BSDFCatalogEntry>& bsdf_catalog() { return mutable_catalog(); }
+BSDFCatalog bsdf_catalog() {
+    const std::shared_lock lock(catalog_mutex);
+    return mutable_catalog();
+}
+
+std::shared_ptr<const BSDFCatalogEntry> find_bsdf_entry(const std::string& type) {
+    const std::shared_lock lock(catalog_mutex);
+    for (const auto& e : mutable_catalog())
+        if (e->type == type) return e;
+    return nullptr;
+}
 
 void register_bsdf_entry(BSDFCatalogEntry entry) {
     if (find_bsdf_entry(entry.type)) throw InputError(fmt::format("bsdf type '{}' is registered twice", entry.type));
-    mutable_catalog().push_back(std::move(entry));
+    const std::unique_lock lock(catalog_mutex);
+    mutable_catalog().push_back(std::make_shared<const BSDFCatalogEntry>(std::move(entry)));
 }
 
 void unregister_bsdf_entries_of(const std::string& path) {
-    std::erase_if(mutable_catalog(), [&](const BSDFCatalogEntry& e) { return !e.plugin.empty() && e.plugin == path; });
-}
-
-const BSDFCatalogEntry* find_bsdf_entry(const std::string& type) {
-    for (const BSDFCatalogEntry& e : bsdf_catalog())
-        if (e.type == type) return &e;
-    return nullptr;
+    const std::unique_lock lock(catalog_mutex);
+    std::erase_if(mutable_catalog(), [&](const auto& e) { return !e->plugin.empty() && e->plugin == path; });
 }
 
 std::string known_bsdf_types() {
     std::string list;
-    for (const BSDFCatalogEntry& e : bsdf_catalog()) {
+    for (const auto& e : bsdf_catalog()) {
         if (!list.empty()) list += ", ";
-        list += e.type;
+        list += e->type;
     }
     return list;
 }
@@ -114,7 +128,7 @@ Properties::Value parse_param_value(const std::string& text) {
 }
 
 SceneNode make_bsdf_node(const std::string& type, const std::vector<std::pair<std::string, std::string>>& overrides) {
-    const BSDFCatalogEntry* entry = find_bsdf_entry(type);
+    const auto entry = find_bsdf_entry(type);
     if (!entry) throw InputError(fmt::format("unknown bsdf type '{}': expected one of {}", type, known_bsdf_types()));
     SceneNode node;
     node.category = "bsdf";

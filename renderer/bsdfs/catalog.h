@@ -41,16 +41,18 @@ struct BSDFCatalogEntry {
     float theta_deg = 30.0f;  // an incidence angle at which the bug shows
 };
 
-// Built-ins first, then the BSDFs of loaded plugins in load order.
-// Registering or unregistering invalidates references into it.
-const std::vector<BSDFCatalogEntry>& bsdf_catalog();
+// Built-ins first, then the BSDFs of loaded plugins in load order: a
+// snapshot, so that a plugin loaded or unloaded meanwhile (the GUI's live
+// reload) never invalidates what a caller holds.
+using BSDFCatalog = std::vector<std::shared_ptr<const BSDFCatalogEntry>>;
+BSDFCatalog bsdf_catalog();
+// nullptr when the type is unknown.
+std::shared_ptr<const BSDFCatalogEntry> find_bsdf_entry(const std::string& type);
 // Adds a plugin's BSDF (renderer/plugins/plugin_registry.cpp); its type
 // must be new.
 void register_bsdf_entry(BSDFCatalogEntry entry);
 // Removes the entries of the plugin loaded from `path`.
 void unregister_bsdf_entries_of(const std::string& path);
-// nullptr when the type is unknown.
-const BSDFCatalogEntry* find_bsdf_entry(const std::string& type);
 // Comma-separated list of the known type names (for error messages).
 std::string known_bsdf_types();
 

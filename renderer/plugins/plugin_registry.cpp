@@ -37,16 +37,20 @@ BSDFCatalogEntry catalog_entry(const std::shared_ptr<const PluginLibrary>& lib, 
 
 }  // namespace
 
-std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
-                                                 const std::function<bool(const std::string&)>& is_reserved_warp) {
-    const std::lock_guard lock(registry_mutex);
-    const std::string absolute = absolute_path(path);
+namespace {
+
+// Both take the registry lock.
+std::shared_ptr<const PluginLibrary> find_loaded(const std::string& absolute) {
     for (const auto& lib : libraries())
         if (lib->path() == absolute) return lib;
-    std::shared_ptr<const PluginLibrary> lib = PluginLibrary::load(absolute);
+    return nullptr;
+}
+
+void register_locked(std::shared_ptr<const PluginLibrary> lib,
+                     const std::function<bool(const std::string&)>& is_reserved_warp) {
     const wb_plugin& t = lib->table();
     for (int i = 0; i < t.bsdf_count; ++i)
-        if (const BSDFCatalogEntry* other = find_bsdf_entry(t.bsdfs[i].name))
+        if (const auto other = find_bsdf_entry(t.bsdfs[i].name))
             plugin_error(lib->path(), fmt::format("BSDF '{}' has the name of {}: expected a name of its own",
                                                   t.bsdfs[i].name,
                                                   other->plugin.empty() ? "a built-in BSDF"
@@ -61,8 +65,30 @@ std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
                                                   "expected a name of its own", t.warps[i].name));
     }
     for (int i = 0; i < t.bsdf_count; ++i) register_bsdf_entry(catalog_entry(lib, i));
-    libraries().push_back(lib);
+    libraries().push_back(std::move(lib));
+}
+
+}  // namespace
+
+std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
+                                                 const std::function<bool(const std::string&)>& is_reserved_warp) {
+    const std::lock_guard lock(registry_mutex);
+    const std::string absolute = absolute_path(path);
+    if (auto lib = find_loaded(absolute)) return lib;
+    std::shared_ptr<const PluginLibrary> lib = PluginLibrary::load(absolute);
+    register_locked(lib, is_reserved_warp);
     return lib;
+}
+
+void register_plugin(std::shared_ptr<const PluginLibrary> lib,
+                     const std::function<bool(const std::string&)>& is_reserved_warp) {
+    const std::lock_guard lock(registry_mutex);
+    register_locked(std::move(lib), is_reserved_warp);
+}
+
+std::shared_ptr<const PluginLibrary> loaded_plugin(const std::string& path) {
+    const std::lock_guard lock(registry_mutex);
+    return find_loaded(absolute_path(path));
 }
 
 void unload_plugin(const std::string& path) {

@@ -20,6 +20,14 @@ namespace wb {
 std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
                                                  const std::function<bool(const std::string&)>& is_reserved_warp = {});
 
+// Registers an already loaded library (the GUI's reload, which loads the
+// new build before it lets go of the old one); the same checks as load_plugin.
+void register_plugin(std::shared_ptr<const PluginLibrary> lib,
+                     const std::function<bool(const std::string&)>& is_reserved_warp = {});
+
+// The library loaded from `path`, if any.
+std::shared_ptr<const PluginLibrary> loaded_plugin(const std::string& path);
+
 // Forgets the library loaded from `path` and its catalogue entries (objects
 // already created keep their library alive). Nothing if none was loaded.
 void unload_plugin(const std::string& path);

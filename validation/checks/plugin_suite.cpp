@@ -148,12 +148,12 @@ std::vector<Setting> declared_sweep(const std::vector<DeclaredParam>& params, Su
     return out;
 }
 
-void load_plugin_for_checks(const std::string& path) {
+bool is_builtin_warp(const std::string& name) {
     const std::vector<std::string> builtin = warp_names();
-    load_plugin(path, [&](const std::string& name) {
-        return std::find(builtin.begin(), builtin.end(), name) != builtin.end();
-    });
+    return std::find(builtin.begin(), builtin.end(), name) != builtin.end();
 }
+
+void load_plugin_for_checks(const std::string& path) { load_plugin(path, is_builtin_warp); }
 
 std::vector<PluginTask> plugin_tasks(const SuiteOptions& options) {
     load_plugin_for_checks(options.plugin);

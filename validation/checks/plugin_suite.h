@@ -55,5 +55,7 @@ std::string record_kind_of(const std::string& record_name);
 
 // Loads a plugin for the checks: its warps must not shadow built-in warps.
 void load_plugin_for_checks(const std::string& path);
+// True for the names of the built-in warps (what a plugin's may not be called).
+bool is_builtin_warp(const std::string& name);
 
 }  // namespace wb::checks

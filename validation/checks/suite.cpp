@@ -200,7 +200,9 @@ SuiteResult run_suite(const SuiteOptions& options) {
     };
     std::vector<ZooCase> zoo;
     std::vector<BsdfConfiguration> consistency_configs, stability_configs;
-    for (const BSDFCatalogEntry& e : bsdf_catalog()) {
+    for (const auto& entry : bsdf_catalog()) {
+        const BSDFCatalogEntry& e = *entry;
+        if (!e.plugin.empty()) continue;  // plugins have their own suite (plugin_suite.h)
         const BsdfSetup probe = make_bsdf_setup(e.type, {});
         if (e.zoo) {
             ZooCase z{&e};

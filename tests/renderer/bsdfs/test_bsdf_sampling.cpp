@@ -95,7 +95,8 @@ TEST(BSDFSampling, HistogramsMatchPdf) {
 
 // The same coarse test already sees every zoo bug meant for chi2.
 TEST(BSDFSampling, HistogramsCatchTheChi2ZooBugs) {
-    for (const BSDFCatalogEntry& e : bsdf_catalog()) {
+    for (const auto& entry : bsdf_catalog()) {
+        const BSDFCatalogEntry& e = *entry;
         if (!e.zoo || e.caught_by != "chi2") continue;
         EXPECT_FALSE(fit(*create_bsdf(make_bsdf_node(e.type)), e.theta_deg).fits()) << e.type;
     }

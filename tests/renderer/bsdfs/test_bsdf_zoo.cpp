@@ -12,8 +12,8 @@ namespace {
 
 std::vector<const BSDFCatalogEntry*> zoo_entries() {
     std::vector<const BSDFCatalogEntry*> out;
-    for (const BSDFCatalogEntry& e : bsdf_catalog())
-        if (e.zoo) out.push_back(&e);
+    for (const auto& e : bsdf_catalog())
+        if (e->zoo) out.push_back(e.get());
     return out;
 }
 

@@ -6,7 +6,8 @@
 using namespace wb;
 
 TEST(BSDFFactory, CreatesEveryCatalogueEntryFromItsDefaults) {
-    for (const BSDFCatalogEntry& entry : bsdf_catalog()) {
+    for (const auto& entry_ptr : bsdf_catalog()) {
+        const BSDFCatalogEntry& entry = *entry_ptr;
         std::unique_ptr<BSDF> bsdf = create_bsdf(make_bsdf_node(entry.type));
         ASSERT_NE(bsdf, nullptr) << entry.type;
         EXPECT_FALSE(bsdf->to_string().empty());

@@ -50,6 +50,16 @@ void require_material_none(const Properties& props) {
         props.fail("material", fmt::format("conductor material '{}' is not supported: only material=\"none\" "
                                            "(a perfect reflector) is",
                                            material));
+    // Mitsuba's default conductor is eta 0, k 1 (F = 1, read from Mitsuba 3 by
+    // scripts/mitsuba-defaults); complex Fresnel with other values is not implemented.
+    for (const auto& [name, def] : {std::pair<const char*, float>{"eta", 0.0f}, {"k", 1.0f}}) {
+        if (!props.has(name)) continue;
+        const Color3f v = props.get_color(name);
+        if (!(v == def).all())
+            props.fail(name, fmt::format("conductor {} = ({}, {}, {}) is not supported: complex Fresnel is not "
+                                         "implemented, only the default eta 0, k 1 (a perfect reflector)",
+                                         name, v.x(), v.y(), v.z()));
+    }
 }
 
 }  // namespace wb

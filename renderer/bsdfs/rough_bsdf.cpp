@@ -5,8 +5,15 @@
 namespace wb {
 
 RoughBSDF::RoughBSDF(const SceneNode& node)
-    // Mitsuba's defaults: Beckmann, alpha 0.1, visible normals.
-    : dist_(read_distribution(node.props, MicrofacetType::Beckmann), read_alpha(node.props, 0.1f)),
+    // Mitsuba's defaults: Beckmann, alpha 0.1, visible normals. The Beckmann
+    // G1 of eval (and of the sample weight) is Walter et al. 2007's rational
+    // approximation (eq. 27), as in Mitsuba 3 (MicrofacetDistribution::smith_g1;
+    // tests/data/mitsuba-values.json: with the exact erf form eval was up to
+    // 8e-4 below Mitsuba's at alpha 0.1 and theta 80 deg). The visible-normal
+    // pdf keeps the exact G1 (MicrofacetDistribution::pdf_visible): it is the
+    // density of the exact visible normals that are sampled.
+    : dist_(read_distribution(node.props, MicrofacetType::Beckmann), read_alpha(node.props, 0.1f),
+            SmithG1::WalterRational),
       sample_visible_(node.props.get_bool("sample_visible", true)) {}
 
 Vector3f RoughBSDF::sample_normal(const Vector3f& wi, const Point2f& u) const {

@@ -38,6 +38,13 @@ std::vector<std::unique_ptr<Emitter>> create_emitters(const std::vector<std::uni
         emitters.push_back(std::make_unique<AreaEmitter>(*shape, shape->area_emitter()->radiance));
         shape->set_emitter(emitters.back().get());
     }
+    for (const auto& node : nodes) {
+        // Mitsuba's sampling_weight (default 1) is not implemented.
+        if (node->props.has("sampling_weight") && node->props.get_float("sampling_weight") != 1.0f)
+            node->props.fail("sampling_weight", fmt::format("sampling_weight = {} is not supported: emitters are "
+                                                            "chosen by the integrator's light_choice",
+                                                            node->props.get_float("sampling_weight")));
+    }
     for (const auto& node : nodes)
         if (node->type != "area") emitters.push_back(create_top_level(*node, scene_bbox));
     for (std::size_t i = 0; i < emitters.size(); ++i) emitters[i]->set_index(static_cast<uint32_t>(i));

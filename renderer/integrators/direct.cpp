@@ -24,6 +24,7 @@ public:
         const int64_t shading = sample_count(props, "shading_samples", 1);
         emitter_samples_ = sample_count(props, "emitter_samples", shading);
         bsdf_samples_ = sample_count(props, "bsdf_samples", shading);
+        refuse_hide_emitters(props);
     }
 
     void preprocess(const Scene& scene) override { lights_.preprocess(scene); }

@@ -50,6 +50,7 @@ public:
     PathIntegrator(const PathSettings& settings, const Properties& props) : s_(settings), lights_(props) {
         s_.max_depth = props.get_int("max_depth", settings.max_depth);
         s_.rr_depth = props.get_int("rr_depth", settings.rr_depth);
+        refuse_hide_emitters(props);
         if (s_.max_depth < -1 || s_.max_depth == 0)
             props.fail("max_depth", fmt::format("max_depth {} is invalid: expected -1 (unbounded) or at least 1", s_.max_depth));
         if (s_.rr_depth < 1)

@@ -8,7 +8,9 @@ namespace wb {
 
 struct PerspectiveParameters {
     Vector2i resolution{768, 576};
-    float fov_x_degrees = 39.5978f;  // horizontal: 2 atan(18 / 50), a 50 mm lens on 36 mm film
+    // Horizontal; camera.cpp derives Mitsuba's default from a 50 mm lens on a
+    // 36 x 24 mm film along the diagonal (38.1848 for 768 x 576).
+    float fov_x_degrees = 38.1848f;
     float near_clip = 1e-2f;
     float far_clip = 1e4f;
     Transform to_world;

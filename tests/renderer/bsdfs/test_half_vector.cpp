@@ -80,8 +80,11 @@ TEST(Fresnel, PairFormIsSymmetricAndMatchesSnell) {
         const float pair = fresnel_transmittance_pair(cos_i, snell.cos_theta_t, eta);
         EXPECT_NEAR(pair, 1 - snell.reflectance, 1e-6f) << cos_i;
         EXPECT_NEAR(fresnel_transmittance_pair(snell.cos_theta_t, cos_i, 1 / eta), pair, 1e-6f) << cos_i;
-        // Coming back from inside along the refracted direction: the same F.
-        EXPECT_NEAR(fresnel_dielectric(snell.cos_theta_t, eta).reflectance, snell.reflectance, 2e-6f) << cos_i;
+        // Coming back from inside along the refracted direction: the same F,
+        // up to the float rounding of cos_t itself, which moves F by 2.0e-6
+        // at cos_i 0.05 (F of the rounded cos_t, to 30 digits: 0.7521325 vs
+        // 0.7521305; fresnel_dielectric gives the former to 2e-8).
+        EXPECT_NEAR(fresnel_dielectric(snell.cos_theta_t, eta).reflectance, snell.reflectance, 3e-6f) << cos_i;
     }
 }
 

@@ -109,11 +109,14 @@ std::unique_ptr<Camera> create_perspective(const SceneNode& node) {
             node.props.fail("fov", fmt::format("fov {} is invalid: expected degrees strictly between 0 and 180", fov));
         axis = parse_fov_axis(node);
     } else {
-        if (node.props.has("fov_axis"))
+        if (node.props.has("fov_axis")) {
+            parse_fov_axis(node);  // an unknown axis is reported as such first
             node.props.fail("fov_axis", "fov_axis without fov: Mitsuba 3 measures the default field of view (from "
                                         "focal_length) along the film diagonal and refuses fov_axis here");
+        }
         const double focal_mm = read_focal_length(node);
-        // In double, rounded once: the same float as the text "46.793" Mitsuba's value prints to.
+        // In double, rounded once to float: the float of "46.793003", which
+        // tests/data/mitsuba-defaults.json gives for Mitsuba's default.
         fov = static_cast<float>(2.0 * std::atan(std::sqrt(36.0 * 36.0 + 24.0 * 24.0) / (2.0 * focal_mm)) * 180.0 / M_PI);
         axis = FovAxis::Diagonal;
     }

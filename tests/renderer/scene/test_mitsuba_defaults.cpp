@@ -260,6 +260,27 @@ TEST(MitsubaDefaults, EveryDefaultMatches) {
     for (const std::string& s : skipped) std::cout << "PENDING " << s << "\n";
 }
 
+// Mitsuba 3 refuses fov together with focal_length, and fov_axis without fov
+// (the default fov from focal_length is diagonal): so do we, at the line.
+TEST(MitsubaDefaults, FovRulesOfMitsubaAreErrors) {
+    const auto refused = [](const std::string& sensor_props, const std::string& substring) {
+        Parts p;
+        p.fov = "\n" + sensor_props;
+        const std::string path = (test::temp_dir() / "mitsuba-fov.xml").string();
+        test::expect_input_error([&] { Scene::build(*parse_scene_string(p.xml(), path)); }, substring, 5);
+    };
+    refused(R"(<float name="fov" value="40"/><string name="focal_length" value="35mm"/>)", "either fov or focal_length");
+    refused(R"(<string name="fov_axis" value="y"/>)", "fov_axis without fov");
+    refused(R"(<string name="focal_length" value="-3mm"/>)", "focal_length '-3mm' is invalid");
+    // A number is millimetres, as in Mitsuba.
+    Parts mm, number;
+    mm.fov = R"(<string name="focal_length" value="35mm"/>)";
+    number.fov = R"(<float name="focal_length" value="35"/>)";
+    const auto a = build(mm, "mm.xml"), b = build(number, "number.xml");
+    EXPECT_EQ(dynamic_cast<const PerspectiveCamera&>(a->camera()).fov_x_degrees(),
+              dynamic_cast<const PerspectiveCamera&>(b->camera()).fov_x_degrees());
+}
+
 // Where an unsupported element goes in a scene, on its own line.
 std::string scene_with_unsupported(const json& u, int& line) {
     const std::string cat = u.at("category"), plugin = u.at("plugin"), xml = u.at("xml");

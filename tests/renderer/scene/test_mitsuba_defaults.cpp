@@ -53,6 +53,8 @@ const std::map<std::string, std::string>& pending() {
         {"shape cube bsdf (with area emitter)", "the BSDF-less emitter default (issue 14): black diffuse"},
         {"emitter area radiance",
          "scene.cpp SceneBuilder::build_shape requires radiance; Mitsuba's default is 1"},
+        {"scene scene integrator",
+         "scene.cpp SceneBuilder::build_integrator defaults to path; Mitsuba (and Nori) refuse a scene without one"},
     };
     return p;
 }
@@ -222,6 +224,14 @@ std::string check_record(const json& r) {
             return {};
         }
         return "no object check for " + key(r);
+    }
+    if (type == "refuse") {
+        try {
+            build(parts_for(r, ""), "refuse.xml");
+        } catch (const InputError&) {
+            return {};
+        }
+        return "a scene without it was accepted; Mitsuba refuses it (" + r.at("read").get<std::string>() + ")";
     }
     if (type == "none") return {};
     return "unknown check " + type;

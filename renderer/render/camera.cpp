@@ -79,6 +79,22 @@ Vector2i read_film(const SceneNode& sensor, std::unique_ptr<ReconstructionFilter
     if (film.props.has("pixel_format") && film.props.get_string("pixel_format") != "rgb")
         film.props.fail("pixel_format", fmt::format("pixel_format '{}' is not supported: only 'rgb'",
                                                     film.props.get_string("pixel_format")));
+    // Output details that do not change the rendered values: OpenEXR is
+    // written with float32 channels, so Mitsuba's default float16 and float32
+    // are both accepted; other formats are refused.
+    if (film.props.has("file_format")) {
+        const std::string format = film.props.get_string("file_format");
+        if (format != "openexr" && format != "exr")
+            film.props.fail("file_format", fmt::format("file_format '{}' is not supported: only 'openexr'", format));
+    }
+    if (film.props.has("component_format")) {
+        const std::string format = film.props.get_string("component_format");
+        if (format != "float16" && format != "float32")
+            film.props.fail("component_format", fmt::format("component_format '{}' is not supported: only float16 "
+                                                            "or float32 (written as float32)", format));
+    }
+    if (film.props.get_bool("sample_border", false))
+        film.props.fail("sample_border", "sample_border = true is not supported (samples are taken inside the film)");
     const auto filters = film.children_of("rfilter");
     if (filters.size() > 1) filters[1]->fail("a film takes at most one rfilter");
     if (!filters.empty()) filter = create_filter(*filters[0]);

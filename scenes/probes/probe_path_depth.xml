@@ -10,8 +10,8 @@
 -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
-    <default name="width" value="48"/>
-    <default name="height" value="32"/>
+    <default name="width" value="32"/>
+    <default name="height" value="24"/>
 
     <integrator type="path"/>
 

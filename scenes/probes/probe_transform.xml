@@ -7,7 +7,8 @@
   ones (M = M_last ... M_first): scale then rotate gives a rotated slab,
   rotate then non-uniform scale a sheared one. The camera's lookat has a
   tilted up vector, one rectangle is placed by a row-major <matrix> with a
-  shear followed by a translate, and one is mirrored.
+  shear followed by a translate, and one is mirrored. The shapes sit at
+  different depths, so none of them overlap in a plane.
 -->
 <scene version="3.0.0">
     <default name="spp" value="64"/>
@@ -56,7 +57,7 @@
         <transform name="to_world">
             <rotate z="1" angle="45"/>
             <scale x="1.0" y="0.3"/>
-            <translate x="1.4" y="0.9" z="0"/>
+            <translate x="1.4" y="0.9" z="0.1"/>
         </transform>
         <ref id="black"/>
         <emitter type="area">
@@ -64,13 +65,14 @@
         </emitter>
     </shape>
 
-    <!-- a cube rotated about a skew axis (1, 2, 0.5) (the sign of the angle matters),
+    <!-- a cube rotated about the unit skew axis (1, 2, 0.5) / |(1, 2, 0.5)| (the sign
+         of the angle matters; probe_rotate_axis.xml has the axis unnormalised),
          then scaled and moved. -->
     <shape type="cube">
         <transform name="to_world">
-            <rotate value="1, 2, 0.5" angle="35"/>
+            <rotate value="0.43644, 0.87287, 0.21822" angle="35"/>
             <scale value="0.45"/>
-            <translate value="-1.3, -0.8, 0"/>
+            <translate value="-1.3, -0.8, -0.5"/>
         </transform>
         <ref id="black"/>
         <emitter type="area">
@@ -83,7 +85,7 @@
     <shape type="rectangle">
         <transform name="to_world">
             <matrix value="0.5 0.4 0 0  0 0.5 0 0  0 0 1 0  0 0 0 1"/>
-            <translate x="1.3" y="-0.8"/>
+            <translate x="1.3" y="-0.8" z="0.2"/>
         </transform>
         <ref id="black"/>
         <emitter type="area">
@@ -99,6 +101,7 @@
             <scale value="0.3"/>
             <translate x="0.9"/>
             <rotate z="1" angle="90"/>
+            <translate z="0.3"/>
         </transform>
         <ref id="black"/>
         <emitter type="area">
@@ -113,7 +116,7 @@
     <shape type="rectangle">
         <transform name="to_world">
             <scale x="-0.5" y="0.25"/>
-            <translate x="0.1" y="-1.2"/>
+            <translate x="0.1" y="-1.2" z="0.4"/>
         </transform>
         <ref id="black"/>
         <emitter type="area">

@@ -1,59 +1,9 @@
 #include "renderer/shapes/sphere.h"
 
+#include "renderer/shapes/user_geometry.h"
 #include "renderer/warps/warps.h"
 
 namespace wb {
-namespace {
-
-void sphere_bounds(const RTCBoundsFunctionArguments* args) {
-    const auto* sphere = static_cast<const Sphere*>(args->geometryUserPtr);
-    const BoundingBox3f box = sphere->bbox();
-    *args->bounds_o = RTCBounds{box.min.x(), box.min.y(), box.min.z(), 0.0f,
-                                box.max.x(), box.max.y(), box.max.z(), 0.0f};
-}
-
-Point3f ray_origin(RTCRayN* ray, unsigned n, unsigned i) {
-    return {RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i)};
-}
-Vector3f ray_direction(RTCRayN* ray, unsigned n, unsigned i) {
-    return {RTCRayN_dir_x(ray, n, i), RTCRayN_dir_y(ray, n, i), RTCRayN_dir_z(ray, n, i)};
-}
-
-void sphere_intersect(const RTCIntersectFunctionNArguments* args) {
-    const auto* sphere = static_cast<const Sphere*>(args->geometryUserPtr);
-    RTCRayN* ray = RTCRayHitN_RayN(args->rayhit, args->N);
-    RTCHitN* hit = RTCRayHitN_HitN(args->rayhit, args->N);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (!args->valid[i]) continue;
-        const Point3f o = ray_origin(ray, args->N, i);
-        const std::optional<float> t =
-            sphere->intersect(o, ray_direction(ray, args->N, i), RTCRayN_tnear(ray, args->N, i), RTCRayN_tfar(ray, args->N, i));
-        if (!t) continue;
-        // The geometric normal is recomputed by fill_intersection; Embree only
-        // needs the ids and the distance.
-        RTCRayN_tfar(ray, args->N, i) = *t;
-        RTCHitN_u(hit, args->N, i) = 0.0f;
-        RTCHitN_v(hit, args->N, i) = 0.0f;
-        RTCHitN_Ng_x(hit, args->N, i) = 0.0f;
-        RTCHitN_Ng_y(hit, args->N, i) = 0.0f;
-        RTCHitN_Ng_z(hit, args->N, i) = 1.0f;
-        RTCHitN_primID(hit, args->N, i) = args->primID;
-        RTCHitN_geomID(hit, args->N, i) = args->geomID;
-        RTCHitN_instID(hit, args->N, i, 0) = args->context->instID[0];
-    }
-}
-
-void sphere_occluded(const RTCOccludedFunctionNArguments* args) {
-    const auto* sphere = static_cast<const Sphere*>(args->geometryUserPtr);
-    for (unsigned i = 0; i < args->N; ++i) {
-        if (!args->valid[i]) continue;
-        if (sphere->intersect(ray_origin(args->ray, args->N, i), ray_direction(args->ray, args->N, i),
-                              RTCRayN_tnear(args->ray, args->N, i), RTCRayN_tfar(args->ray, args->N, i)))
-            RTCRayN_tfar(args->ray, args->N, i) = -Infinity;  // Embree's "occluded" mark
-    }
-}
-
-}  // namespace
 
 Sphere::Sphere(const Point3f& center, float radius, bool flip_normals)
     : center_(center), radius_(radius), flip_normals_(flip_normals) {}
@@ -96,16 +46,7 @@ PositionSample Sphere::sample_position(const Point2f& u) const {
     return surface_point(warp::square_to_uniform_sphere(u));
 }
 
-RTCGeometry Sphere::create_embree_geometry(RTCDevice device) const {
-    RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
-    rtcSetGeometryUserPrimitiveCount(geometry, 1);
-    rtcSetGeometryUserData(geometry, const_cast<Sphere*>(this));
-    rtcSetGeometryBoundsFunction(geometry, sphere_bounds, nullptr);
-    rtcSetGeometryIntersectFunction(geometry, sphere_intersect);
-    rtcSetGeometryOccludedFunction(geometry, sphere_occluded);
-    rtcCommitGeometry(geometry);
-    return geometry;
-}
+RTCGeometry Sphere::create_embree_geometry(RTCDevice device) const { return user_geometry::create(device, this); }
 
 void Sphere::fill_intersection(const Ray3f& ray, float t, uint32_t, const Point2f&, Intersection& its) const {
     const PositionSample s = surface_point(ray(t) - center_);

@@ -1,6 +1,7 @@
 // Ray intersection of every shape through Embree, and area sampling.
 #include "renderer/core/pcg32.h"
 #include "renderer/shapes/accel.h"
+#include "renderer/shapes/disk.h"
 #include "renderer/shapes/mesh.h"
 #include "renderer/shapes/obj.h"
 #include "renderer/shapes/primitives.h"
@@ -67,6 +68,71 @@ TEST(Sphere, AreaSamplingIsUniformOnTheSurface) {
     }
     // Uniform on the sphere: each coordinate has mean 0 and sd 2/sqrt(3).
     EXPECT_LT((mean / n).cwiseAbs().maxCoeff(), 0.05f);
+}
+
+TEST(Disk, IsTheUnitDiskInZ0FacingPlusZ) {
+    const Disk disk(Transform(), false);
+    EXPECT_NEAR(disk.area(), Pi, 1e-6f);
+    Intersection its;
+    ASSERT_TRUE(hit(disk, Ray3f({0.6f, -0.7f, 2}, {0, 0, -1}), its));  // r = 0.922
+    EXPECT_NEAR(its.t, 2.0f, 1e-6f);
+    EXPECT_LT((its.p - Vector3f(0.6f, -0.7f, 0)).norm(), 1e-6f);
+    EXPECT_LT((its.geometric.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_LT((its.shading.n - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_EQ(its.shape, &disk);
+    // Exactly round: inside the unit square's corner but outside the circle.
+    EXPECT_FALSE(hit(disk, Ray3f({0.72f, -0.72f, 2}, {0, 0, -1}), its));  // r = 1.018
+    // From below, parallel to the plane, and beyond tmax.
+    EXPECT_TRUE(hit(disk, Ray3f({0, 0, -1}, {0, 0, 1}), its));
+    EXPECT_FALSE(hit(disk, Ray3f({0, 0, 1}, {1, 0, 0}), its));
+    EXPECT_FALSE(hit(disk, Ray3f({0, 0, 2}, {0, 0, -1}, 1e-4f, 1.5f), its));
+    EXPECT_TRUE(Accel({&disk}).occluded(Ray3f({0.1f, 0.2f, 2}, {0, 0, -1})));
+    EXPECT_FALSE(Accel({&disk}).occluded(Ray3f({1.1f, 0, 2}, {0, 0, -1})));
+}
+
+TEST(Disk, NonUniformScaleGivesAnEllipseAndTheNormalFollowsTheInverseTranspose) {
+    // Semi-axes 2 (x) and 0.5 (y), tilted 30 degrees about x, moved up.
+    const Transform to_world =
+        Transform::scale({2, 0.5f, 1}).then(Transform::rotate({1, 0, 0}, 30)).then(Transform::translate({0, 1, 0}));
+    const Disk disk(to_world, false);
+    EXPECT_NEAR(disk.area(), Pi, 1e-5f);  // pi * 2 * 0.5
+    const Vector3f n(0, -std::sin(deg_to_rad(30.0f)), std::cos(deg_to_rad(30.0f)));
+    EXPECT_LT((disk.normal() - n).norm(), 1e-6f);
+    Intersection its;
+    const Point3f on_x = to_world.apply_point({0.95f, 0, 0}), off_y = to_world.apply_point({0, 1.05f, 0});
+    ASSERT_TRUE(hit(disk, Ray3f(on_x + 3.0f * n, -n), its));
+    EXPECT_NEAR(its.t, 3.0f, 1e-5f);
+    EXPECT_LT((its.p - on_x).norm(), 1e-5f);
+    EXPECT_FALSE(hit(disk, Ray3f(off_y + 3.0f * n, -n), its));
+    // The bounding box is tight: x reaches +-2, and the samples stay inside it.
+    EXPECT_NEAR(disk.bbox().max.x(), 2.0f, 1e-6f);
+    // A mirror does not turn the normal (Mitsuba's disk); flip_normals does.
+    EXPECT_LT((Disk(Transform::scale({-1, 1, 1}), false).normal() - Vector3f(0, 0, 1)).norm(), 1e-6f);
+    EXPECT_LT((Disk(Transform(), true).normal() - Vector3f(0, 0, -1)).norm(), 1e-6f);
+    ASSERT_TRUE(hit(Disk(Transform(), true), Ray3f({0, 0, 2}, {0, 0, -1}), its));
+    EXPECT_LT((its.shading.n - Vector3f(0, 0, -1)).norm(), 1e-6f);
+    EXPECT_THROW(Disk(Transform::scale({1, 0, 1}), false), std::invalid_argument);
+}
+
+TEST(Disk, AreaSamplingIsUniformOnTheEllipse) {
+    const Transform to_world = Transform::scale({2, 0.5f, 1}).then(Transform::rotate({0, 1, 0}, 40));
+    const Disk disk(to_world, false);
+    PCG32 rng;
+    const int n = 40000;
+    int inner = 0;
+    for (int i = 0; i < n; ++i) {
+        const PositionSample s = disk.sample_position({rng.next_float(), rng.next_float()});
+        const Point3f local = to_world.inverse().apply_point(s.p);
+        ASSERT_NEAR(local.z(), 0.0f, 1e-5f);
+        ASSERT_LE(local.head<2>().squaredNorm(), 1.0f + 1e-5f);
+        ASSERT_TRUE(((s.p - disk.bbox().min).array() >= -1e-5f).all() && ((disk.bbox().max - s.p).array() >= -1e-5f).all());
+        ASSERT_FLOAT_EQ(s.pdf, 1.0f / disk.area());
+        ASSERT_LT((s.n - disk.normal()).norm(), 1e-6f);
+        inner += local.head<2>().squaredNorm() < 0.25f;
+    }
+    // Uniform by area: the ellipse of half the semi-axes holds a quarter
+    // (binomial sd 0.0022).
+    EXPECT_NEAR(static_cast<double>(inner) / n, 0.25, 0.01);
 }
 
 TEST(Rectangle, IsTheUnitSquareInZ0FacingPlusZ) {

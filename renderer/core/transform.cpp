@@ -27,6 +27,16 @@ Transform Transform::rotate(const Vector3f& axis, float angle_degrees) {
     return Transform(m, m.transpose());
 }
 
+Transform Transform::rotate_unnormalized_axis(const Vector3f& a, float angle_degrees) {
+    const float theta = deg_to_rad(angle_degrees);
+    const float c = std::cos(theta), s = std::sin(theta);
+    Matrix3f cross;
+    cross << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    Matrix4f m = Matrix4f::Identity();
+    m.topLeftCorner<3, 3>() = c * Matrix3f::Identity() + (1.0f - c) * a * a.transpose() + s * cross;
+    return Transform(m);
+}
+
 Transform Transform::look_at(const Point3f& origin, const Point3f& target, const Vector3f& up) {
     const Vector3f dir = (target - origin).normalized();
     const Vector3f left = up.normalized().cross(dir).normalized();

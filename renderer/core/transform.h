@@ -18,6 +18,11 @@ public:
     static Transform translate(const Vector3f& t);
     static Transform scale(const Vector3f& s);
     static Transform rotate(const Vector3f& axis, float angle_degrees);
+    // Mitsuba 3's rotation (dr::rotate, as its <rotate> uses it): Rodrigues'
+    // c I + (1 - c) a a^T + s [a]x with the axis a exactly as given, *not*
+    // normalised, so a non-unit axis also scales and shears. Equal to
+    // rotate() for a unit axis. (Nori normalises: use rotate() there.)
+    static Transform rotate_unnormalized_axis(const Vector3f& axis, float angle_degrees);
     // Camera-style frame at `origin` looking at `target`: local +z maps to
     // the viewing direction, +y to (the orthogonalised) `up`, +x to up x dir.
     static Transform look_at(const Point3f& origin, const Point3f& target, const Vector3f& up);

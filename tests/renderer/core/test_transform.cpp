@@ -55,6 +55,21 @@ TEST(Transform, RotateNormalisesItsAxisAndIsRightHanded) {
     EXPECT_LT((Transform::rotate({1, 0, 0}, 90).apply_vector({0, 1, 0}) - Vector3f(0, 0, 1)).norm(), 1e-6f);
 }
 
+TEST(Transform, MitsubaRotationKeepsANonUnitAxisAsGiven) {
+    // Mitsuba 3.9.1's ScalarTransform4f().rotate([1, 2, 0.5], 35).matrix,
+    // printed by Mitsuba itself: not a rotation, since the axis is not a
+    // unit vector (scenes/probes/probe_rotate_axis.xml).
+    const Transform t = Transform::rotate_unnormalized_axis({1, 2, 0.5f}, 35);
+    expect_matrix_near(t.matrix(), rows({1.0f, 0.07490766f, 1.2375768f, 0, 0.6484841f, 1.5425439f, -0.3927285f, 0,
+                                         -1.056729f, 0.7544244f, 0.864364f, 0, 0, 0, 0, 1}),
+                       1e-5f);
+    expect_consistent_inverse(t);
+    // With a unit axis it is the ordinary rotation.
+    const Vector3f unit = Vector3f(1, 2, 0.5f).normalized();
+    expect_matrix_near(Transform::rotate_unnormalized_axis(unit, 35).matrix(), Transform::rotate(unit, 35).matrix(),
+                       1e-6f);
+}
+
 TEST(Transform, LookAtMapsLocalAxesToCameraFrame) {
     // Camera at (0,0,5) looking at the origin with +y up: local +z is the
     // viewing direction (0,0,-1), +y stays up, +x = up x dir = (-1,0,0).

@@ -135,6 +135,13 @@ TEST(SceneBuild, RejectsBadShapes) {
                        "cannot open the mesh file", 12);
     expect_scene_error("skew.xml", scene_with("<shape type=\"sphere\"><transform name=\"to_world\">\n<scale x=\"2\"/></transform></shape>"),
                        "may only translate, rotate and scale uniformly", 11);
+    // Mitsuba only warns and keeps the first stretch factor as the radius
+    // (measured with Mitsuba 3.9.1): we refuse, and say what Mitsuba does.
+    expect_scene_error("skewy.xml", scene_with("<shape type=\"sphere\"><float name=\"radius\" value=\"0.5\"/>"
+                                               "<transform name=\"to_world\">\n<scale y=\"3\"/></transform></shape>"),
+                       "a sphere's to_world may only translate, rotate and scale uniformly (this one scales its axes "
+                       "by 0.5, 1.5, 0.5); Mitsuba 3 would warn and render a sphere of radius 0.5 instead of an "
+                       "ellipsoid", 11);
     expect_scene_error("twobsdf.xml", scene_with("<shape type=\"cube\"><bsdf type=\"diffuse\"/>\n<bsdf type=\"diffuse\"/></shape>"),
                        "a second bsdf", 12);
     expect_scene_error("badbsdf.xml", scene_with("<shape type=\"cube\">\n<bsdf type=\"velvet\"/></shape>"),

@@ -24,7 +24,7 @@ const Grammar& mitsuba_grammar() {
                          {"sampler", {"independent"}},
                          {"film", {"hdrfilm"}},
                          {"rfilter", {"box", "tent", "gaussian", "mitchell"}},
-                         {"shape", {"obj", "rectangle", "cube", "sphere"}},
+                         {"shape", {"obj", "rectangle", "cube", "sphere", "disk"}},
                          {"emitter", {"area", "point", "constant"}},
                          {"bsdf", {}}},
         .children = {{"scene", {"integrator", "sensor", "shape", "bsdf", "emitter"}},
@@ -99,7 +99,8 @@ private:
             if (tag == "default") {
                 if (parent.category != "scene") doc_.fail(child, "<default> belongs directly inside <scene>");
             } else if (const auto kind = grammar.property_kind(tag)) {
-                parent.props.set(doc_.required_attribute(child, "name"), parse_property_value(doc_, child, *kind),
+                parent.props.set(doc_.required_attribute(child, "name"),
+                                 parse_property_value(doc_, child, *kind, RotateAxis::AsWritten),
                                  doc_.where(child));
             } else if (tag == "plugin") {
                 parent.children.push_back(parse_plugin_element(doc_, child, parent.category));
@@ -127,6 +128,9 @@ private:
         node->name = xml.attribute("name").value();
         node->props.set_location(doc_.where(xml));
         parse_children(xml, *node);
+        // Mitsuba's area light has radiance 1 unless told otherwise.
+        if (category == "emitter" && node->type == "area" && !node->props.has("radiance"))
+            node->props.set("radiance", Color3f(Color3f::Ones()), node->location());
         if (category == "shape" && !has_bsdf_child(*node))
             default_bsdfs_.add_to(*node, has_emitter_child(*node) ? 0.0f : 0.5f);
         if (!node->id.empty() && !ids_.emplace(node->id, node).second)

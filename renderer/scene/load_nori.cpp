@@ -103,7 +103,8 @@ private:
             if (const auto kind = grammar.property_kind(child.name())) {
                 const std::string name = canonical_property_name(doc_.required_attribute(child, "name"));
                 SceneNode& owner = (film && (name == "width" || name == "height")) ? *film : *node;
-                owner.props.set(name, parse_property_value(doc_, child, *kind), doc_.where(child));
+                owner.props.set(name, parse_property_value(doc_, child, *kind, RotateAxis::Normalized),
+                                doc_.where(child));
             } else if (std::string_view(child.name()) == "plugin") {
                 node->children.push_back(parse_plugin_element(doc_, child, category));
             } else if (const auto child_category = grammar.category_of(child.name())) {
@@ -116,6 +117,9 @@ private:
         if (film) finish_camera(*node, std::move(film));
         if (category == "scene") move_sampler_into_sensor(*node);
         if (category == "sampler") set_default(*node, "sample_count", int64_t{1});
+        // Nori's Gaussian is cut at radius 2 whatever its stddev (GaussianFilter
+        // in rfilter.cpp); Mitsuba's at 4 stddev.
+        if (category == "rfilter" && type == "gaussian") set_default(*node, "radius", 2.0f);
         if (category == "shape" && !has_bsdf_child(*node)) default_bsdfs_.add_to(*node, 0.5f);
         return node;
     }
@@ -142,9 +146,16 @@ private:
     }
 
     // Nori declares the sampler beside the camera; the model nests it in the sensor.
+    // Without one, Nori makes an independent sampler of one sample per pixel
+    // (Scene::activate in Nori's scene.cpp).
     static void move_sampler_into_sensor(SceneNode& scene) {
         const auto sensors = scene.children_of("sensor");
         if (sensors.size() != 1) return;  // the builder reports a missing or second camera
+        if (scene.children_of("sampler").empty()) {
+            auto sampler = make_node("sampler", "independent", scene.location());
+            set_default(*sampler, "sample_count", int64_t{1});
+            sensors[0]->children.push_back(std::move(sampler));
+        }
         auto& kids = scene.children;
         for (auto it = kids.begin(); it != kids.end();) {
             if ((*it)->category == "sampler") {

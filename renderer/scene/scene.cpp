@@ -24,6 +24,7 @@ public:
         scene_.source_file_ = root.location().file;
         for (const auto& node : root.children_of("plugin")) load_plugin_of(*node);
         build_sensor(single_child(root, "sensor", true));
+        root_ = &root;
         build_integrator(single_child(root, "integrator", false));
         for (const auto& node : root.children) {
             if (node->category == "shape") build_shape(*node);
@@ -82,8 +83,9 @@ private:
         } else if (node) {
             scene_.integrator_ = create_integrator(*node);
         } else {
-            // Mitsuba's default integrator.
-            scene_.integrator_ = create_integrator(std::string("path"));
+            // Neither Mitsuba 3 ("No integrator specified!") nor Nori has a default.
+            root_->fail("the scene has no <integrator>: expected one (Mitsuba 3 and Nori have no default), or "
+                        "--integrator NAME");
         }
     }
 
@@ -146,6 +148,7 @@ private:
 
     Scene& scene_;
     const std::string& integrator_override_;
+    const SceneNode* root_ = nullptr;
     std::map<const SceneNode*, const BSDF*> built_bsdfs_;
     std::set<const SceneNode*> visited_, skipped_;
 };

@@ -36,13 +36,14 @@ Transform parse_scale(const XmlDocument& doc, const pugi::xml_node& node) {
     return Transform::scale(s);
 }
 
-Transform parse_rotate(const XmlDocument& doc, const pugi::xml_node& node) {
+Transform parse_rotate(const XmlDocument& doc, const pugi::xml_node& node, RotateAxis rotate_axis) {
     // Nori writes axis="x, y, z"; Mitsuba value="x, y, z" or x= y= z=.
     const pugi::xml_attribute axis_attr = node.attribute("axis");
     const Vector3f axis = axis_attr ? parse_vector3(doc, node, axis_attr.value()) : read_vector_attributes(doc, node, 0.0f);
     if (axis.norm() == 0.0f) doc.fail(node, "<rotate> needs a non-zero axis");
     const float angle = parse_float(doc, node, doc.required_attribute(node, "angle"));
-    return Transform::rotate(axis, angle);
+    return rotate_axis == RotateAxis::AsWritten ? Transform::rotate_unnormalized_axis(axis, angle)
+                                                : Transform::rotate(axis, angle);
 }
 
 Transform parse_lookat(const XmlDocument& doc, const pugi::xml_node& node) {
@@ -144,9 +145,10 @@ Vector3f read_vector_attributes(const XmlDocument& doc, const pugi::xml_node& no
     return v;
 }
 
-Properties::Value parse_property_value(const XmlDocument& doc, const pugi::xml_node& node, PropertyKind kind) {
+Properties::Value parse_property_value(const XmlDocument& doc, const pugi::xml_node& node, PropertyKind kind,
+                                       RotateAxis rotate_axis) {
     switch (kind) {
-        case PropertyKind::Transform: return parse_transform_block(doc, node);
+        case PropertyKind::Transform: return parse_transform_block(doc, node, rotate_axis);
         case PropertyKind::Point:
         case PropertyKind::Vector: return read_vector_attributes(doc, node, 0.0f);
         default: break;
@@ -161,15 +163,18 @@ Properties::Value parse_property_value(const XmlDocument& doc, const pugi::xml_n
     }
 }
 
-Transform parse_transform_block(const XmlDocument& doc, const pugi::xml_node& node) {
+Transform parse_transform_block(const XmlDocument& doc, const pugi::xml_node& node, RotateAxis rotate_axis) {
     using Parser = Transform (*)(const XmlDocument&, const pugi::xml_node&);
     static const std::pair<const char*, Parser> parsers[] = {
-        {"translate", parse_translate}, {"scale", parse_scale},   {"rotate", parse_rotate},
-        {"lookat", parse_lookat},       {"matrix", parse_matrix},
+        {"translate", parse_translate}, {"scale", parse_scale}, {"lookat", parse_lookat}, {"matrix", parse_matrix},
     };
     Transform result;
     for (const pugi::xml_node& element : node.children()) {
         if (element.type() != pugi::node_element) continue;
+        if (std::strcmp(element.name(), "rotate") == 0) {
+            result = result.then(parse_rotate(doc, element, rotate_axis));
+            continue;
+        }
         Parser parser = nullptr;
         for (const auto& [name, p] : parsers)
             if (std::strcmp(element.name(), name) == 0) parser = p;

@@ -24,12 +24,17 @@ Vector3f read_vector_attributes(const XmlDocument& doc, const pugi::xml_node& no
 
 enum class PropertyKind { Boolean, Integer, Float, String, Color, Point, Vector, Transform };
 
+// How <rotate> reads its axis: Nori normalises it; Mitsuba 3 uses it as
+// written, so that a non-unit axis also scales (Transform::rotate_unnormalized_axis).
+enum class RotateAxis { Normalized, AsWritten };
+
 // The value of a property element of the given kind (its `value` attribute,
 // or its children for a transform).
-Properties::Value parse_property_value(const XmlDocument& doc, const pugi::xml_node& node, PropertyKind kind);
+Properties::Value parse_property_value(const XmlDocument& doc, const pugi::xml_node& node, PropertyKind kind,
+                                       RotateAxis rotate_axis);
 
 // A <transform> element: translate, scale, rotate, lookat and matrix
 // children, each applied after the previous ones (Mitsuba and Nori order).
-Transform parse_transform_block(const XmlDocument& doc, const pugi::xml_node& node);
+Transform parse_transform_block(const XmlDocument& doc, const pugi::xml_node& node, RotateAxis rotate_axis);
 
 }  // namespace wb

@@ -75,7 +75,7 @@ inline const std::vector<SceneCase>& scene_cases() {
         // Unknown tags and plugins.
         {"unknown_tag", mitsuba_scene("<medium type=\"fog\"/>"), "<medium>", 8},
         {"nori_unknown_tag", nori_scene("<medium type=\"fog\"/>"), "<medium>", 7},
-        {"unknown_shape", mitsuba_scene("<shape type=\"disk\"/>"), "unknown <shape> type 'disk'", 8},
+        {"unknown_shape", mitsuba_scene("<shape type=\"cylinder\"/>"), "unknown <shape> type 'cylinder'", 8},
         {"unknown_bsdf", mitsuba_scene(sphere_with("<bsdf type=\"velvet\"/>")), "unknown bsdf type 'velvet'", 9},
         {"nori_unknown_bsdf", nori_scene("<mesh type=\"obj\"><string name=\"filename\" value=\"quad.obj\"/>\n<bsdf type=\"velvet\"/></mesh>"),
          "unknown bsdf type 'velvet'", 8, {{"quad.obj", "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nf 1 2 3\n"}}},

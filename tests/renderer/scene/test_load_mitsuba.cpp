@@ -183,8 +183,9 @@ TEST(LoadMitsuba, RejectsMalformedXmlWithItsLine) {
 TEST(LoadMitsuba, RejectsUnknownTagsAndTypes) {
     expect_scene_error("tag.xml", mitsuba("<integrator type=\"depth\"/>\n<medium type=\"x\"/>"),
                        "unknown element <medium>", 3, SceneStage::Parse);
-    expect_scene_error("stype.xml", mitsuba("<shape type=\"disk\"/>"),
-                       "unknown <shape> type 'disk': expected obj, rectangle, cube or sphere", 2, SceneStage::Parse);
+    expect_scene_error("stype.xml", mitsuba("<shape type=\"cylinder\"/>"),
+                       "unknown <shape> type 'cylinder': expected obj, rectangle, cube, sphere or disk", 2,
+                       SceneStage::Parse);
     expect_scene_error("itype.xml", mitsuba("<integrator type=\"bdpt\"/>"),
                        "unknown <integrator> type 'bdpt'", 2, SceneStage::Parse);
     expect_scene_error("spectrum.xml", mitsuba("<shape type=\"cube\">\n<spectrum name=\"x\" value=\"1\"/>\n</shape>"),

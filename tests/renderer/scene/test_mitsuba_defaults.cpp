@@ -42,23 +42,6 @@ std::string key(const json& r) {
                        r.at("parameter").is_null() ? std::string("(plugin)") : r.at("parameter").get<std::string>());
 }
 
-// Defaults whose fix is in files this test's owner may not change
-// (renderer/scene/scene.cpp and the loaders): checked, and reported as
-// skipped while they still differ. Remove an entry once its fix is merged
-// (the check passes already then).
-const std::map<std::string, std::string>& pending() {
-    static const std::map<std::string, std::string> p = {
-        {"shape sphere bsdf (with area emitter)", "the BSDF-less emitter default (issue 14): black diffuse"},
-        {"shape rectangle bsdf (with area emitter)", "the BSDF-less emitter default (issue 14): black diffuse"},
-        {"shape cube bsdf (with area emitter)", "the BSDF-less emitter default (issue 14): black diffuse"},
-        {"emitter area radiance",
-         "scene.cpp SceneBuilder::build_shape requires radiance; Mitsuba's default is 1"},
-        {"scene scene integrator",
-         "scene.cpp SceneBuilder::build_integrator defaults to path; Mitsuba (and Nori) refuse a scene without one"},
-    };
-    return p;
-}
-
 // The parts of a test scene; each record replaces the part it is about.
 struct Parts {
     std::string integrator = R"(<integrator type="path"/>)";
@@ -245,7 +228,6 @@ TEST(MitsubaDefaults, TableIsFromMitsuba3) {
 
 TEST(MitsubaDefaults, EveryDefaultMatches) {
     WarningCapture quiet;  // unused-property warnings are not what is tested here
-    std::vector<std::string> skipped;
     size_t passed = 0;
     for (const json& r : table().at("defaults")) {
         std::string failure;
@@ -256,18 +238,12 @@ TEST(MitsubaDefaults, EveryDefaultMatches) {
         }
         if (failure.empty()) {
             ++passed;
-            if (pending().count(key(r))) std::cout << "pending entry '" << key(r) << "' passes now: remove it\n";
-            continue;
-        }
-        if (const auto it = pending().find(key(r)); it != pending().end()) {
-            skipped.push_back(key(r) + ": " + failure + " [needs: " + it->second + "]");
             continue;
         }
         ADD_FAILURE() << key(r) << " (Mitsuba: " << r.at("value").dump() << ", read by " << r.at("read").get<std::string>()
                       << "): " << failure;
     }
     std::cout << passed << " default records match Mitsuba 3\n";
-    for (const std::string& s : skipped) std::cout << "PENDING " << s << "\n";
 }
 
 // Mitsuba 3 refuses fov together with focal_length, and fov_axis without fov

@@ -150,8 +150,10 @@ TEST(SceneBuild, RejectsBadShapes) {
 }
 
 TEST(SceneBuild, RejectsBadEmitters) {
-    expect_scene_error("norad.xml", scene_with("<shape type=\"cube\">\n<emitter type=\"area\"/></shape>"),
-                       "missing required property 'radiance'", 12);
+    // Mitsuba's area light defaults to radiance 1 (tests/data/mitsuba-defaults.json); Nori's has none.
+    expect_scene_error("norad_nori.xml", "<scene>\n<camera type=\"perspective\"/>\n<integrator type=\"normals\"/>\n"
+                       "<mesh type=\"sphere\">\n<emitter type=\"area\"/></mesh>\n</scene>\n",
+                       "missing required property 'radiance'", 5);
     expect_scene_error("negrad.xml", scene_with("<shape type=\"cube\"><emitter type=\"area\">\n<rgb name=\"radiance\" value=\"1, -1, 1\"/></emitter></shape>"),
                        "emitter 'radiance' must be finite and non-negative", 12);
 }

@@ -54,6 +54,8 @@ add_subdirectory(validation)
 if(WARPBENCH_GUI)
   add_subdirectory(app)
 endif()
+# The plugin SDK (header + CMake package); after the executables, which it installs.
+add_subdirectory(sdk)
 
 if(WARPBENCH_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -40,6 +40,9 @@ if(TARGET warpbench-gui)
   endif()
 endif()
 
+# The plugin SDK: example plugins built out of tree, installed package, CLI on plugins.
+add_subdirectory(sdk)
+
 # The whole validation suite at its quick level (warps, BSDFs, bug zoo).
 add_test(NAME check_quick COMMAND warpbench check --quick --seed 1)
 

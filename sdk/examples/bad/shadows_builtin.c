@@ -1,0 +1,7 @@
+/* A BSDF named like a built-in ("diffuse"). */
+#include "lambert_base.h"
+
+static const wb_bsdf_type bsdfs[] = {BASE_BSDF("diffuse", "my own diffuse", base_sample)};
+static const wb_plugin plugin = {WB_PLUGIN_ABI_VERSION, "shadows_builtin", bsdfs, 1, NULL, 0};
+
+WB_PLUGIN_EXPORT const wb_plugin* warpbench_plugin(void) { return &plugin; }

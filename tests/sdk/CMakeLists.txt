@@ -1,0 +1,67 @@
+# The plugin SDK, tested the way a user uses it (docs/plugins.md):
+#   sdk_examples_build   configures and builds sdk/examples as a separate CMake
+#                        project against this build tree's package
+#                        (-DWarpbench_DIR=<build>/sdk), warnings as errors
+#   sdk_install_build    `cmake --install` into a fresh prefix, then builds
+#                        sdk/examples/ggx against the installed package
+#   sdk_<case>           plugin_cli_test.py <case>: the CLI on those libraries
+#                        (check, chi2, render; the bad, crashing and hanging
+#                        plugins), asserting exit codes, messages and records
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "python3 not found: the sdk tests are not run")
+  return()
+endif()
+
+set(examples ${CMAKE_CURRENT_BINARY_DIR}/examples)
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+set(installed_ggx ${CMAKE_CURRENT_BINARY_DIR}/installed-ggx)
+set(toolchain -DGENERATOR=${CMAKE_GENERATOR} -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+              -DC_COMPILER=${CMAKE_C_COMPILER} -DCXX_COMPILER=${CMAKE_CXX_COMPILER})
+
+add_test(NAME sdk_examples_build
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/sdk/examples -DBINARY=${examples} ${toolchain}
+          -DWarpbench_DIR=${PROJECT_BINARY_DIR}/sdk
+          "-DFLAGS=-Wall -Wextra -Wpedantic -Werror -Wno-unused-function -Wno-unused-const-variable"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_project.cmake)
+set_tests_properties(sdk_examples_build PROPERTIES FIXTURES_SETUP sdk_examples LABELS sdk TIMEOUT 300)
+
+# Installs everything (the executables too: run after a full build).
+add_test(NAME sdk_install_build
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR}/sdk/examples/ggx -DBINARY=${installed_ggx} ${toolchain}
+          -DPREFIX=${prefix} -DINSTALL_FROM=${PROJECT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_project.cmake)
+set_tests_properties(sdk_install_build PROPERTIES FIXTURES_SETUP sdk_installed LABELS sdk TIMEOUT 300
+                     RESOURCE_LOCK sdk_prefix)
+
+set(script ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli_test.py
+    --warpbench $<TARGET_FILE:warpbench> --examples ${examples} --source ${PROJECT_SOURCE_DIR}
+    --suffix ${CMAKE_SHARED_MODULE_SUFFIX})
+
+# Need no CLI: what the libraries export, and their tables read through ctypes.
+foreach(case exports abi_tables)
+  add_test(NAME sdk_${case} COMMAND ${script} ${case})
+  set_tests_properties(sdk_${case} PROPERTIES FIXTURES_REQUIRED sdk_examples LABELS sdk TIMEOUT 300
+                       SKIP_RETURN_CODE 77)
+endforeach()
+
+# The CLI on the plugins. The hanging plugin waits for the CLI's time limit.
+set(cli_cases
+  check_correct check_minimal check_only chi2_correct check_wrong chi2_wrong
+  bad_not_a_library bad_no_entry bad_wrong_abi bad_duplicate_name bad_shadows_builtin bad_no_default
+  bad_create_fails chi2_bad_plugin
+  crash_segfaults crash_aborts crash_throws crash_hangs bad_values
+  render_scene render_option)
+foreach(case ${cli_cases})
+  add_test(NAME sdk_${case} COMMAND ${script} ${case})
+  set_tests_properties(sdk_${case} PROPERTIES FIXTURES_REQUIRED sdk_examples LABELS sdk TIMEOUT 900
+                       SKIP_RETURN_CODE 77)
+endforeach()
+
+# The installed warpbench on the plugin built against the installed package.
+add_test(NAME sdk_installed_check
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli_test.py
+          --warpbench ${prefix}/bin/warpbench --examples ${installed_ggx} --source ${PROJECT_SOURCE_DIR}
+          --suffix ${CMAKE_SHARED_MODULE_SUFFIX} check_correct)
+set_tests_properties(sdk_installed_check PROPERTIES FIXTURES_REQUIRED sdk_installed LABELS sdk TIMEOUT 900
+                     RESOURCE_LOCK sdk_prefix)

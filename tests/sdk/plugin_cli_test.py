@@ -1,0 +1,527 @@
+#!/usr/bin/env python3
+"""The plugin SDK tested as a user meets it (run by ctest, tests/sdk/CMakeLists.txt).
+
+    plugin_cli_test.py --warpbench BIN --examples DIR [--source DIR] [--suffix .so] CASE
+
+DIR is the build directory of sdk/examples (or of one example). Each CASE is
+one ctest test; `--list` prints them. Exit 0 when the case passes, 1 when it
+fails (with what was expected and what came), 77 when it cannot run here.
+Standard library only.
+"""
+
+import argparse
+import ctypes
+import json
+import math
+import os
+import random
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+SKIP = 77
+CASES = {}
+
+
+def case(function):
+    CASES[function.__name__] = function
+    return function
+
+
+class Failure(Exception):
+    pass
+
+
+def expect(condition, message):
+    if not condition:
+        raise Failure(message)
+
+
+class Context:
+    def __init__(self, args):
+        self.warpbench = args.warpbench
+        self.examples = os.path.abspath(args.examples)
+        self.source = os.path.abspath(args.source) if args.source else None
+        self.suffix = args.suffix
+        self.tmp = tempfile.mkdtemp(prefix="warpbench-sdk-")
+
+    def plugin(self, name):
+        """The path of NAME.so, wherever the examples' build put it."""
+        for root, dirs, files in os.walk(self.examples):
+            dirs[:] = [d for d in dirs if d != "CMakeFiles"]
+            if name + self.suffix in files:
+                return os.path.join(root, name + self.suffix)
+        raise Failure(f"no {name}{self.suffix} under {self.examples} (did sdk_examples_build run?)")
+
+    def run(self, *args, cwd=None, timeout=1200):
+        command = [self.warpbench, *args]
+        print("$", " ".join(command), flush=True)
+        try:
+            p = subprocess.run(command, cwd=cwd, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired:
+            raise Failure(f"warpbench did not finish within {timeout} s: {' '.join(command)}")
+        output = p.stdout + p.stderr
+        tail = output if len(output) < 6000 else "...\n" + output[-6000:]
+        print(tail, flush=True)
+        expect(p.returncode >= 0, f"warpbench itself died of signal {-p.returncode}")
+        return p.returncode, output
+
+    def check(self, library, *extra, expected_rc):
+        """`check --plugin LIBRARY`; returns (records, output)."""
+        out = os.path.join(self.tmp, os.path.basename(library) + ".json")
+        if os.path.exists(out):
+            os.remove(out)
+        rc, output = self.run("check", "--plugin", library, "--quick", "--seed", "1", "--json", out, *extra)
+        expect(rc == expected_rc, f"check --plugin {library}: exit {rc}, expected {expected_rc}")
+        expect(os.path.exists(out), f"check --plugin {library} wrote no --json file")
+        with open(out) as f:
+            report = json.load(f)
+        records = report["records"]
+        expect(records, "the JSON has no records")
+        for r in records:
+            expect("plugin" in r, f"record '{r['name']}' is not marked with its plugin")
+            expect(same_file(r["plugin"], library), f"record '{r['name']}': plugin {r['plugin']}, expected {library}")
+        return records, output
+
+
+def same_file(a, b):
+    try:
+        return os.path.samefile(a, b)
+    except OSError:
+        return os.path.realpath(a) == os.path.realpath(b)
+
+
+def of(records, name, kind=None):
+    """Records of the object NAME (a whole word of the record name)."""
+    word = re.compile(r"(^|[\s/])" + re.escape(name) + r"($|\s)")
+    return [r for r in records if word.search(r["name"]) and (kind is None or r["kind"] == kind)]
+
+
+def describe(records):
+    return "\n".join(f"  {'pass' if r['passed'] else 'FAIL'} {r['kind']:<12} {r['name']}: {r.get('reason', '')}"
+                     for r in records)
+
+
+# ---- Correct plugins ------------------------------------------------------
+
+def expect_all_pass(ctx, library, objects):
+    records, _ = ctx.check(library, expected_rc=0)
+    failed = [r for r in records if not r["passed"]]
+    expect(not failed, "failed records:\n" + describe(failed))
+    for name, kinds in objects.items():
+        for kind in kinds:
+            expect(of(records, name, kind), f"no {kind} record of {name}; records:\n" + describe(records))
+    return records
+
+
+@case
+def check_correct(ctx):
+    """The GGX conductor and the warp pass every check, over the whole declared range of alpha."""
+    library = ctx.plugin("ggx")
+    junit = os.path.join(ctx.tmp, "ggx.xml")
+    records = expect_all_pass(ctx, library, {"ggx_conductor": ["chi2", "consistency", "stability"],
+                                             "polar_cosine_hemisphere": ["chi2"]})
+    names = " ".join(r["name"] for r in of(records, "ggx_conductor"))
+    for end in ("alpha=0.001", "alpha=1"):
+        expect(re.search(re.escape(end) + r"\b", names), f"the sweep does not reach {end}: {names}")
+    # Only the plugin's objects: no built-in.
+    others = [r for r in records if not (of([r], "ggx_conductor") or of([r], "polar_cosine_hemisphere"))]
+    expect(not others, "records of other objects:\n" + describe(others))
+    rc, _ = ctx.run("check", "--plugin", library, "--quick", "--seed", "1", "--junit", junit, "--only",
+                    "polar_cosine_hemisphere")
+    expect(rc == 0, f"check --junit: exit {rc}")
+    text = open(junit).read()
+    ET.fromstring(text)
+    expect(os.path.basename(library) in text, "the JUnit report does not name the plugin library")
+
+
+@case
+def check_minimal(ctx):
+    """docs/plugins.md's minimal plugin passes."""
+    expect_all_pass(ctx, ctx.plugin("my_lambert"), {"my_lambert": ["chi2", "consistency", "stability"]})
+
+
+@case
+def check_only(ctx):
+    """--only REGEX runs only the matching records."""
+    records, _ = ctx.check(ctx.plugin("ggx"), "--only", "^stability ", expected_rc=0)
+    expect(all(r["name"].startswith("stability ") for r in records), "--only let through:\n" + describe(records))
+
+
+@case
+def chi2_correct(ctx):
+    library = ctx.plugin("ggx")
+    out = os.path.join(ctx.tmp, "chi2.json")
+    rc, _ = ctx.run("chi2", "--plugin", library, "--bsdf", "ggx_conductor", "--param", "alpha=0.05", "--theta", "70",
+                    "--json", out)
+    expect(rc == 0, f"chi2 --bsdf ggx_conductor: exit {rc}")
+    with open(out) as f:
+        text = f.read()
+    expect("p_value" in text, "the chi2 JSON has no p_value")
+    rc, _ = ctx.run("chi2", "--plugin", library, "--warp", "polar_cosine_hemisphere")
+    expect(rc == 0, f"chi2 --warp polar_cosine_hemisphere: exit {rc}")
+
+
+# ---- Wrong plugins: each caught by the check meant to catch it -----------
+
+@case
+def check_wrong(ctx):
+    records, _ = ctx.check(ctx.plugin("wrong"), expected_rc=1)
+    for name, kind in (("lambert_pdf_missing_cosine", "chi2"), ("lambert_weight_missing_cosine", "consistency"),
+                       ("disk_linear_radius", "chi2")):
+        mine = of(records, name)
+        expect(mine, f"no record of {name}:\n" + describe(records))
+        expect(any(not r["passed"] for r in of(records, name, kind)),
+               f"{name} did not fail a {kind} record:\n" + describe(mine))
+
+
+@case
+def chi2_wrong(ctx):
+    library = ctx.plugin("wrong")
+    rc, _ = ctx.run("chi2", "--plugin", library, "--bsdf", "lambert_pdf_missing_cosine", "--theta", "30")
+    expect(rc == 1, f"chi2 --bsdf lambert_pdf_missing_cosine: exit {rc}, expected 1")
+    rc, _ = ctx.run("chi2", "--plugin", library, "--warp", "disk_linear_radius")
+    expect(rc == 1, f"chi2 --warp disk_linear_radius: exit {rc}, expected 1")
+
+
+# ---- Bad plugins: exit 2, the library's path and the reason --------------
+
+BAD = {
+    "not_a_library": [r"(?i)shared|ELF|dlopen|librar|load"],
+    "no_entry": [r"warpbench_plugin"],
+    "wrong_abi": [r"\b42\b", r"\b1\b", r"(?i)ABI|version"],
+    "duplicate_name": [r"\btwin\b", r"(?i)twice|duplicate|more than once|already|same name|two"],
+    "shadows_builtin": [r"\bdiffuse\b", r"(?i)built-?in|shadow|already"],
+    "no_default": [r"\broughness\b", r"(?i)default"],
+    "create_fails": [r"tables/fresnel\.bin"],
+}
+
+
+def expect_refused(ctx, name, command):
+    library = ctx.plugin(name)
+    rc, output = ctx.run(*command(library))
+    expect(rc == 2, f"{name}: exit {rc}, expected 2")
+    expect(library in output or os.path.realpath(library) in output, f"{name}: the message does not name {library}")
+    for pattern in BAD[name]:
+        expect(re.search(pattern, output), f"{name}: the message does not match /{pattern}/")
+
+
+def bad_case(name):
+    def run(ctx):
+        expect_refused(ctx, name, lambda library: ("check", "--plugin", library, "--quick"))
+    run.__name__ = "bad_" + name
+    run.__doc__ = f"check --plugin {name}.so exits 2 with the path and the reason"
+    return case(run)
+
+
+for _name in BAD:
+    bad_case(_name)
+
+
+@case
+def chi2_bad_plugin(ctx):
+    """chi2 refuses a bad plugin the same way."""
+    expect_refused(ctx, "wrong_abi", lambda library: ("chi2", "--plugin", library, "--bsdf", "future_lambert"))
+    expect_refused(ctx, "not_a_library", lambda library: ("chi2", "--plugin", library, "--bsdf", "diffuse"))
+
+
+# ---- Crashing and hanging plugins: the CLI survives, the record says why --
+
+LOW_ALPHA = r"alpha=(0\.001|1e-0?3)\b"
+
+
+def expect_isolated(ctx, library_name, bsdf, why):
+    records, _ = ctx.check(ctx.plugin(library_name), expected_rc=1)
+    mine = of(records, bsdf)
+    failed = [r for r in mine if not r["passed"]]
+    expect(failed, f"{bsdf}: no failed record:\n" + describe(mine))
+    expect(any(re.search(why, r.get("reason", "")) and re.search(LOW_ALPHA, r["name"] + " " + r.get("reason", ""))
+               for r in failed),
+           f"{bsdf}: no failed record whose reason matches /{why}/ and names the configuration (/{LOW_ALPHA}/):\n"
+           + describe(failed))
+    # The rest went on: the configurations that do not crash were run and pass.
+    expect(any(r["passed"] for r in mine), f"{bsdf}: no record passed (alpha >= 0.01 is fine):\n" + describe(mine))
+    wrongly = [r for r in failed if not re.search(LOW_ALPHA, r["name"] + " " + r.get("reason", ""))
+               and re.search(r"alpha=", r["name"])]
+    expect(not wrongly, f"{bsdf}: records without the crash failed:\n" + describe(wrongly))
+
+
+@case
+def crash_segfaults(ctx):
+    expect_isolated(ctx, "segfaults", "segfaulting_lambert", r"(?i)SIGSEGV|segmentation|signal 11")
+
+
+@case
+def crash_aborts(ctx):
+    expect_isolated(ctx, "aborts", "aborting_lambert", r"(?i)SIGABRT|abort|signal 6")
+
+
+@case
+def crash_throws(ctx):
+    expect_isolated(ctx, "throws", "throwing_lambert", r"(?i)exception|terminate|SIGABRT|alpha too small")
+
+
+@case
+def crash_hangs(ctx):
+    expect_isolated(ctx, "hangs", "hanging_lambert", r"(?i)time.?out|timed out|time limit|hang")
+
+
+@case
+def bad_values(ctx):
+    records, _ = ctx.check(ctx.plugin("bad_values"), expected_rc=1)
+    for bsdf, why in (("returns_nan", r"(?i)\bnan\b"),
+                      ("negative_pdf", r"(?i)pdf\S*\s*[=:]?\s*-\d|negative"),
+                      ("non_unit_wo", r"(?i)unit|normali[sz]|length|norm\b|\|wo\|")):
+        failed = [r for r in of(records, bsdf) if not r["passed"]]
+        expect(any(re.search(why, r.get("reason", "")) for r in failed),
+               f"{bsdf}: no failed record whose reason matches /{why}/:\n" + describe(of(records, bsdf)))
+
+
+# ---- Rendering: a white furnace whose walls are the plugin's Lambertian ---
+
+def furnace_scene(ctx, plugin_element):
+    if not ctx.source:
+        raise Failure("--source is needed for the render cases")
+    with open(os.path.join(ctx.source, "scenes", "furnace", "furnace_05.xml")) as f:
+        text = f.read()
+    bsdf = re.compile(r'<bsdf type="diffuse">.*?</bsdf>', re.S)
+    expect(bsdf.search(text), "scenes/furnace/furnace_05.xml has no diffuse BSDF to replace")
+    text = bsdf.sub('<bsdf type="my_lambert">\n            <float name="reflectance" value="0.5"/>\n        </bsdf>',
+                    text)
+    if plugin_element:
+        text = text.replace('<scene version="3.0.0">', '<scene version="3.0.0">\n    ' + plugin_element, 1)
+    return text
+
+
+def render_and_compare(ctx, scene_text, extra):
+    scene_dir = os.path.join(ctx.tmp, "scene")
+    os.makedirs(os.path.join(scene_dir, "plugins"), exist_ok=True)
+    shutil.copy(ctx.plugin("my_lambert"), os.path.join(scene_dir, "plugins"))
+    scene = os.path.join(scene_dir, "furnace_plugin.xml")
+    with open(scene, "w") as f:
+        f.write(scene_text)
+    elsewhere = os.path.join(ctx.tmp, "elsewhere")  # relative paths are the scene's, not the cwd's
+    os.makedirs(elsewhere, exist_ok=True)
+    image = os.path.join(ctx.tmp, "furnace_plugin.exr")
+    rc, _ = ctx.run("render", scene, "-o", image, "--variance", "--seed", "1", *extra, cwd=elsewhere)
+    expect(rc == 0, f"render: exit {rc}")
+    expect(os.path.exists(image), f"render wrote no {image}")
+    reference = os.path.join(ctx.source, "scenes", "furnace", "reference_05.exr")
+    rc, _ = ctx.run("diff", image, reference)
+    expect(rc in (0, 1), f"the furnace with the plugin's Lambertian differs from the reference (diff exit {rc})")
+
+
+@case
+def render_scene(ctx):
+    """<plugin filename="plugins/my_lambert.so"/> in the scene, relative to the scene file."""
+    render_and_compare(ctx, furnace_scene(ctx, f'<plugin filename="plugins/my_lambert{ctx.suffix}"/>'), [])
+
+
+@case
+def render_option(ctx):
+    """render SCENE --plugin LIB.so, the scene naming no plugin."""
+    render_and_compare(ctx, furnace_scene(ctx, None), ["--plugin", ctx.plugin("my_lambert")])
+
+
+# ---- Without the CLI -------------------------------------------------------
+
+@case
+def exports(ctx):
+    """Each plugin exports warpbench_plugin and nothing else (no_entry: nothing)."""
+    nm = shutil.which("nm")
+    if not nm:
+        print("nm not found")
+        return SKIP
+    harmless = {"_init", "_fini", "_edata", "_end", "__bss_start"}
+    for name in ("ggx", "my_lambert", "wrong", "no_entry", "segfaults", "throws", "bad_values"):
+        library = ctx.plugin(name)
+        out = subprocess.run([nm, "-D", "--defined-only", library], capture_output=True, text=True, check=True).stdout
+        symbols = {line.split()[-1] for line in out.splitlines() if line.strip()} - harmless
+        wanted = set() if name == "no_entry" else {"warpbench_plugin"}
+        expect(symbols == wanted, f"{library} exports {sorted(symbols)}, expected {sorted(wanted)}")
+
+
+# ctypes mirror of sdk/include/warpbench/plugin.h (ABI version 1).
+class Vec3(ctypes.Structure):
+    _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("z", ctypes.c_float)]
+
+
+class Rgb(ctypes.Structure):
+    _fields_ = [("r", ctypes.c_float), ("g", ctypes.c_float), ("b", ctypes.c_float)]
+
+
+class ParamValue(ctypes.Structure):
+    _fields_ = [("f", ctypes.c_float), ("b", ctypes.c_int), ("rgb", Rgb), ("choice", ctypes.c_int)]
+
+
+class Param(ctypes.Structure):
+    _fields_ = [("name", ctypes.c_char_p), ("description", ctypes.c_char_p), ("kind", ctypes.c_int),
+                ("has_default", ctypes.c_int), ("default_value", ParamValue), ("min", ctypes.c_float),
+                ("max", ctypes.c_float), ("flags", ctypes.c_uint), ("choices", ctypes.c_void_p),
+                ("choice_count", ctypes.c_int)]
+
+
+class BsdfSample(ctypes.Structure):
+    _fields_ = [("wo", Vec3), ("weight", Rgb), ("pdf", ctypes.c_float), ("eta", ctypes.c_float),
+                ("measure", ctypes.c_int)]
+
+
+CREATE = ctypes.CFUNCTYPE(ctypes.c_void_p, ctypes.POINTER(ParamValue), ctypes.c_char_p, ctypes.c_size_t)
+DESTROY = ctypes.CFUNCTYPE(None, ctypes.c_void_p)
+EVAL = ctypes.CFUNCTYPE(Rgb, ctypes.c_void_p, Vec3, Vec3, ctypes.c_int)
+PDF = ctypes.CFUNCTYPE(ctypes.c_float, ctypes.c_void_p, Vec3, Vec3, ctypes.c_int)
+SAMPLE = ctypes.CFUNCTYPE(BsdfSample, ctypes.c_void_p, Vec3, ctypes.c_float, ctypes.c_float, ctypes.c_float)
+SAMPLE_N = ctypes.CFUNCTYPE(None, ctypes.c_void_p, ctypes.c_size_t, ctypes.POINTER(Vec3), ctypes.POINTER(ctypes.c_float),
+                            ctypes.POINTER(ctypes.c_float), ctypes.POINTER(BsdfSample))
+WARP_SAMPLE = ctypes.CFUNCTYPE(Vec3, ctypes.c_void_p, ctypes.c_float, ctypes.c_float)
+WARP_PDF = ctypes.CFUNCTYPE(ctypes.c_float, ctypes.c_void_p, Vec3)
+WARP_INVERSE = ctypes.CFUNCTYPE(ctypes.c_int, ctypes.c_void_p, Vec3, ctypes.POINTER(ctypes.c_float),
+                                ctypes.POINTER(ctypes.c_float))
+
+
+class BsdfType(ctypes.Structure):
+    _fields_ = [("name", ctypes.c_char_p), ("description", ctypes.c_char_p), ("flags", ctypes.c_uint),
+                ("params", ctypes.POINTER(Param)), ("param_count", ctypes.c_int), ("create", CREATE),
+                ("destroy", DESTROY), ("eval", EVAL), ("pdf", PDF), ("sample", SAMPLE), ("sample_n", SAMPLE_N),
+                ("eval_n", ctypes.c_void_p), ("pdf_n", ctypes.c_void_p)]
+
+
+class WarpType(ctypes.Structure):
+    _fields_ = [("name", ctypes.c_char_p), ("description", ctypes.c_char_p), ("domain", ctypes.c_int),
+                ("params", ctypes.POINTER(Param)), ("param_count", ctypes.c_int), ("create", CREATE),
+                ("destroy", DESTROY), ("sample", WARP_SAMPLE), ("pdf", WARP_PDF), ("inverse", WARP_INVERSE),
+                ("sample_n", ctypes.c_void_p), ("pdf_n", ctypes.c_void_p)]
+
+
+class Plugin(ctypes.Structure):
+    _fields_ = [("abi_version", ctypes.c_uint32), ("name", ctypes.c_char_p), ("bsdfs", ctypes.POINTER(BsdfType)),
+                ("bsdf_count", ctypes.c_int), ("warps", ctypes.POINTER(WarpType)), ("warp_count", ctypes.c_int)]
+
+
+def header_abi_version(ctx):
+    if not ctx.source:
+        return 1
+    text = open(os.path.join(ctx.source, "sdk", "include", "warpbench", "plugin.h")).read()
+    return int(re.search(r"#define WB_PLUGIN_ABI_VERSION (\d+)u", text).group(1))
+
+
+def create(kind, values):
+    error = ctypes.create_string_buffer(256)
+    obj = kind.create(values, error, len(error))
+    expect(obj, f"{kind.name.decode()}: create failed: {error.value.decode()}")
+    return obj
+
+
+def param_values(kind, overrides):
+    values = (ParamValue * max(kind.param_count, 1))()
+    for i in range(kind.param_count):
+        p = kind.params[i]
+        expect(p.has_default == 1, f"{kind.name.decode()}: parameter {p.name.decode()} has no default")
+        values[i] = p.default_value
+        if p.name.decode() in overrides:
+            values[i].f = overrides[p.name.decode()]
+    return values
+
+
+def check_bsdf_sample(name, kind, obj, wi, s):
+    if not s.pdf > 0:
+        expect(s.weight.r == 0, f"{name}: weight {s.weight.r} with pdf {s.pdf}")
+        return
+    wo = s.wo
+    length = math.sqrt(wo.x ** 2 + wo.y ** 2 + wo.z ** 2)
+    expect(abs(length - 1) < 1e-5, f"{name}: |wo| = {length}")
+    pdf = kind.pdf(obj, wi, wo, 0)
+    expect(abs(pdf - s.pdf) <= 1e-5 * s.pdf, f"{name}: sample pdf {s.pdf}, pdf() {pdf}")
+    f = kind.eval(obj, wi, wo, 0).r
+    weight = f * abs(wo.z) / s.pdf
+    expect(abs(weight - s.weight.r) <= 1e-4 * weight + 1e-7, f"{name}: weight {s.weight.r}, eval cos/pdf {weight}")
+    g = kind.eval(obj, wo, wi, 0).r
+    expect(abs(f - g) <= 1e-4 * f + 1e-7, f"{name}: f(wi, wo) {f} but f(wo, wi) {g}")
+
+
+@case
+def abi_tables(ctx):
+    """The correct examples' tables, read through ctypes: well formed, and sample/pdf/eval agree.
+    (Statistics are Warpbench's job; this only needs the libraries.)"""
+    abi = header_abi_version(ctx)
+    rng = random.Random(1)
+    for library_name, sweeps in (("ggx", {"ggx_conductor": [0.001, 0.01, 0.1, 0.5, 1.0]}),
+                                 ("my_lambert", {"my_lambert": [None]})):
+        lib = ctypes.CDLL(ctx.plugin(library_name))
+        lib.warpbench_plugin.restype = ctypes.POINTER(Plugin)
+        plugin = lib.warpbench_plugin().contents
+        expect(plugin.abi_version == abi, f"{library_name}: abi_version {plugin.abi_version}, header {abi}")
+        for i in range(plugin.bsdf_count):
+            kind = plugin.bsdfs[i]
+            name = kind.name.decode()
+            for alpha in sweeps[name]:
+                obj = create(kind, param_values(kind, {} if alpha is None else {"alpha": alpha}))
+                for theta in (0.0, 30.0, 60.0, 89.9):
+                    t = math.radians(theta)
+                    wi = Vec3(math.sin(t), 0.0, math.cos(t))
+                    n = 2000
+                    for _ in range(n):
+                        check_bsdf_sample(f"{name} alpha={alpha} theta={theta}", kind, obj, wi,
+                                          kind.sample(obj, wi, rng.random(), rng.random(), rng.random()))
+                    if kind.sample_n:
+                        wis = (Vec3 * n)(*([wi] * n))
+                        ul = (ctypes.c_float * n)(*[rng.random() for _ in range(n)])
+                        u = (ctypes.c_float * (2 * n))(*[rng.random() for _ in range(2 * n)])
+                        out = (BsdfSample * n)()
+                        kind.sample_n(obj, n, wis, ul, u, out)
+                        for k in range(n):
+                            one = kind.sample(obj, wi, ul[k], u[2 * k], u[2 * k + 1])
+                            expect(out[k].pdf == one.pdf and out[k].wo.z == one.wo.z,
+                                   f"{name}: sample_n differs from sample at query {k}")
+                # Below the horizon: nothing.
+                s = kind.sample(obj, Vec3(0.6, 0.0, -0.8), 0.5, 0.3, 0.7)
+                expect(s.pdf == 0 and s.weight.r == 0, f"{name}: a sample from below the horizon")
+                kind.destroy(obj)
+        for i in range(plugin.warp_count):
+            kind = plugin.warps[i]
+            name = kind.name.decode()
+            obj = create(kind, param_values(kind, {}))
+            for _ in range(2000):
+                u1, u2 = rng.random(), rng.random()
+                p = kind.sample(obj, u1, u2)
+                expect(kind.pdf(obj, p) > 0, f"{name}: pdf 0 at its own sample")
+                if kind.inverse:
+                    v1, v2 = ctypes.c_float(), ctypes.c_float()
+                    expect(kind.inverse(obj, p, ctypes.byref(v1), ctypes.byref(v2)), f"{name}: no inverse of a sample")
+                    expect(abs(v1.value - u1) < 1e-4 and (abs(v2.value - u2) < 1e-4 or abs(abs(v2.value - u2) - 1) < 1e-4),
+                           f"{name}: inverse({u1}, {u2}) = ({v1.value}, {v2.value})")
+            kind.destroy(obj)
+    print("ok")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--warpbench", default="warpbench")
+    parser.add_argument("--examples", default=".")
+    parser.add_argument("--source")
+    parser.add_argument("--suffix", default=".so")
+    parser.add_argument("--list", action="store_true")
+    parser.add_argument("case", nargs="?")
+    args = parser.parse_args()
+    if args.list or not args.case:
+        print("\n".join(CASES))
+        return 0
+    if args.case not in CASES:
+        print(f"unknown case '{args.case}'", file=sys.stderr)
+        return 2
+    ctx = Context(args)
+    try:
+        result = CASES[args.case](ctx)
+    except Failure as e:
+        print(f"FAIL {args.case}: {e}", flush=True)
+        return 1
+    finally:
+        shutil.rmtree(ctx.tmp, ignore_errors=True)
+    return result or 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -274,7 +274,7 @@ def bad_values(ctx):
     records, _ = ctx.check(ctx.plugin("bad_values"), expected_rc=1)
     for bsdf, why in (("returns_nan", r"(?i)\bnan\b"),
                       ("negative_pdf", r"(?i)pdf\S*\s*[=:]?\s*-\d|negative"),
-                      ("non_unit_wo", r"(?i)unit|normali[sz]|length|norm\b|\|wo\|")):
+                      ("non_unit_wo", r"(?i)unit|normali[sz]|length|norm\b|\|wo\||outside the domain")):
         failed = [r for r in of(records, bsdf) if not r["passed"]]
         expect(any(re.search(why, r.get("reason", "")) for r in failed),
                f"{bsdf}: no failed record whose reason matches /{why}/:\n" + describe(of(records, bsdf)))

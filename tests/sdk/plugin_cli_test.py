@@ -190,7 +190,8 @@ def chi2_wrong(ctx):
 # ---- Bad plugins: exit 2, the library's path and the reason --------------
 
 BAD = {
-    "not_a_library": [r"(?i)shared|ELF|dlopen|librar|load"],
+    "not_a_library": [r"(?i)shared (object|librar)|ELF|dlopen|file too short|(could not|cannot|failed to) (load|open)|"
+                      r"not a (valid )?(shared )?(object|librar)"],
     "no_entry": [r"warpbench_plugin"],
     "wrong_abi": [r"\b42\b", r"\b1\b", r"(?i)ABI|version"],
     "duplicate_name": [r"\btwin\b", r"(?i)twice|duplicate|more than once|already|same name|two"],
@@ -205,8 +206,12 @@ def expect_refused(ctx, name, command):
     rc, output = ctx.run(*command(library))
     expect(rc == 2, f"{name}: exit {rc}, expected 2")
     expect(library in output or os.path.realpath(library) in output, f"{name}: the message does not name {library}")
+    expect(not re.search(r"(?i)were not expected|unrecognized|unknown option", output),
+           f"{name}: refused as a command-line error, not as a plugin")
+    # The reason, not the file name, must say what is wrong.
+    reason = output.replace(os.path.realpath(library), "").replace(library, "").replace(os.path.basename(library), "")
     for pattern in BAD[name]:
-        expect(re.search(pattern, output), f"{name}: the message does not match /{pattern}/")
+        expect(re.search(pattern, reason), f"{name}: the message does not match /{pattern}/")
 
 
 def bad_case(name):

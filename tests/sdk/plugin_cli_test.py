@@ -331,6 +331,33 @@ def render_option(ctx):
     render_and_compare(ctx, furnace_scene(ctx, None), ["--plugin", ctx.plugin("my_lambert")])
 
 
+@case
+def render_nori(ctx):
+    """The Nori dialect: the Cornell box with a GGX floor from <plugin filename="plugins/ggx.so"/>."""
+    if not ctx.source:
+        raise Failure("--source is needed for the render cases")
+    cbox = os.path.join(ctx.source, "scenes", "cbox")
+    with open(os.path.join(cbox, "cbox_nori.xml")) as f:
+        text = f.read()
+    text = text.replace('value="meshes/', 'value="' + os.path.join(cbox, "meshes") + "/")
+    floor = re.compile(r'(floor\.obj"/>\s*)<bsdf type="diffuse">.*?</bsdf>', re.S)
+    expect(floor.search(text), "scenes/cbox/cbox_nori.xml has no diffuse floor to replace")
+    text = floor.sub(r'\1<bsdf type="ggx_conductor"><float name="alpha" value="0.2"/></bsdf>', text)
+    text = re.sub(r'(name="(width|height)" value=")\d+', r"\g<1>32", text)
+    text = re.sub(r'(name="sampleCount" value=")\d+', r"\g<1>4", text)
+    text = text.replace("<scene>", f'<scene>\n    <plugin filename="plugins/ggx{ctx.suffix}"/>', 1)
+    scene_dir = os.path.join(ctx.tmp, "nori")
+    os.makedirs(os.path.join(scene_dir, "plugins"))
+    shutil.copy(ctx.plugin("ggx"), os.path.join(scene_dir, "plugins"))
+    scene = os.path.join(scene_dir, "cbox_ggx_nori.xml")
+    with open(scene, "w") as f:
+        f.write(text)
+    image = os.path.join(ctx.tmp, "cbox_ggx_nori.exr")
+    rc, _ = ctx.run("render", scene, "-o", image, cwd=ctx.tmp)
+    expect(rc == 0, f"render (Nori dialect): exit {rc}")
+    expect(os.path.exists(image), f"render wrote no {image}")
+
+
 # ---- Without the CLI -------------------------------------------------------
 
 @case

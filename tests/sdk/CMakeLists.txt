@@ -58,6 +58,16 @@ foreach(case ${cli_cases})
                        SKIP_RETURN_CODE 77)
 endforeach()
 
+# The workbench on plugins, under Xvfb (one Xvfb at a time, as tests/app).
+find_program(XVFB_RUN xvfb-run)
+if(TARGET warpbench-gui AND XVFB_RUN)
+  foreach(case gui_histogram gui_crash)
+    add_test(NAME sdk_${case} COMMAND ${script} --gui $<TARGET_FILE:warpbench-gui> --xvfb-run ${XVFB_RUN} ${case})
+    set_tests_properties(sdk_${case} PROPERTIES FIXTURES_REQUIRED sdk_examples LABELS sdk TIMEOUT 600
+                         RESOURCE_LOCK xvfb SKIP_RETURN_CODE 77)
+  endforeach()
+endif()
+
 # The installed warpbench on the plugin built against the installed package.
 add_test(NAME sdk_installed_check
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli_test.py

@@ -46,6 +46,8 @@ class Context:
         self.examples = os.path.abspath(args.examples)
         self.source = os.path.abspath(args.source) if args.source else None
         self.suffix = args.suffix
+        self.gui = args.gui
+        self.xvfb_run = args.xvfb_run
         self.tmp = tempfile.mkdtemp(prefix="warpbench-sdk-")
 
     def plugin(self, name):
@@ -358,6 +360,39 @@ def render_nori(ctx):
     expect(os.path.exists(image), f"render wrote no {image}")
 
 
+# ---- The workbench (under Xvfb, as tests/app does) -------------------------
+
+def screenshot(ctx, name, *arguments):
+    if not (ctx.gui and ctx.xvfb_run and os.path.exists(ctx.gui)):
+        print("no warpbench-gui or xvfb-run: skipped")
+        return None
+    png = os.path.join(ctx.tmp, name + ".png")
+    command = [ctx.xvfb_run, "-a", "-s", "-screen 0 1280x800x24", ctx.gui, "--screenshot", png, *arguments]
+    print("$", " ".join(command), flush=True)
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(ctx.tmp, "config"))  # never the user's settings
+    p = subprocess.run(command, capture_output=True, text=True, timeout=600, env=env)
+    print(p.stdout + p.stderr, flush=True)
+    expect(p.returncode == 0, f"warpbench-gui --screenshot: exit {p.returncode}")
+    expect(os.path.exists(png) and os.path.getsize(png) > 1000, f"warpbench-gui wrote no screenshot {png}")
+    return p.stdout + p.stderr
+
+
+@case
+def gui_histogram(ctx):
+    """The plugin's BSDF in the histogram view."""
+    if screenshot(ctx, "ggx", "--plugin", ctx.plugin("ggx"), "--view", "histogram", "--bsdf", "ggx_conductor",
+                  "--param", "alpha=0.1", "--theta", "60") is None:
+        return SKIP
+
+
+@case
+def gui_crash(ctx):
+    """A plugin that segfaults in the histogram view: the GUI stays up and draws."""
+    if screenshot(ctx, "segfault", "--plugin", ctx.plugin("segfaults"), "--view", "histogram", "--bsdf",
+                  "segfaulting_lambert", "--param", "alpha=0.001", "--theta", "60") is None:
+        return SKIP
+
+
 # ---- Without the CLI -------------------------------------------------------
 
 @case
@@ -535,6 +570,8 @@ def main():
     parser.add_argument("--examples", default=".")
     parser.add_argument("--source")
     parser.add_argument("--suffix", default=".so")
+    parser.add_argument("--gui", help="warpbench-gui, for the gui_* cases")
+    parser.add_argument("--xvfb-run", help="xvfb-run, for the gui_* cases")
     parser.add_argument("--list", action="store_true")
     parser.add_argument("case", nargs="?")
     args = parser.parse_args()

@@ -240,8 +240,8 @@ def chi2_bad_plugin(ctx):
 LOW_ALPHA = r"alpha=(0\.001|1e-0?3)\b"
 
 
-def expect_isolated(ctx, library_name, bsdf, why):
-    records, _ = ctx.check(ctx.plugin(library_name), expected_rc=1)
+def expect_isolated(ctx, library_name, bsdf, why, *extra):
+    records, _ = ctx.check(ctx.plugin(library_name), *extra, expected_rc=1)
     mine = of(records, bsdf)
     failed = [r for r in mine if not r["passed"]]
     expect(failed, f"{bsdf}: no failed record:\n" + describe(mine))
@@ -273,7 +273,10 @@ def crash_throws(ctx):
 
 @case
 def crash_hangs(ctx):
-    expect_isolated(ctx, "hangs", "hanging_lambert", r"(?i)time.?out|timed out|time limit|hang")
+    # Each hanging configuration costs the time limit: keep it short (the
+    # quick records take well under a second each).
+    expect_isolated(ctx, "hangs", "hanging_lambert", r"(?i)time.?out|timed out|time limit|hang",
+                    "--plugin-timeout", "15")
 
 
 @case

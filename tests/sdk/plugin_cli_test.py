@@ -273,10 +273,11 @@ def crash_throws(ctx):
 
 @case
 def crash_hangs(ctx):
-    # Each hanging configuration costs the time limit: keep it short (the
-    # quick records take well under a second each).
+    # Each hanging record costs the time limit: keep it short (quick records
+    # take well under a second each) and run one angle: the default, the
+    # hanging alpha=0.001 and alpha=1, for chi2, consistency and stability.
     expect_isolated(ctx, "hangs", "hanging_lambert", r"(?i)time.?out|timed out|time limit|hang",
-                    "--plugin-timeout", "15")
+                    "--plugin-timeout", "10", "--only", "theta=60$")
 
 
 @case

@@ -38,8 +38,9 @@ set(script ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/plugin_cli_test.py
     --warpbench $<TARGET_FILE:warpbench> --examples ${examples} --source ${PROJECT_SOURCE_DIR}
     --suffix ${CMAKE_SHARED_MODULE_SUFFIX})
 
-# Need no CLI: what the libraries export, and their tables read through ctypes.
-foreach(case exports abi_tables)
+# Need no CLI: what the libraries export, their tables read through ctypes,
+# and docs/plugins.md's plugin being the tested file.
+foreach(case exports abi_tables docs_example)
   add_test(NAME sdk_${case} COMMAND ${script} ${case})
   set_tests_properties(sdk_${case} PROPERTIES FIXTURES_REQUIRED sdk_examples LABELS sdk TIMEOUT 300
                        SKIP_RETURN_CODE 77)

@@ -415,6 +415,18 @@ def exports(ctx):
         expect(symbols == wanted, f"{library} exports {sorted(symbols)}, expected {sorted(wanted)}")
 
 
+@case
+def docs_example(ctx):
+    """docs/plugins.md shows sdk/examples/minimal/my_lambert.c verbatim (so the docs' plugin is the tested one)."""
+    if not ctx.source:
+        raise Failure("--source is needed")
+    docs = open(os.path.join(ctx.source, "docs", "plugins.md")).read()
+    section = docs[docs.index("## A complete minimal plugin"):]
+    shown = re.search(r"```c\n(.*?)```", section, re.S).group(1)
+    source = open(os.path.join(ctx.source, "sdk", "examples", "minimal", "my_lambert.c")).read()
+    expect(shown == source, "docs/plugins.md's minimal plugin differs from sdk/examples/minimal/my_lambert.c")
+
+
 # ctypes mirror of sdk/include/warpbench/plugin.h (ABI version 1).
 class Vec3(ctypes.Structure):
     _fields_ = [("x", ctypes.c_float), ("y", ctypes.c_float), ("z", ctypes.c_float)]

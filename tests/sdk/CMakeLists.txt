@@ -4,7 +4,7 @@
 #                        (-DWarpbench_DIR=<build>/sdk), warnings as errors
 #   sdk_install_build    `cmake --install` into a fresh prefix, then builds
 #                        sdk/examples/ggx against the installed package
-#   sdk_<case>           plugin_cli_test.py <case>: the CLI on those libraries
+#   sdk_<case>           plugin_cli_test.py <case>: the CLI and the GUI on those libraries
 #                        (check, chi2, render; the bad, crashing and hanging
 #                        plugins), asserting exit codes, messages and records
 find_package(Python3 COMPONENTS Interpreter)

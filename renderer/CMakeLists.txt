@@ -2,9 +2,9 @@
 # image I/O and scene loading. No GUI or GL dependency.
 file(GLOB_RECURSE RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(warpbench_renderer STATIC ${RENDERER_SOURCES})
-target_include_directories(warpbench_renderer PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/sdk/include)
+target_include_directories(warpbench_renderer PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(warpbench_renderer PRIVATE -Wall -Wextra)
 target_link_libraries(warpbench_renderer
-  PUBLIC Eigen3::Eigen fmt::fmt TBB::tbb ${CMAKE_DL_LIBS}
+  PUBLIC Eigen3::Eigen fmt::fmt TBB::tbb Warpbench::plugin ${CMAKE_DL_LIBS}
   PRIVATE embree OpenEXR::OpenEXR Imath::Imath pugixml::pugixml tinyobjloader::tinyobjloader
           PkgConfig::STB nlohmann_json::nlohmann_json)

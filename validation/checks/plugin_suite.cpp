@@ -1,5 +1,6 @@
 #include "validation/checks/plugin_suite.h"
 
+#include "renderer/bsdfs/catalog.h"
 #include "renderer/plugins/plugin_registry.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/warp_checks.h"
@@ -202,9 +203,16 @@ std::vector<CheckRecord> run_plugin_tasks(const std::vector<PluginTask>& tasks, 
     return records;
 }
 
+void create_with_defaults(const SuiteOptions& options, const std::string& object) {
+    if (find_bsdf_entry(object)) make_bsdf_setup(object, {});
+    else make_warp_case(object, ParamList(), 0, 0, options.seed);
+}
+
 SuiteResult run_plugin_suite(const SuiteOptions& options) {
     const double start = monotonic_seconds();
     const std::vector<PluginTask> tasks = filter_tasks(plugin_tasks(options), options.only);
+    for (const PluginTask& t : tasks)
+        if (&t == &tasks.front() || t.object != (&t)[-1].object) create_with_defaults(options, t.object);
     const double significance = plugin_significance(tasks, options);
     SuiteResult result;
     result.records = run_plugin_tasks(tasks, options, significance);

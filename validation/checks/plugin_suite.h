@@ -46,6 +46,11 @@ double plugin_significance(const std::vector<PluginTask>& tasks, const SuiteOpti
 // Keeps the tasks whose name matches `only` (everything when empty).
 std::vector<PluginTask> filter_tasks(std::vector<PluginTask> tasks, const std::string& only);
 
+// Creates `object` (a BSDF or warp of options.plugin) with its declared
+// defaults: a plugin whose create() fails there is refused (InputError with
+// the library and the plugin's message) before any record is run.
+void create_with_defaults(const SuiteOptions& options, const std::string& object);
+
 // plugin_tasks + filter_tasks + run_plugin_tasks in this process.
 SuiteResult run_plugin_suite(const SuiteOptions& options);
 

@@ -1,5 +1,6 @@
 #include "validation/cli/isolated_checks.h"
 
+#include "renderer/core/log.h"
 #include "renderer/plugins/plugin_registry.h"
 #include "validation/checks/plugin_suite.h"
 #include "validation/cli/child_process.h"
@@ -16,6 +17,7 @@ namespace {
 
 constexpr const char* StartTag = "start\t";
 constexpr const char* RecordTag = "record\t";
+constexpr const char* ErrorTag = "error\t";
 
 const char* level_flag(checks::SuiteLevel level) {
     return level == checks::SuiteLevel::Quick ? "--quick" : level == checks::SuiteLevel::Full ? "--full" : "";
@@ -56,17 +58,20 @@ checks::SuiteResult run_isolated_plugin_suite(const checks::SuiteOptions& option
     for (const std::string& object : objects) {
         std::string resume_after;
         for (;;) {
-            std::string running;
+            std::string running, input_error;
             const ChildOutcome outcome =
                 run_self(child_args(options, object, resume_after), idle_timeout, [&](const std::string& line) {
                     if (line.rfind(StartTag, 0) == 0) {
                         running = line.substr(std::strlen(StartTag));
+                    } else if (line.rfind(ErrorTag, 0) == 0) {
+                        input_error = line.substr(std::strlen(ErrorTag));
                     } else if (line.rfind(RecordTag, 0) == 0) {
                         emit(checks::record_from_json(nlohmann::json::parse(line.substr(std::strlen(RecordTag)))));
                         running.clear();
                     }
                 });
             if (outcome.clean()) break;
+            if (!input_error.empty() && outcome.exit_code == ExitInputError) throw InputError(input_error);
             checks::CheckRecord r;
             r.name = running.empty() ? fmt::format("{} (setup)", object) : running;
             r.kind = running.empty() ? "crash" : checks::record_kind_of(running);
@@ -91,6 +96,15 @@ int run_plugin_suite_child(const checks::SuiteOptions& options, const std::strin
                            const std::string& resume_after) {
     const std::vector<checks::PluginTask> all = checks::filter_tasks(checks::plugin_tasks(options), options.only);
     const double significance = checks::plugin_significance(all, options);
+    if (resume_after.empty()) {
+        try {
+            checks::create_with_defaults(options, object);
+        } catch (const InputError& e) {
+            std::fputs(fmt::format("{}{}\n", ErrorTag, e.what()).c_str(), stdout);
+            std::fflush(stdout);
+            return ExitInputError;
+        }
+    }
     std::vector<checks::PluginTask> mine;
     bool resumed = resume_after.empty();
     for (const auto& t : all) {

@@ -32,6 +32,10 @@
  *   (sample.eta; 1 for reflection) carries 1 / eta^2 in f, so
  *   f(wi, wo) eta^2 = f(wo, wi).
  * - Reflective BSDFs are one-sided: black for wi.z <= 0 or wo.z <= 0.
+ * - Name a roughness parameter "alpha" and indices of refraction "int_ior"
+ *   and "ext_ior" (Mitsuba's names): the checks read those to bin sharp
+ *   lobes finely enough and to bound plausible pdfs; under other names a
+ *   BSDF is checked as if it were rough (alpha 1).
  */
 #ifndef WARPBENCH_PLUGIN_H
 #define WARPBENCH_PLUGIN_H

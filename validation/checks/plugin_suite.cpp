@@ -216,10 +216,7 @@ SuiteResult run_plugin_suite(const SuiteOptions& options) {
     const double significance = plugin_significance(tasks, options);
     SuiteResult result;
     result.records = run_plugin_tasks(tasks, options, significance);
-    result.summary = summarize(result.records);
-    result.summary.seconds = monotonic_seconds() - start;
-    result.summary.per_test_significance = significance;
-    result.summary.seed = options.seed;
+    result.summary = summarize(result.records, monotonic_seconds() - start, significance, options.seed);
     return result;
 }
 

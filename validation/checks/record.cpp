@@ -62,6 +62,15 @@ RunSummary summarize(const std::vector<CheckRecord>& records) {
     return s;
 }
 
+RunSummary summarize(const std::vector<CheckRecord>& records, double seconds, double per_test_significance,
+                     uint64_t seed) {
+    RunSummary s = summarize(records);
+    s.seconds = seconds;
+    s.per_test_significance = per_test_significance;
+    s.seed = seed;
+    return s;
+}
+
 nlohmann::json to_json(const CheckRecord& r) {
     nlohmann::json j{{"name", r.name},
             {"kind", r.kind},

@@ -51,6 +51,9 @@ struct RunSummary {
     bool ok() const { return unexpected == 0; }
 };
 RunSummary summarize(const std::vector<CheckRecord>& records);
+// The same with the run's time, per-test significance and seed filled in.
+RunSummary summarize(const std::vector<CheckRecord>& records, double seconds, double per_test_significance,
+                     uint64_t seed);
 
 // The one serializer of records, used by `check --json`, `chi2 --json` and
 // the report's cell data: {name, kind, expected, passed, p_value,

@@ -289,10 +289,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
         emit(std::move(r));
     }
 
-    result.summary = summarize(result.records);
-    result.summary.seconds = now_seconds() - start;
-    result.summary.per_test_significance = significance;
-    result.summary.seed = options.seed;
+    result.summary = summarize(result.records, now_seconds() - start, significance, options.seed);
     return result;
 }
 

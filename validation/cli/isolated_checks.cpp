@@ -85,10 +85,9 @@ checks::SuiteResult run_isolated_plugin_suite(const checks::SuiteOptions& option
             resume_after = running;
         }
     }
-    result.summary = checks::summarize(result.records);
-    result.summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    result.summary.per_test_significance = checks::plugin_significance(tasks, options);
-    result.summary.seed = options.seed;
+    result.summary = checks::summarize(result.records,
+                                       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                                       checks::plugin_significance(tasks, options), options.seed);
     return result;
 }
 

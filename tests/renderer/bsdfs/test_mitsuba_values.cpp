@@ -7,6 +7,8 @@
 #include "renderer/bsdfs/factory.h"
 #include "renderer/bsdfs/fresnel.h"
 
+#include "../mitsuba_values_table.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,14 +21,7 @@ namespace mitsuba_bsdf_values {
 
 using nlohmann::json;
 
-const json& table() {
-    static const json t = [] {
-        std::ifstream in(std::string(WARPBENCH_SOURCE_DIR) + "/tests/data/mitsuba-values.json");
-        EXPECT_TRUE(in.good()) << "tests/data/mitsuba-values.json is missing (scripts/mitsuba-defaults values)";
-        return json::parse(in);
-    }();
-    return t;
-}
+const json& table() { return test::mitsuba_values_table(); }
 
 // Relative tolerance of the comparison (the table holds 7 significant
 // digits). Measured maximum relative differences over the whole table (see

@@ -7,6 +7,8 @@
 #include "renderer/scene/scene.h"
 #include "renderer/shapes/intersection.h"
 
+#include "../mitsuba_values_table.h"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -18,14 +20,7 @@ namespace mitsuba_emitter_values {
 
 using nlohmann::json;
 
-const json& table() {
-    static const json t = [] {
-        std::ifstream in(std::string(WARPBENCH_SOURCE_DIR) + "/tests/data/mitsuba-values.json");
-        EXPECT_TRUE(in.good()) << "tests/data/mitsuba-values.json is missing (scripts/mitsuba-defaults values)";
-        return json::parse(in);
-    }();
-    return t;
-}
+const json& table() { return test::mitsuba_values_table(); }
 
 // The table holds 7 significant digits.
 constexpr double Tolerance = 1e-4;

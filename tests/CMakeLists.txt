@@ -17,6 +17,17 @@ function(warpbench_test_module name dir lib)
 endfunction()
 
 warpbench_test_module(test_renderer renderer warpbench_renderer)
+
+# Two builds of one tiny plugin for the loader's reload test.
+foreach(variant a b)
+  add_library(reload_plugin_${variant} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/renderer/plugins/data/reload_plugin.c)
+  target_link_libraries(reload_plugin_${variant} PRIVATE Warpbench::plugin m)
+  set_target_properties(reload_plugin_${variant} PROPERTIES PREFIX "" C_VISIBILITY_PRESET hidden
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/test_plugins)
+  add_dependencies(test_renderer reload_plugin_${variant})
+endforeach()
+target_compile_definitions(reload_plugin_b PRIVATE VARIANT_B)
+target_compile_definitions(test_renderer PRIVATE TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins")
 warpbench_test_module(test_validation validation warpbench_validation)
 
 # GUI tests run warpbench-gui --screenshot under Xvfb (xvfb-run), never on a

@@ -61,16 +61,7 @@ bool PluginWatcher::poll() {
 void PluginWatcher::reload(File& file) {
     const std::string name = std::filesystem::path(file.path).filename().string();
     try {
-        // The new build must load and pass the table checks before the old one goes.
-        std::shared_ptr<const PluginLibrary> fresh = PluginLibrary::load(file.path);
-        std::shared_ptr<const PluginLibrary> old = loaded_plugin(file.path);
-        unload_plugin(file.path);
-        try {
-            register_plugin(fresh, checks::is_builtin_warp);
-        } catch (...) {
-            if (old) register_plugin(old, checks::is_builtin_warp);
-            throw;
-        }
+        reload_plugin(file.path, checks::is_builtin_warp);
         status_ = fmt::format("reloaded {} at {}", name, clock_time());
         failed_ = false;
     } catch (const std::exception& e) {

@@ -80,10 +80,25 @@ std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
     return lib;
 }
 
-void register_plugin(std::shared_ptr<const PluginLibrary> lib,
-                     const std::function<bool(const std::string&)>& is_reserved_warp) {
+std::shared_ptr<const PluginLibrary> reload_plugin(const std::string& path,
+                                                   const std::function<bool(const std::string&)>& is_reserved_warp) {
+    const std::string absolute = absolute_path(path);
+    std::shared_ptr<const PluginLibrary> fresh = PluginLibrary::load(absolute);
     const std::lock_guard lock(registry_mutex);
-    register_locked(std::move(lib), is_reserved_warp);
+    std::shared_ptr<const PluginLibrary> old = find_loaded(absolute);
+    auto forget = [&](const std::shared_ptr<const PluginLibrary>& lib) {
+        unregister_bsdf_entries_of(absolute);
+        std::erase(libraries(), lib);
+    };
+    if (old) forget(old);
+    try {
+        register_locked(fresh, is_reserved_warp);
+    } catch (...) {
+        forget(fresh);
+        if (old) register_locked(old, is_reserved_warp);
+        throw;
+    }
+    return fresh;
 }
 
 std::shared_ptr<const PluginLibrary> loaded_plugin(const std::string& path) {

@@ -20,10 +20,13 @@ namespace wb {
 std::shared_ptr<const PluginLibrary> load_plugin(const std::string& path,
                                                  const std::function<bool(const std::string&)>& is_reserved_warp = {});
 
-// Registers an already loaded library (the GUI's reload, which loads the
-// new build before it lets go of the old one); the same checks as load_plugin.
-void register_plugin(std::shared_ptr<const PluginLibrary> lib,
-                     const std::function<bool(const std::string&)>& is_reserved_warp = {});
+// Replaces the library loaded from `path` by the file there now (live
+// reload): the new build is loaded and checked first, and only then takes the
+// old one's place; if it fails to load or register, the old one stays
+// registered and the InputError says why. Objects created from the old build
+// keep it alive until they are gone.
+std::shared_ptr<const PluginLibrary> reload_plugin(const std::string& path,
+                                                   const std::function<bool(const std::string&)>& is_reserved_warp = {});
 
 // The library loaded from `path`, if any.
 std::shared_ptr<const PluginLibrary> loaded_plugin(const std::string& path);

@@ -2,6 +2,7 @@
 // Mitsuba's (intIOR -> int_ior, albedo -> reflectance, ...) and its camera is
 // reshaped into a Mitsuba-style sensor with film and rfilter children, so that
 // nothing downstream knows which dialect a file was written in.
+#include "renderer/core/log.h"
 #include "renderer/scene/default_bsdf.h"
 #include "renderer/scene/loaders.h"
 #include "renderer/scene/xml_grammar.h"
@@ -120,14 +121,39 @@ private:
         // Nori's Gaussian is cut at radius 2 whatever its stddev (GaussianFilter
         // in rfilter.cpp); Mitsuba's at 4 stddev.
         if (category == "rfilter" && type == "gaussian") set_default(*node, "radius", 2.0f);
+        // Nori's box and tent filters have fixed radii, 0.5 and 1: their
+        // constructors read no property (BoxFilter::BoxFilter and
+        // TentFilter::TentFilter in Nori's rfilter.cpp), so Nori renders a
+        // `radius` given to them as if absent. So do we, with a warning.
+        if (category == "rfilter" && (type == "box" || type == "tent")) fix_filter_radius(*node, type == "box" ? 0.5f : 1.0f);
         if (category == "shape" && !has_bsdf_child(*node)) default_bsdfs_.add_to(*node, 0.5f);
         return node;
+    }
+
+    static void fix_filter_radius(SceneNode& filter, float nori_radius) {
+        if (filter.props.has("radius")) {
+            const SourceLocation at = filter.props.location_of("radius");
+            warn("{}:{}: Nori's {} filter has a fixed radius of {}: the radius given is ignored, as in Nori", at.file,
+                 at.line, filter.type, nori_radius);
+            filter.props.remove("radius");
+        }
+        filter.props.set("radius", nori_radius, filter.location());
     }
 
     // Nori's defaults and conventions, spelled out in Mitsuba terms.
     static void finish_camera(SceneNode& camera, std::shared_ptr<SceneNode> film) {
         set_default(*film, "width", int64_t{1280});
         set_default(*film, "height", int64_t{720});
+        // Without an rfilter Nori's camera makes a gaussian from an empty
+        // property list (PerspectiveCamera::activate in Nori's perspective.cpp):
+        // radius 2, stddev 0.5 (GaussianFilter::GaussianFilter, rfilter.cpp).
+        // Written out, so that Mitsuba's default (4 stddev) never applies.
+        if (film->children_of("rfilter").empty()) {
+            auto gaussian = make_node("rfilter", "gaussian", film->location());
+            set_default(*gaussian, "stddev", 0.5f);
+            set_default(*gaussian, "radius", 2.0f);
+            film->children.push_back(std::move(gaussian));
+        }
         camera.children.push_back(std::move(film));
         set_default(camera, "fov", 30.0f);
         set_default(camera, "near_clip", 1e-4f);

@@ -9,15 +9,14 @@
 // output). Records that cannot be rendered that way ("object") are compared
 // with the built object. Every "unsupported" record must be refused with an
 // InputError naming the file, the line and the plugin or parameter.
+#include "defaults_test_util.h"
 #include "renderer/render/perspective.h"
-#include "renderer/render/render.h"
 #include "renderer/scene/scene.h"
 #include "scene_test_util.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -27,19 +26,12 @@ namespace mitsuba_defaults {
 
 using nlohmann::json;
 using test::WarningCapture;
+using test::defaults::key;
+using test::defaults::str;
 
 const json& table() {
-    static const json t = [] {
-        std::ifstream in(test::source_path("tests/data/mitsuba-defaults.json"));
-        EXPECT_TRUE(in.good()) << "tests/data/mitsuba-defaults.json is missing (scripts/mitsuba-defaults)";
-        return json::parse(in);
-    }();
+    static const json t = test::defaults::load_table("mitsuba-defaults.json", "scripts/mitsuba-defaults");
     return t;
-}
-
-std::string key(const json& r) {
-    return fmt::format("{} {} {}", r.at("category").get<std::string>(), r.at("plugin").get<std::string>(),
-                       r.at("parameter").is_null() ? std::string("(plugin)") : r.at("parameter").get<std::string>());
 }
 
 // The parts of a test scene; each record replaces the part it is about.
@@ -63,8 +55,6 @@ struct Parts {
                shapes + "\n" + backdrop + "\n" + emitters + "\n</scene>\n";
     }
 };
-
-std::string str(const json& j) { return j.is_null() ? std::string() : j.get<std::string>(); }
 
 std::string film_size(const json& r) {
     if (!r.contains("film")) return Parts().film_size;
@@ -131,18 +121,7 @@ Parts parts_for(const json& r, const std::string& element) {
 }
 
 std::unique_ptr<Scene> build(const Parts& parts, const std::string& name) {
-    const std::string path = (test::temp_dir() / "mitsuba-defaults" / name).string();
-    return Scene::build(*parse_scene_string(parts.xml(), path));
-}
-
-std::vector<float> render_image(const Scene& scene) {
-    RenderOptions options;
-    options.spp = scene.settings().spp;
-    options.seed = scene.settings().seed;
-    options.with_variance = false;
-    const RenderResult result = render(scene, options);
-    const Image& image = result.image;
-    return std::vector<float>(image.data(), image.data() + image.buffer_bytes() / sizeof(float));
+    return test::defaults::build_scene(parts.xml(), "mitsuba-defaults", name);
 }
 
 // The check of one record; returns an empty string when it passes, else why not.
@@ -153,20 +132,11 @@ std::string check_record(const json& r) {
     if (type == "render" || type == "accept") {
         const auto omitted = build(parts_for(r, ""), "omitted.xml");
         const auto given = build(parts_for(r, xml), "given.xml");
-        if (omitted->camera().resolution() != given->camera().resolution() ||
-            omitted->settings().spp != given->settings().spp || omitted->settings().seed != given->settings().seed)
-            return "the resolution, spp or seed differ between the scene without and with " + xml;
-        if (render_image(*omitted) != render_image(*given))
-            return "the image without the element differs from the one with " + xml;
-        if (type == "render") {
-            const std::string alt = str(r.at("alt_xml"));
-            if (alt.empty()) return "a render record needs alt_xml";
-            const auto other = build(parts_for(r, alt), "alt.xml");
-            if (other->camera().resolution() == given->camera().resolution() &&
-                other->settings().spp == given->settings().spp && render_image(*other) == render_image(*given))
-                return "power check failed: " + alt + " renders the same image as the default";
-        }
-        return {};
+        if (type == "accept") return test::defaults::compare_renders(*omitted, *given, nullptr, xml, "");
+        const std::string alt = str(r.at("alt_xml"));
+        if (alt.empty()) return "a render record needs alt_xml";
+        const auto other = build(parts_for(r, alt), "alt.xml");
+        return test::defaults::compare_renders(*omitted, *given, other.get(), xml, alt);
     }
     if (type == "object") {
         if (cat == "sensor" && param == "x_fov") {

@@ -1,5 +1,6 @@
 #include "app/app.h"
 
+#include "app/core/isolated_job.h"
 #include "app/core/screenshot.h"
 #include "app/gl/gl.h"
 #include "app/views/views.h"
@@ -48,6 +49,7 @@ Application::Application(const GuiOptions& options) {
     if (!workbench_.unattended()) settings_.load();
     // Plugins first: a bad one is an input error before any window opens.
     workbench_.plugins = std::make_unique<PluginWatcher>(options.plugins);
+    configure_isolation(!options.no_isolate, options.plugin_timeout);
 
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) throw NoDisplayError(glfw_error.empty() ? "cannot initialise GLFW" : glfw_error);

@@ -1,13 +1,18 @@
 // warpbench-gui: the interactive workbench. See docs/gui.md.
 #include "app/app.h"
+#include "app/core/isolated_job.h"
 
 #include "renderer/core/log.h"
 
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <string>
 
 int main(int argc, char** argv) {
+    // The child of a view's plugin work (app/core/isolated_job.h): headless,
+    // before any option parsing or GLFW.
+    if (argc == 3 && std::string(argv[1]) == wb::gui::IsolatedJobFlag) return wb::gui::run_isolated_job(argv[2]);
     try {
         const auto options = wb::gui::parse_options(argc, argv);
         if (!options) return 0;

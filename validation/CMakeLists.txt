@@ -3,7 +3,7 @@
 file(GLOB_RECURSE VALIDATION_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/stats/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/checks/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/compare/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/regress/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/process/*.cpp)
 add_library(warpbench_validation STATIC ${VALIDATION_SOURCES})
 target_include_directories(warpbench_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(warpbench_validation PRIVATE -Wall -Wextra)

@@ -1,6 +1,7 @@
 #include "app/core/chi2_binding.h"
 
 #include "app/core/subject.h"
+#include "validation/checks/bsdf_checks.h"
 
 namespace wb::gui {
 
@@ -39,7 +40,17 @@ checks::Chi2Request chi2_request(const Selection& s, double significance) {
 Chi2Run run_chi2(const Selection& s, double significance) {
     const checks::Chi2Request request = chi2_request(s, significance);
     const checks::Chi2Case c = checks::make_chi2_case(request);
-    return {checks::run_chi2(c, request), c.name, significance};
+    Chi2Run run;
+    run.result = checks::run_chi2(c, request);
+    run.subject = c.name;
+    run.significance = significance;
+    return run;
+}
+
+ConsistencyRun run_consistency(const Selection& s, uint64_t samples) {
+    const auto setup = checks::make_bsdf_setup(s.name, bsdf_overrides(s));
+    const auto c = checks::check_consistency(setup, checks::incident_direction(s.theta, s.phi), samples, s.seed);
+    return {c.passed, c.reason};
 }
 
 }  // namespace wb::gui

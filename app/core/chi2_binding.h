@@ -16,7 +16,20 @@ struct Chi2Run {
     stats::Chi2Result result;
     std::string subject;  // what was tested, as the engine describes it
     double significance = 0.01;
+    // Non-empty when the test ran a plugin in a child process that crashed
+    // or hung (app/core/isolated_job.h): "the plugin crashed: signal 11
+    // (SIGSEGV) in bsdf NAME alpha=0.001 theta=60"; `result` is then empty.
+    std::string crash;
+    std::string reproduce;  // with `crash`: the `warpbench chi2` command that reruns it
 };
+
+// The consistency check of sample/eval/pdf (`checks::check_consistency`) of
+// a BSDF selection, as the sweep runs it per cell.
+struct ConsistencyRun {
+    bool passed = false;
+    std::string reason;
+};
+ConsistencyRun run_consistency(const Selection& selection, uint64_t samples);
 
 // The request `warpbench chi2` would get for this selection (only the
 // parameters the warp or BSDF reads, so that no slider of another type is

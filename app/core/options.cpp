@@ -59,6 +59,12 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
     app.add_option("--plugin", o.plugins,
                    "Plugin library whose BSDFs and warps join every view; reloaded when the file is rebuilt "
                    "(repeatable; docs/plugins.md)");
+    app.add_option("--plugin-timeout", o.plugin_timeout,
+                   "Seconds a view's plugin work (run in a child process) may take before it is killed as hung "
+                   "(default 60)")
+        ->check(CLI::Range(0.1, 86400.0));
+    app.add_flag("--no-isolate", o.no_isolate,
+                 "Run plugin code in the GUI's own process (for a debugger; a crashing plugin then ends the GUI)");
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp&) {

@@ -34,6 +34,8 @@ struct GuiOptions {
     int width = 1280, height = 800;
     bool reset_settings = false;
     std::vector<std::string> plugins;  // --plugin LIB (repeatable), watched and reloaded when rebuilt
+    double plugin_timeout = 60;        // --plugin-timeout S: a view's plugin job without a result is killed
+    bool no_isolate = false;           // --no-isolate: run plugin code in this process (for a debugger)
 };
 
 // Parses argv; throws wb::InputError on bad input, or returns nullopt

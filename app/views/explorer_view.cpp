@@ -1,6 +1,7 @@
 // Explorer: the samples of a warp or BSDF as a 3D point cloud, the image of
 // a grid of lines under the warp, or the BSDF's value as a lobe, with guides.
 #include "app/core/background_job.h"
+#include "app/core/isolated_job.h"
 #include "app/core/screenshot.h"
 #include "app/core/settings.h"
 #include "app/core/subject.h"
@@ -19,6 +20,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 namespace wb::gui {
 
@@ -237,6 +239,56 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     return g;
 }
 
+// A plugin's geometry is built in a child process (isolated_job.h): the
+// settings go in as JSON, the points and lines come back as raw floats.
+ExplorerGeometry geometry_from_child(const Selection& s, const ExplorerSettings& settings, JobControl& control) {
+    const nlohmann::json params = {{"mode", static_cast<int>(settings.mode)},
+                                   {"color_by", static_cast<int>(settings.color_by)},
+                                   {"sphere_wireframe", settings.sphere_wireframe},
+                                   {"guides", settings.guides}};
+    IsolatedResult r = run_isolated("explorer", s, params, control.cancel_flag());
+    if (!r.crash.empty()) throw std::runtime_error(r.crash);
+    const nlohmann::json& j = r.result;
+    ExplorerGeometry g;
+    const std::size_t points = j.at("points"), lines = j.at("lines");
+    if (r.blob.size() != (points + lines) * sizeof(float)) throw std::runtime_error("the explorer's child process sent a short point cloud");
+    g.points.resize(points);
+    g.lines.resize(lines);
+    std::memcpy(g.points.data(), r.blob.data(), points * sizeof(float));
+    std::memcpy(g.lines.data(), r.blob.data() + points * sizeof(float), lines * sizeof(float));
+    g.domain = static_cast<SubjectDomain>(j.at("domain").get<int>());
+    g.description = j.at("description");
+    g.attempted = j.at("attempted");
+    g.valid = j.at("valid");
+    g.max_value = j.at("max_value");
+    g.has_incident = j.at("has_incident");
+    g.refracts = j.at("refracts");
+    control.set_progress(1);
+    return g;
+}
+
+ExplorerGeometry geometry_for_view(const Selection& s, const ExplorerSettings& settings, JobControl& control) {
+    return runs_isolated(s) ? geometry_from_child(s, settings, control) : build_geometry(s, settings, control);
+}
+
+// The child's side of geometry_from_child.
+[[maybe_unused]] const bool explorer_work_registered = register_isolated_work(
+    "explorer", [](const Selection& s, const nlohmann::json& p, std::string& blob) {
+        ExplorerSettings settings;
+        settings.mode = static_cast<ExplorerMode>(p.at("mode").get<int>());
+        settings.color_by = static_cast<ColorBy>(p.at("color_by").get<int>());
+        settings.sphere_wireframe = p.at("sphere_wireframe");
+        settings.guides = p.at("guides");
+        JobControl control;
+        const ExplorerGeometry g = build_geometry(s, settings, control);
+        blob.assign(reinterpret_cast<const char*>(g.points.data()), g.points.size() * sizeof(float));
+        blob.append(reinterpret_cast<const char*>(g.lines.data()), g.lines.size() * sizeof(float));
+        return nlohmann::json{{"points", g.points.size()}, {"lines", g.lines.size()},
+                              {"domain", static_cast<int>(g.domain)}, {"description", g.description},
+                              {"attempted", g.attempted}, {"valid", g.valid}, {"max_value", g.max_value},
+                              {"has_incident", g.has_incident}, {"refracts", g.refracts}};
+    });
+
 // What the canvas was last drawn with.
 struct CanvasState {
     Eigen::Matrix4f view_projection = Eigen::Matrix4f::Zero();
@@ -323,7 +375,7 @@ private:
             built_settings_ = settings_revision_;
             const Selection s = wb_.selection;
             const ExplorerSettings settings = settings_;
-            job_.start([s, settings](JobControl& c) { return build_geometry(s, settings, c); });
+            job_.start([s, settings](JobControl& c) { return geometry_for_view(s, settings, c); });
             pending_ = true;
         }
     }
@@ -343,6 +395,10 @@ private:
         } else if (!job_.running() && pending_) {
             pending_ = false;
             error_ = job_.last_error();
+            // Not the previous selection's cloud under the message (a plugin that crashed).
+            points_.upload({}, {3, 1});
+            ++upload_revision_;
+            wb_.explorer_points = 0;
         }
         if (reset_camera_ && geometry_) {
             reset_camera(geometry_->domain);

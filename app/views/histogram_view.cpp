@@ -4,6 +4,7 @@
 // is the one `warpbench chi2` runs (validation/checks).
 #include "app/core/background_job.h"
 #include "app/core/chi2_binding.h"
+#include "app/core/isolated_job.h"
 #include "app/core/screenshot.h"
 #include "app/views/views.h"
 #include "app/widgets/heatmap.h"
@@ -79,6 +80,10 @@ public:
             }
             return;
         }
+        if (!run_->crash.empty()) {
+            draw_crash();
+            return;
+        }
         draw_panels(size);
     }
 
@@ -87,7 +92,8 @@ private:
         if (wb_.selection.revision != built_) {
             built_ = wb_.selection.revision;
             const Selection s = wb_.selection;
-            job_.start([s](JobControl&) { return run_chi2(s); });
+            // A plugin's selection runs in a child process (isolated_job.h).
+            job_.start([s](JobControl& c) { return chi2_for_view(s, 0.01, c.cancel_flag()); });
             pending_ = true;
         }
     }
@@ -133,6 +139,11 @@ private:
         if (busy()) {
             headline = fmt::format("Computing the χ² test of {} …", wb_.selection.label());
             detail = fmt::format("{} samples on a worker thread", wb_.selection.samples);
+        } else if (run_ && !run_->crash.empty()) {
+            verdict = Verdict::Bad;
+            headline = capitalized(run_->crash.substr(0, run_->crash.find("; its last error line")));
+            subject = "The χ² test ran in a child process, which the plugin took down; the workbench is unaffected.";
+            detail = "Reproduce it outside the GUI with the commands below.";
         } else if (run_) {
             const auto& r = run_->result;
             verdict = r.accepted ? Verdict::Good : Verdict::Bad;
@@ -152,6 +163,34 @@ private:
             headline = "The test could not run (see below)";
         }
         draw_verdict_banner("histogram.banner", width, verdict, {headline, subject, detail});
+    }
+
+    static std::string capitalized(std::string text) {
+        if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 'a' + 'A');
+        return text;
+    }
+
+    // Below the banner when the plugin crashed or hung: what to do next.
+    void draw_crash() {
+        const float wrap = ImGui::GetContentRegionAvail().x;
+        Regions::instance().add("histogram.crash", ImGui::GetCursorScreenPos().x, ImGui::GetCursorScreenPos().y, wrap, 1);
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + wrap);
+        ImGui::Spacing();
+        if (const auto tail = run_->crash.find("; its last error line: "); tail != std::string::npos) {
+            ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.45f, 0.45f, 1));
+            ImGui::TextWrapped("The plugin's last error line: %s", run_->crash.substr(tail + 23).c_str());
+            ImGui::PopStyleColor();
+            ImGui::Spacing();
+        }
+        ImGui::TextWrapped(
+            "Plugin code runs in a child process (warpbench-gui re-run headless), so a segfault, an abort() or a "
+            "hang ends that child and not the workbench. Change the selection or press \"recompute\" to try again; "
+            "rebuild the plugin and it is reloaded.");
+        ImGui::Spacing();
+        ImGui::TextDisabled("Debug it outside the GUI:");
+        ImGui::TextWrapped("  %s", run_->reproduce.c_str());
+        ImGui::TextWrapped("  gdb --args %s --no-isolate", run_->reproduce.c_str());
+        ImGui::PopTextWrapPos();
     }
 
     void draw_panel(const char* label, const char* region, HeatmapPanel& panel, float lo, float hi, int colormap,

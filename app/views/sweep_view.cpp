@@ -4,6 +4,7 @@
 // and the histogram.
 #include "app/core/background_job.h"
 #include "app/core/chi2_binding.h"
+#include "app/core/isolated_job.h"
 #include "app/core/screenshot.h"
 #include "app/core/settings.h"
 #include "app/core/subject.h"
@@ -34,6 +35,7 @@ struct SweepCell {
     float alpha = 0, column_value = 0;
     double p_value = 0;
     bool chi2_passed = false, consistent = false;
+    bool crashed = false;  // the plugin crashed or hung in this cell (reason says how)
     std::string reason;
 };
 
@@ -52,22 +54,33 @@ Selection cell_selection(const Selection& base, SweepAxis axis, float alpha, flo
     if (axis == SweepAxis::Ior) s.int_ior = column;
     else s.theta = column;
     s.resolution = 0;
+    // A plugin reads its declared parameters from `extra` alone.
+    if (declared_parameters(s)) {
+        s.extra["alpha"] = fmt::format("{:g}", alpha);
+        if (axis == SweepAxis::Ior) s.extra["int_ior"] = fmt::format("{:g}", column);
+    }
     return s;
 }
 
-SweepCell run_cell(const Selection& s, double significance) {
+// A plugin's cell runs in a child process (isolated_job.h): a crash fails
+// the cell and the sweep goes on.
+SweepCell run_cell(const Selection& s, double significance, const std::atomic<bool>* cancel) {
     SweepCell cell;
     cell.done = true;
     try {
-        const stats::Chi2Result r = run_chi2(s, significance).result;
+        const CellRun run = cell_for_view(s, significance, ConsistencySamples, cancel);
+        if (!run.crash.empty()) {
+            cell.crashed = true;
+            cell.reason = run.crash;
+            return cell;
+        }
+        const stats::Chi2Result& r = run.chi2.result;
         cell.p_value = r.p_value;
         cell.chi2_passed = r.accepted;
         cell.reason = r.reason;
-        const auto setup = checks::make_bsdf_setup(s.name, bsdf_overrides(s));
-        const auto consistency =
-            checks::check_consistency(setup, checks::incident_direction(s.theta, s.phi), ConsistencySamples, s.seed);
-        cell.consistent = consistency.passed;
-        if (!consistency.passed) cell.reason += (cell.reason.empty() ? "" : "; ") + consistency.reason;
+        cell.consistent = run.consistency.passed;
+        if (!run.consistency.passed)
+            cell.reason += (cell.reason.empty() ? "" : "; ") + run.consistency.reason;
     } catch (const std::exception& e) {
         cell.reason = e.what();
     }
@@ -79,7 +92,9 @@ bool run_sweep(const Selection& base, std::shared_ptr<SweepGrid> grid, JobContro
     for (std::size_t i = 0; i < n; ++i) {
         if (control.cancelled()) return false;
         const float alpha = Alphas[i / grid->columns.size()], column = grid->columns[i % grid->columns.size()];
-        SweepCell cell = run_cell(cell_selection(base, grid->axis, alpha, column), grid->cell_significance);
+        SweepCell cell =
+            run_cell(cell_selection(base, grid->axis, alpha, column), grid->cell_significance, control.cancel_flag());
+        if (control.cancelled()) return false;
         cell.alpha = alpha;
         cell.column_value = column;
         {
@@ -168,14 +183,17 @@ private:
 
     std::string summary() {
         std::lock_guard lock(grid_->mutex);
-        int done = 0, rejected = 0, inconsistent = 0;
+        int done = 0, rejected = 0, inconsistent = 0, crashed = 0;
         for (const auto& c : grid_->cells) {
             done += c.done;
-            rejected += c.done && !c.chi2_passed;
-            inconsistent += c.done && !c.consistent;
+            crashed += c.done && c.crashed;
+            rejected += c.done && !c.crashed && !c.chi2_passed;
+            inconsistent += c.done && !c.crashed && !c.consistent;
         }
-        return fmt::format("{} of {} cells: {} rejected by chi2, {} inconsistent (per-cell significance {:.2g}, Šidák)",
-                           done, grid_->cells.size(), rejected, inconsistent, grid_->cell_significance);
+        return fmt::format("{} of {} cells: {} rejected by chi2, {} inconsistent{} (per-cell significance {:.2g}, Šidák)",
+                           done, grid_->cells.size(), rejected, inconsistent,
+                           crashed ? fmt::format(", {} where the plugin crashed or hung", crashed) : "",
+                           grid_->cell_significance);
     }
 
     void draw_grid(const ImVec2& avail) {
@@ -200,9 +218,18 @@ private:
             for (std::size_t c = 0; c < cols; ++c) {
                 const SweepCell& cell = grid_->cells[r * cols + c];
                 const ImVec2 a(origin.x + label_w + c * cell_w, y), b(a.x + cell_w - 3, y + cell_h - 3);
-                dl->AddRectFilled(a, b, cell.done ? p_value_color(cell, grid_->cell_significance) : IM_COL32(50, 50, 56, 255), 3);
-                if (cell.done && !cell.consistent) dl->AddRect(a, b, IM_COL32(200, 90, 255, 255), 3, 0, 4);
-                if (cell.done) {
+                const ImU32 fill = !cell.done    ? IM_COL32(50, 50, 56, 255)
+                                   : cell.crashed ? IM_COL32(90, 20, 20, 255)
+                                                  : p_value_color(cell, grid_->cell_significance);
+                dl->AddRectFilled(a, b, fill, 3);
+                if (cell.done && cell.crashed) {
+                    dl->AddRect(a, b, IM_COL32(255, 80, 80, 255), 3, 0, 2);
+                    const bool hung = cell.reason.rfind("the plugin hung", 0) == 0;
+                    dl->AddText(ImVec2(a.x + 6, a.y + cell_h / 2 - 9), IM_COL32_WHITE, hung ? "HUNG" : "CRASHED");
+                } else if (cell.done && !cell.consistent) {
+                    dl->AddRect(a, b, IM_COL32(200, 90, 255, 255), 3, 0, 4);
+                }
+                if (cell.done && !cell.crashed) {
                     const std::string t = cell.chi2_passed ? fmt::format("p={:.2g}", cell.p_value)
                                                            : fmt::format("REJ p={:.1g}", cell.p_value);
                     dl->AddText(ImVec2(a.x + 6, a.y + cell_h / 2 - 9), IM_COL32_WHITE, t.c_str());
@@ -218,13 +245,16 @@ private:
         ImGui::Dummy(ImVec2(label_w + cols * cell_w, height));
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
         ImGui::TextWrapped("Colour: chi2 p-value from the per-cell significance (orange) to 1 (green); red: rejected. "
-                           "Violet frame: the consistency check failed. Hover for the reason, click to open.");
+                           "Violet frame: the consistency check failed. Dark red, CRASHED / HUNG: the plugin crashed or "
+                           "hung in its child process. Hover for the reason, click to open.");
         ImGui::PopStyleColor();
         if (hovered && hovered->done) {
             ImGui::BeginTooltip();
             ImGui::Text("alpha %g, %s %g", hovered->alpha, column_name, hovered->column_value);
-            ImGui::Text("chi2: %s (p = %.4g)", hovered->chi2_passed ? "accepted" : "rejected", hovered->p_value);
-            ImGui::Text("consistency: %s", hovered->consistent ? "ok" : "FAILED");
+            if (!hovered->crashed) {
+                ImGui::Text("chi2: %s (p = %.4g)", hovered->chi2_passed ? "accepted" : "rejected", hovered->p_value);
+                ImGui::Text("consistency: %s", hovered->consistent ? "ok" : "FAILED");
+            }
             if (!hovered->reason.empty()) ImGui::TextWrapped("%s", hovered->reason.c_str());
             ImGui::TextDisabled("click: open in the explorer and the histogram");
             ImGui::EndTooltip();

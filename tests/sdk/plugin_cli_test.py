@@ -391,10 +391,25 @@ def gui_histogram(ctx):
 
 @case
 def gui_crash(ctx):
-    """A plugin that segfaults in the histogram view: the GUI stays up and draws."""
-    if screenshot(ctx, "segfault", "--plugin", ctx.plugin("segfaults"), "--view", "histogram", "--bsdf",
-                  "segfaulting_lambert", "--param", "alpha=0.001", "--theta", "60") is None:
+    """A plugin that segfaults in the histogram view: the GUI stays up, draws and says why."""
+    out = screenshot(ctx, "segfault", "--plugin", ctx.plugin("segfaults"), "--view", "histogram", "--bsdf",
+                     "segfaulting_lambert", "--param", "alpha=0.001", "--theta", "60")
+    if out is None:
         return SKIP
+    expect("the plugin crashed: signal 11 (SIGSEGV) in bsdf segfaulting_lambert alpha=0.001 theta=60" in out,
+           "warpbench-gui did not report the plugin's crash with its signal and configuration")
+
+
+@case
+def gui_sweep_crash(ctx):
+    """The sweep over a plugin that segfaults for alpha < 0.01: those cells fail, the others run, the GUI stays up."""
+    out = screenshot(ctx, "segfault-sweep", "--plugin", ctx.plugin("segfaults"), "--view", "sweep", "--bsdf",
+                     "segfaulting_lambert", "--samples", "16384")
+    if out is None:
+        return SKIP
+    crashes = re.findall(r"the plugin crashed: signal 11 \(SIGSEGV\) in bsdf segfaulting_lambert alpha=0\.001 ", out)
+    expect(len(crashes) == 4, f"expected the 4 cells of alpha=0.001 to crash, found {len(crashes)}")
+    expect("alpha=0.01 " not in out, "a cell with alpha >= 0.01 crashed")
 
 
 # ---- Without the CLI -------------------------------------------------------

@@ -7,12 +7,15 @@
 #include "validation/checks/chi2_request.h"
 #include "validation/checks/record.h"
 #include "validation/cli/chi2_command.h"
-#include "validation/cli/child_process.h"
+#include "validation/process/child_process.h"
 #include "validation/cli/plugin_option.h"
 
 #include <filesystem>
 
 namespace wb::cli {
+
+using process::ChildOutcome;
+using process::run_self;
 namespace {
 
 struct Chi2Options {

@@ -3,7 +3,7 @@
 #include "renderer/core/log.h"
 #include "renderer/plugins/plugin_registry.h"
 #include "validation/checks/plugin_suite.h"
-#include "validation/cli/child_process.h"
+#include "validation/process/child_process.h"
 #include "validation/cli/command.h"
 
 #include <fmt/format.h>
@@ -13,6 +13,9 @@
 #include <cstring>
 
 namespace wb::cli {
+
+using process::ChildOutcome;
+using process::run_self;
 namespace {
 
 constexpr const char* StartTag = "start\t";

@@ -1,5 +1,5 @@
 // `warpbench check --plugin LIB`: the plugin's suite, each of its objects in
-// a child process (child_process.h). A configuration that crashes, aborts or
+// a child process (validation/process/child_process.h). A configuration that crashes, aborts or
 // hangs becomes that configuration's failed record, with the signal or the
 // time-out; the child is started again after it, and the run goes on.
 #pragma once

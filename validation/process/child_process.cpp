@@ -1,4 +1,4 @@
-#include "validation/cli/child_process.h"
+#include "validation/process/child_process.h"
 
 #include "renderer/core/log.h"
 
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace wb::cli {
+namespace wb::process {
 namespace {
 
 // Splits what arrives on a pipe into lines.
@@ -23,8 +23,11 @@ struct LineBuffer {
     std::string pending;
     template <typename F>
     void feed(const char* data, size_t n, F&& on_line) {
+        // Only the new bytes are searched: a long line (a GUI job's histogram)
+        // arrives in many reads.
+        size_t from = pending.size();
         pending.append(data, n);
-        for (size_t nl; (nl = pending.find('\n')) != std::string::npos;) {
+        for (size_t nl; (nl = pending.find('\n', from)) != std::string::npos; from = 0) {
             on_line(pending.substr(0, nl));
             pending.erase(0, nl + 1);
         }
@@ -36,6 +39,7 @@ constexpr size_t StderrTailBytes = 2000;
 }  // namespace
 
 std::string ChildOutcome::describe(double idle_timeout) const {
+    if (cancelled) return "cancelled";
     if (timed_out) return fmt::format("timed out: no progress for {:g} s, killed", idle_timeout);
     if (signal != 0) {
         const char* name = sigabbrev_np(signal);
@@ -46,7 +50,7 @@ std::string ChildOutcome::describe(double idle_timeout) const {
 }
 
 ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
-                      const std::function<void(const std::string&)>& on_line) {
+                      const std::function<void(const std::string&)>& on_line, const std::atomic<bool>* cancel) {
     int out_pipe[2], err_pipe[2];
     if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe() failed");
     posix_spawn_file_actions_t actions;
@@ -79,12 +83,17 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
     int open_fds = 2;
     while (open_fds > 0) {
         const double idle = std::chrono::duration<double>(Clock::now() - last_progress).count();
+        if (cancel && cancel->load()) {
+            kill(pid, SIGKILL);
+            outcome.cancelled = true;
+            break;
+        }
         if (idle >= idle_timeout) {
             kill(pid, SIGKILL);
             outcome.timed_out = true;
             break;
         }
-        const int wait_ms = int(std::min(1000.0, (idle_timeout - idle) * 1000) + 1);
+        const int wait_ms = int(std::min(cancel ? 100.0 : 1000.0, (idle_timeout - idle) * 1000) + 1);
         if (poll(fds.data(), fds.size(), wait_ms) < 0 && errno != EINTR) break;
         for (size_t i = 0; i < fds.size(); ++i) {
             if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
@@ -109,11 +118,11 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
         if (f.fd >= 0) close(f.fd);
     int status = 0;
     waitpid(pid, &status, 0);
-    if (!outcome.timed_out) {
+    if (!outcome.timed_out && !outcome.cancelled) {
         if (WIFSIGNALED(status)) outcome.signal = WTERMSIG(status);
         else if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
     }
     return outcome;
 }
 
-}  // namespace wb::cli
+}  // namespace wb::process

@@ -142,7 +142,7 @@ private:
         } else if (run_ && !run_->crash.empty()) {
             verdict = Verdict::Bad;
             headline = capitalized(run_->crash.substr(0, run_->crash.find("; its last error line")));
-            subject = "The χ² test ran in a child process, which the plugin took down; the workbench is unaffected.";
+            subject = "The χ² test ran in a child process, which was lost; the workbench is unaffected.";
             detail = "Reproduce it outside the GUI with the commands below.";
         } else if (run_) {
             const auto& r = run_->result;

@@ -1,5 +1,6 @@
 // Area light on a shape: uniform radiance leaving the front side (the side
-// the shape's normal points to), as in Nori and Mitsuba.
+// the shape's normal points to), as in Nori and Mitsuba. Not final: the
+// emitter bug zoo (renderer/emitters/zoo/) derives its bugs from it.
 #pragma once
 
 #include "renderer/emitters/emitter.h"
@@ -9,7 +10,7 @@ namespace wb {
 
 class Shape;
 
-class AreaEmitter final : public Emitter {
+class AreaEmitter : public Emitter {
 public:
     AreaEmitter(const Shape& shape, const Color3f& radiance);
 
@@ -20,6 +21,13 @@ public:
     std::string to_string() const override;
 
     const Color3f& radiance() const { return radiance_; }
+    const Shape& shape() const { return directions_.shape(); }
+
+protected:
+    // The radiance leaving q.p toward q.ref: what eval() returns and what
+    // sample() divides by its density (both call it, so that a subclass
+    // overriding eval() alone changes eval() alone).
+    Color3f emitted(const EmitterQuery& q) const;
 
 private:
     ShapeDirectionSampler directions_;

@@ -38,11 +38,16 @@ public:
         if (!bsdf.is_delta())
             for (int64_t i = 0; i < emitter_samples_; ++i) {
                 const LightEstimate light = lights_.sample(scene, its, bsdf, wi, sampler);
-                const float w = light.delta ? 1.0f : mis_weight(MisHeuristic::Power, ne * light.light_pdf, nb * light.bsdf_pdf);
+                const float w = light.delta ? 1.0f : rule().light_weight(light.light_pdf, light.bsdf_pdf);
                 radiance += light.value * (w / ne);
             }
         for (int64_t i = 0; i < bsdf_samples_; ++i) radiance += bsdf_sample(scene, its, bsdf, wi, sampler) / nb;
         return radiance;
+    }
+
+    std::optional<MisRule> mis_rule() const override {
+        if (emitter_samples_ == 0 || bsdf_samples_ == 0) return std::nullopt;
+        return rule();
     }
 
     std::string to_string() const override {
@@ -50,6 +55,11 @@ public:
     }
 
 private:
+    // The power heuristic on densities times sample counts.
+    MisRule rule() const {
+        return MisRule::both(MisHeuristic::Power, static_cast<float>(emitter_samples_), static_cast<float>(bsdf_samples_));
+    }
+
     // One BSDF sample and the light it finds, MIS-weighted against the light samples.
     Color3f bsdf_sample(const Scene& scene, const Intersection& its, const BSDF& bsdf, const Vector3f& wi,
                         Sampler& sampler) const {
@@ -60,9 +70,7 @@ private:
         Intersection next;
         const FoundLight found = scene.intersect(ray, next) ? lights_.on_surface(ray, next) : lights_.in_environment(ray);
         const bool specular = rec.measure == Measure::Discrete || emitter_samples_ == 0;
-        const float w = specular ? 1.0f
-                                 : mis_weight(MisHeuristic::Power, static_cast<float>(bsdf_samples_) * bs.pdf,
-                                              static_cast<float>(emitter_samples_) * found.light_pdf);
+        const float w = specular ? 1.0f : rule().bsdf_weight(bs.pdf, found.light_pdf);
         return bs.weight * found.radiance * w;
     }
 

@@ -57,6 +57,7 @@ LightEstimate DirectLighting::sample(const Scene& scene, const Intersection& its
     LightEstimate estimate;
     estimate.value = f * std::abs(Frame::cos_theta(rec.wo)) * light.weight / choice.probability;
     estimate.delta = choice.emitter->is_delta();
+    estimate.wi = q.wi;
     estimate.light_pdf = choice.probability * light.pdf;
     estimate.bsdf_pdf = estimate.delta ? 0.0f : bsdf.pdf(rec);
     return estimate;

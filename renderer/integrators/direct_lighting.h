@@ -30,6 +30,7 @@ struct LightEstimate {
     float light_pdf = 0.0f;  // choice probability x solid-angle density
     float bsdf_pdf = 0.0f;   // the BSDF's density for the same direction
     bool delta = false;      // a point light: no other strategy can find it
+    Vector3f wi{0, 0, 1};    // the sampled direction (world), toward the light
 };
 
 class DirectLighting {

@@ -4,9 +4,11 @@
 #include "renderer/core/color.h"
 #include "renderer/core/ray.h"
 #include "renderer/core/sampler.h"
+#include "renderer/integrators/mis.h"
 #include "renderer/scene/scene_node.h"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,9 @@ public:
     virtual void preprocess(const Scene&) {}
     virtual Color3f Li(const Scene& scene, Sampler& sampler, const Ray3f& ray) const = 0;
     virtual std::string to_string() const = 0;
+    // The MIS rule that combines light and BSDF sampling; nothing for
+    // integrators that use one strategy only.
+    virtual std::optional<MisRule> mis_rule() const { return std::nullopt; }
 
     // Canonical type name ("normals", ...), as recorded in output files; set
     // by create_integrator.

@@ -33,6 +33,9 @@ struct PathSettings {
     float rr_cap;
 };
 
+// One sample of each strategy per vertex, the same heuristic for both.
+constexpr MisRule mis_rule_of(const PathSettings& s) { return {s.heuristic, s.heuristic, 1.0f, 1.0f}; }
+
 // Nori's assignment: roulette only after the first three bounces, at most 0.99.
 constexpr PathSettings nori(const char* name, Strategy strategy) {
     return {name, strategy, MisHeuristic::Balance, -1, 4, 0.99f};
@@ -93,6 +96,11 @@ public:
         return radiance;
     }
 
+    std::optional<MisRule> mis_rule() const override {
+        if (s_.strategy != Strategy::Mis) return std::nullopt;
+        return mis_rule_of(s_);
+    }
+
     std::string to_string() const override {
         return fmt::format("PathIntegrator[{}, max_depth {}, rr_depth {}]", s_.name, s_.max_depth, s_.rr_depth);
     }
@@ -108,14 +116,14 @@ private:
             case Strategy::EmitterOnly: return Color3f::Zero();
             case Strategy::Mis: break;
         }
-        return found.radiance * mis_weight(s_.heuristic, last.bsdf_pdf, found.light_pdf);
+        return found.radiance * mis_rule_of(s_).bsdf_weight(last.bsdf_pdf, found.light_pdf);
     }
 
     Color3f next_event(const Scene& scene, const Intersection& its, const BSDF& bsdf, const Vector3f& wi,
                        Sampler& sampler) const {
         const LightEstimate light = lights_.sample(scene, its, bsdf, wi, sampler);
         if (s_.strategy == Strategy::EmitterOnly || light.delta) return light.value;
-        return light.value * mis_weight(s_.heuristic, light.light_pdf, light.bsdf_pdf);
+        return light.value * mis_rule_of(s_).light_weight(light.light_pdf, light.bsdf_pdf);
     }
 
     PathSettings s_;

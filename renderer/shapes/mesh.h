@@ -22,7 +22,8 @@ struct MeshOptions {
     bool face_normals = false;  // ignore vertex normals: flat shading
 };
 
-class TriangleMesh final : public Shape {
+// Not final: the emitter bug zoo derives a mesh with a wrong triangle choice.
+class TriangleMesh : public Shape {
 public:
     // Transforms `data` to world space; rejects NaN or infinite vertices,
     // out-of-range indices and meshes without any area, naming `where`.

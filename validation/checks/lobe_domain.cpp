@@ -46,6 +46,22 @@ std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, cons
     return std::clamp(width, 1e-12, 1.0);
 }
 
+std::optional<ConeSpread> pilot_cone_spread(const stats::SampleFunction& sample, const stats::Vec3& centre, uint64_t seed) {
+    const stats::Vec3 c = centre.normalized();
+    IndependentSampler sampler(1, seed);
+    sampler.start_stream(PilotStream);
+    std::vector<double> u;
+    for (int i = 0; i < PilotSamples; ++i) {
+        const stats::Sample s = sample(sampler);
+        if (s.absorbed || !s.point.allFinite()) continue;
+        // 1 - cos = |d - c|^2 / 2 keeps its digits for directions close to c.
+        u.push_back((s.point.normalized() - c).squaredNorm() / 2);
+    }
+    if (u.empty()) return std::nullopt;
+    const double largest = *std::max_element(u.begin(), u.end());
+    return ConeSpread{std::clamp(median(u), 1e-12, 2.0), std::clamp(largest, 1e-12, 2.0)};
+}
+
 std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleFunction& sample, const stats::Vec3& upper_centre,
                                                 const stats::Vec3& lower_centre, uint64_t seed) {
     const double k_upper = pilot_lobe_width(sample, upper_centre, true, seed).value_or(1.0);

@@ -29,6 +29,17 @@ inline constexpr double SharpLobeAlpha = 0.05;
 std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, const stats::Vec3& centre, bool upper,
                                        uint64_t seed);
 
+// The spread of a sampler's directions around `centre`, from a pilot run:
+// the median and the largest 1 - cos of their angle to the centre. The
+// median is the width k of a warped sphere domain centred there
+// (stats::make_warped_sphere_domain): half of the rows then cover the inner
+// half of the samples (a light seen from afar is a lobe of width ~ its
+// solid angle / 2 pi). Nothing when every pilot sample was absorbed.
+struct ConeSpread {
+    double median = 1, max = 2;
+};
+std::optional<ConeSpread> pilot_cone_spread(const stats::SampleFunction& sample, const stats::Vec3& centre, uint64_t seed);
+
 // Split sphere with the upper chart centred on `upper_centre` and the lower
 // one on `lower_centre`.
 std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleFunction& sample, const stats::Vec3& upper_centre,

@@ -1,8 +1,13 @@
 #include "validation/checks/suite.h"
 
 #include "renderer/bsdfs/catalog.h"
+#include "renderer/core/log.h"
 #include "renderer/core/pcg32.h"
+#include "renderer/emitters/zoo/zoo.h"
 #include "validation/checks/bsdf_checks.h"
+#include "validation/checks/emitter_checks.h"
+#include "validation/checks/mis_checks.h"
+#include "renderer/integrators/zoo/mis_zoo.h"
 #include "validation/checks/warp_checks.h"
 #include "validation/stats/special_functions.h"
 
@@ -128,6 +133,7 @@ struct PendingChi2 {
     std::function<Chi2Case(uint64_t seed)> make;
     std::string expected = "pass";
     bool standalone_zoo = false;  // a zoo warp: its chi2 record is its verdict
+    std::string kind = "chi2";    // "emitter_chi2" for light sampling
 };
 
 CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, const SuiteBudget& budget,
@@ -142,12 +148,13 @@ CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, 
         config.seed = seed;
         config.significance = significance;
         CheckRecord r = chi2_record(t.name, stats::chi2_test(c.sample, c.pdf, *c.domain, config));
+        r.kind = t.kind;
         r.expected = t.expected;
         return r;
     } catch (const std::exception& e) {
         CheckRecord r;
         r.name = t.name;
-        r.kind = "chi2";
+        r.kind = t.kind;
         r.expected = t.expected;
         r.reason = fmt::format("could not set up: {}", e.what());
         return r;
@@ -230,6 +237,38 @@ SuiteResult run_suite(const SuiteOptions& options) {
         }
         for (const BsdfConfiguration& c : stability_sweep(e)) stability_configs.push_back(c);
     }
+    // Light sampling: every emitter from each of its reference points, and
+    // the emitter zoo from the reference points of the light it derives from.
+    for (const std::string& kind : emitter_kinds()) {
+        const auto setup = make_emitter_setup(kind);
+        if (setup->emitter->is_delta()) continue;  // no density to test: consistency only
+        for (const ReferencePoint& ref : setup->references) {
+            // --quick: the closest point only (the widest lobe, the most cells).
+            if (options.level == SuiteLevel::Quick && ref.name != "close" && setup->references.size() > 1) continue;
+            chi2_tests.push_back({fmt::format("emitter {} ref={}", kind, ref.name), [kind, ref](uint64_t seed) {
+                                      return make_emitter_case(make_emitter_setup(kind), ref, seed);
+                                  }, "pass", false, "emitter_chi2"});
+        }
+    }
+    struct EmitterZooCase {
+        emitter_zoo::Entry entry;
+        std::vector<size_t> chi2_indices;
+    };
+    std::vector<EmitterZooCase> emitter_zoo_cases;
+    for (const emitter_zoo::Entry& e : emitter_zoo::catalog()) {
+        EmitterZooCase z{e, {}};
+        const auto setup = make_emitter_setup(e.shape, e.name);
+        // Entries whose sampling is right (caught by consistency) get no
+        // chi2; --quick tests the others from afar only.
+        for (const ReferencePoint& ref : setup->references) {
+            if (e.caught_by != "emitter_chi2" || (options.level == SuiteLevel::Quick && ref.name != "far")) continue;
+            z.chi2_indices.push_back(chi2_tests.size());
+            chi2_tests.push_back({fmt::format("zoo emitter {} ref={}", e.name, ref.name), [e, ref](uint64_t seed) {
+                                      return make_emitter_case(make_emitter_setup(e.shape, e.name), ref, seed);
+                                  }, "fail", false, "emitter_chi2"});
+        }
+        emitter_zoo_cases.push_back(std::move(z));
+    }
     const double significance = stats::sidak_significance(options.significance, double(chi2_tests.size()));
 
     std::vector<CheckRecord> chi2_records;
@@ -267,6 +306,49 @@ SuiteResult run_suite(const SuiteOptions& options) {
          }))
         emit(std::move(r));
 
+    const std::vector<std::string>& kinds = emitter_kinds();
+    for (CheckRecord& r : parallel_records(kinds.size(), [&](size_t i) {
+             const std::string name = "emitter " + kinds[i];
+             const auto [o, s] = timed([&] {
+                 return check_emitter_consistency(*make_emitter_setup(kinds[i]), budget.consistency_samples,
+                                                  test_seed(options.seed, "consistency " + name));
+             });
+             return outcome_record("consistency " + name, "emitter_consistency", o, s);
+         }))
+        emit(std::move(r));
+
+    // MIS weights of every integrator that combines strategies, with every
+    // non-delta catalogue BSDF on the floor of the MIS scene.
+    std::shared_ptr<const Scene> mis_scene;
+    std::string mis_error;
+    try {
+        mis_scene = make_mis_scene();
+    } catch (const std::exception& e) {
+        mis_error = e.what();
+    }
+    struct MisCase {
+        std::string name;
+        MisRule rule;
+        std::string bsdf;
+    };
+    std::vector<MisCase> mis_cases;
+    std::vector<std::string> mis_bsdfs;
+    for (const BSDFCatalogEntry& e : bsdf_catalog())
+        if (!e.zoo && !make_bsdf_setup(e.type, {}).bsdf->is_delta()) mis_bsdfs.push_back(e.type);
+    for (const MisIntegrator& integrator : mis_integrators())
+        for (const std::string& bsdf : mis_bsdfs)
+            mis_cases.push_back({fmt::format("mis {} bsdf {}", integrator.name, bsdf), integrator.rule, bsdf});
+    auto mis_record = [&](const MisCase& m, const std::string& kind) {
+        const auto [o, s] = timed([&] {
+            if (!mis_scene) return CheckOutcome{false, "could not build the MIS scene: " + mis_error};
+            return check_mis_partition(*mis_scene, m.rule, make_bsdf_setup(m.bsdf, {}), budget.consistency_samples / 10,
+                                       test_seed(options.seed, m.name));
+        });
+        return outcome_record(m.name, kind, o, s);
+    };
+    for (CheckRecord& r : parallel_records(mis_cases.size(), [&](size_t i) { return mis_record(mis_cases[i], "mis_partition"); }))
+        emit(std::move(r));
+
     // The zoo: each entry must fail chi2 or consistency; the record says which.
     for (const ZooCase& z : zoo) {
         const BSDFCatalogEntry& e = *z.entry;
@@ -291,6 +373,49 @@ SuiteResult run_suite(const SuiteOptions& options) {
             r.reason = fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug);
         }
         r.passed = !chi2_caught && consistency.passed;
+        emit(std::move(r));
+    }
+
+    for (const EmitterZooCase& z : emitter_zoo_cases) {
+        const emitter_zoo::Entry& e = z.entry;
+        const std::string name = "zoo emitter " + e.name;
+        const auto [consistency, seconds] = timed([&] {
+            return check_emitter_consistency(*make_emitter_setup(e.shape, e.name), budget.consistency_samples,
+                                             test_seed(options.seed, name));
+        });
+        CheckRecord r;
+        r.name = name;
+        r.expected = "fail";
+        r.seconds = seconds;
+        r.samples = consistency.samples;
+        const CheckRecord* caught = nullptr;
+        for (size_t i : z.chi2_indices) {
+            r.seconds += chi2_records[i].seconds;
+            if (!caught && !chi2_records[i].passed) caught = &chi2_records[i];
+        }
+        if (caught) {
+            const std::string reason = caught->reason;
+            r = CheckRecord(*caught);
+            r.name = name;
+            r.expected = "fail";
+            r.kind = "emitter_chi2";
+            r.reason = fmt::format("caught by chi2 at {}: {}", caught->name.substr(caught->name.rfind(' ') + 1), reason);
+        } else if (!consistency.passed) {
+            r.kind = "emitter_consistency";
+            r.statistic = consistency.statistic;
+            r.reason = "caught by consistency: " + consistency.reason;
+        } else {
+            r.kind = e.caught_by;
+            r.reason = fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug);
+        }
+        r.passed = !caught && consistency.passed;
+        emit(std::move(r));
+    }
+
+    for (const mis_zoo::Entry& e : mis_zoo::catalog()) {
+        CheckRecord r = mis_record({"zoo mis " + e.name, e.rule, "diffuse"}, "mis_partition");
+        r.expected = "fail";
+        r.reason = r.passed ? fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug) : "caught by mis_partition: " + r.reason;
         emit(std::move(r));
     }
 

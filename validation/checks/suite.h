@@ -1,7 +1,9 @@
 // The whole validation suite run by `warpbench check`: chi2 of every warp,
 // chi2 of every BSDF over a sweep of roughness x IOR x incidence angle,
-// consistency and stability of every BSDF configuration, and the bug zoo,
-// whose entries must be caught. See docs/validation.md for the sweeps.
+// consistency and stability of every BSDF configuration, chi2 and
+// consistency of every emitter from its reference points, the MIS partition
+// of unity of every combining integrator, and the bug zoo (BSDFs, warps,
+// emitters, MIS), whose entries must be caught. See docs/validation.md.
 #pragma once
 
 #include "validation/checks/record.h"

@@ -47,13 +47,14 @@ int run_check(const CheckOptions& o) {
 
 Subcommand add_check_command(CLI::App& app) {
     auto o = std::make_shared<CheckOptions>();
-    CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, bug zoo)");
+    CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, emitters, MIS weights, bug zoo)");
     sub->add_option("--seed", o->seed, "random seed");
     auto* quick = sub->add_flag("--quick", o->quick, "fewer samples and configurations (what ctest runs)");
     sub->add_flag("--full", o->full, "the full sample counts (100 000 per stability configuration)")->excludes(quick);
     sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
     sub->add_option("--json", o->json, "write every record and a summary as JSON");
     sub->add_option("--junit", o->junit, "write a JUnit XML report");
+
     return {sub, [o] { return run_check(*o); }};
 }
 

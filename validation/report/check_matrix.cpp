@@ -14,7 +14,9 @@ std::string p_value_color(double p) {
     return fmt::format("hsl({:.0f} 60% 55%)", 130.0 * (1.0 - t));
 }
 
-bool in_check_matrix(const CheckRecord& record) { return record.kind == "chi2" || record.expected == "fail"; }
+bool in_check_matrix(const CheckRecord& record) {
+    return record.kind == "chi2" || record.kind == "emitter_chi2" || record.expected == "fail";
+}
 
 namespace {
 

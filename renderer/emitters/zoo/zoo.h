@@ -1,0 +1,38 @@
+// The emitter bug zoo: deliberately wrong light sampling, each the correct
+// area light (or mesh) with one classic mistake injected by a subclass
+// overriding one step, so that `warpbench check` can show it catches them.
+// Never used for rendering: only validation/checks builds them.
+#pragma once
+
+#include "renderer/emitters/emitter.h"
+#include "renderer/shapes/mesh.h"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace wb::emitter_zoo {
+
+struct Entry {
+    std::string name;       // "area_pdf_area_measure", ...
+    std::string shape;      // the correct light it derives from: "rectangle" or "mesh" (validation/checks/emitter_checks.h)
+    std::string bug;        // one line
+    std::string caught_by;  // "emitter_chi2" or "emitter_consistency"
+    // The (possibly buggy) mesh of the light, and its (possibly buggy) area emitter.
+    std::function<std::unique_ptr<TriangleMesh>(MeshData, const MeshOptions&)> make_shape;
+    std::function<std::unique_ptr<Emitter>(const Shape&, const Color3f& radiance)> make_emitter;
+};
+
+Entry area_pdf_area_measure();
+Entry back_emission_in_eval();
+Entry mesh_uniform_triangle_choice();
+
+// All of the above, in this order.
+std::vector<Entry> catalog();
+
+// The correct pieces, for entries that only replace the other one.
+std::unique_ptr<TriangleMesh> correct_mesh(MeshData data, const MeshOptions& options);
+std::unique_ptr<Emitter> correct_area_emitter(const Shape& shape, const Color3f& radiance);
+
+}  // namespace wb::emitter_zoo

@@ -8,6 +8,8 @@ add_library(warpbench_validation STATIC ${VALIDATION_SOURCES})
 target_include_directories(warpbench_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(warpbench_validation PRIVATE -Wall -Wextra)
 target_link_libraries(warpbench_validation PUBLIC warpbench_renderer nlohmann_json::nlohmann_json TBB::tbb)
+# The suite's light-choice check samples scenes/veach/veach.xml.
+target_compile_definitions(warpbench_validation PRIVATE WARPBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(warpbench ${CLI_SOURCES})

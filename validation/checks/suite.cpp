@@ -6,6 +6,7 @@
 #include "renderer/emitters/zoo/zoo.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/emitter_checks.h"
+#include "validation/checks/light_choice_checks.h"
 #include "validation/checks/mis_checks.h"
 #include "renderer/integrators/zoo/mis_zoo.h"
 #include "validation/checks/warp_checks.h"
@@ -269,7 +270,22 @@ SuiteResult run_suite(const SuiteOptions& options) {
         }
         emitter_zoo_cases.push_back(std::move(z));
     }
-    const double significance = stats::sidak_significance(options.significance, double(chi2_tests.size()));
+    // The light choice of the veach scene from points on its four plates,
+    // for every rule: statistical tests too, counted in the correction.
+    const std::string veach_path =
+        (options.scenes_dir.empty() ? std::string(WARPBENCH_SCENES_DIR) : options.scenes_dir) + "/veach/veach.xml";
+    std::shared_ptr<const Scene> veach;
+    std::string veach_error;
+    try {
+        veach = load_scene(veach_path);
+    } catch (const std::exception& e) {
+        veach_error = e.what();
+    }
+    const std::vector<ReferencePoint> plates =
+        veach ? plate_points(*veach, 4) : std::vector<ReferencePoint>{{"plate0"}, {"plate1"}, {"plate2"}, {"plate3"}};
+    const size_t light_choice_tests = light_choice_rules().size() * plates.size();
+    const double significance =
+        stats::sidak_significance(options.significance, double(chi2_tests.size() + light_choice_tests));
 
     std::vector<CheckRecord> chi2_records;
     for (const PendingChi2& t : chi2_tests) {
@@ -281,6 +297,28 @@ SuiteResult run_suite(const SuiteOptions& options) {
             emit(std::move(r));
         }
     }
+
+    for (const std::string& rule : light_choice_rules())
+        for (const ReferencePoint& ref : plates) {
+            CheckRecord r;
+            r.name = fmt::format("light_choice veach rule={} ref={}", rule, ref.name);
+            r.kind = "light_choice_chi2";
+            try {
+                if (!veach) throw InputError(fmt::format("{}: {}", veach_path, veach_error));
+                const LightChoiceResult t = test_light_choice(*make_light_choice_setup(veach, rule), ref, budget.chi2_samples,
+                                                              test_seed(options.seed, r.name), significance);
+                r.passed = t.accepted;
+                r.p_value = t.p_value;
+                r.statistic = t.statistic;
+                r.dof = t.dof;
+                r.samples = t.samples;
+                r.seconds = t.seconds;
+                r.reason = t.reason;
+            } catch (const std::exception& e) {
+                r.reason = fmt::format("could not set up: {}", e.what());
+            }
+            emit(std::move(r));
+        }
 
     auto timed = [](auto&& fn) {
         const double t0 = now_seconds();

@@ -9,6 +9,7 @@
 #include "validation/checks/record.h"
 
 #include <functional>
+#include <string>
 
 namespace wb::checks {
 
@@ -20,6 +21,9 @@ struct SuiteOptions {
     // Family-wise significance of the run's statistical tests; each test
     // uses the Sidak-corrected level.
     double significance = 0.01;
+    // Where the light-choice check finds veach/veach.xml; empty: the
+    // source tree's scenes/ (recorded at build time).
+    std::string scenes_dir;
     // Called after each record, in suite order (progress output).
     std::function<void(const CheckRecord&)> on_record;
 };

@@ -1,4 +1,4 @@
-// warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
+// warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE] [--scenes DIR]
 #include "validation/cli/check_command.h"
 
 #include "renderer/image/atomic_file.h"
@@ -13,12 +13,13 @@ namespace {
 struct CheckOptions {
     uint64_t seed = 1;
     bool quick = false, full = false, verbose = false;
-    std::string json, junit;
+    std::string json, junit, scenes;
 };
 
 int run_check(const CheckOptions& o) {
     checks::SuiteOptions options;
     options.seed = o.seed;
+    options.scenes_dir = o.scenes;
     options.level = o.quick ? checks::SuiteLevel::Quick : o.full ? checks::SuiteLevel::Full : checks::SuiteLevel::Default;
     options.on_record = [&](const checks::CheckRecord& r) {
         if (r.as_expected() && !o.verbose) return;
@@ -54,6 +55,7 @@ Subcommand add_check_command(CLI::App& app) {
     sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
     sub->add_option("--json", o->json, "write every record and a summary as JSON");
     sub->add_option("--junit", o->junit, "write a JUnit XML report");
+    sub->add_option("--scenes", o->scenes, "scenes directory of the light-choice check (veach/veach.xml); default: the source tree's");
 
     return {sub, [o] { return run_check(*o); }};
 }

@@ -1,0 +1,67 @@
+#include "validation/checks/light_choice_checks.h"
+
+#include <gtest/gtest.h>
+
+namespace wb::checks {
+namespace {
+
+std::shared_ptr<const Scene> veach() {
+    static const std::shared_ptr<const Scene> scene = load_scene(WARPBENCH_SOURCE_DIR "/scenes/veach/veach.xml");
+    return scene;
+}
+
+TEST(LightChoiceChecks, PlatesComeFirst) {
+    const auto plates = plate_points(*veach(), 4);
+    ASSERT_EQ(plates.size(), 4u);
+    // The plates lie between y = -2 and -0.8; the floor is at -2.5.
+    for (const auto& p : plates) {
+        EXPECT_GT(p.p.y(), -2.1f) << p.name;
+        EXPECT_LT(p.p.y(), -0.7f) << p.name;
+    }
+}
+
+TEST(LightChoiceChecks, EveryRulePassesFromEveryPlate) {
+    for (const std::string& rule : light_choice_rules())
+        for (const auto& plate : plate_points(*veach(), 4)) {
+            const LightChoiceResult r = test_light_choice(*make_light_choice_setup(veach(), rule), plate, 200'000, 2, 0.01);
+            EXPECT_TRUE(r.accepted) << rule << " " << plate.name << ": " << r.reason;
+            ASSERT_EQ(r.expected.size(), 5u);  // four spheres and the absorbed samples
+            // Veach's spheres all emit the same power: both rules choose each
+            // a quarter of the time, and all are in view of every plate.
+            for (int i = 0; i < 4; ++i) EXPECT_NEAR(r.expected[i] / 200'000, 0.25, 1e-3) << rule << " " << i;
+        }
+}
+
+// Two sphere lights of very different power, and a point below them.
+std::shared_ptr<const Scene> two_lights() {
+    return Scene::build(*parse_scene_string(R"(<scene version="3.0.0">
+    <integrator type="path"/>
+    <sensor type="perspective"><film type="hdrfilm"><integer name="width" value="4"/><integer name="height" value="4"/></film></sensor>
+    <shape type="sphere"><point name="center" value="-1, 0, 3"/><float name="radius" value="0.2"/>
+        <emitter type="area"><rgb name="radiance" value="10, 10, 10"/></emitter></shape>
+    <shape type="sphere"><point name="center" value="1, 0, 3"/><float name="radius" value="0.5"/>
+        <emitter type="area"><rgb name="radiance" value="1, 1, 1"/></emitter></shape>
+</scene>)", "<two lights>"));
+}
+
+// Choosing by power while the MIS density assumes the uniform choice (an
+// integrator that built its light pdf from another table) fails; each rule
+// on its own passes.
+TEST(LightChoiceChecks, AChoiceThatDisagreesWithItsDensityFails) {
+    const auto scene = two_lights();
+    const ReferencePoint below{"below", {0.1f, 0.2f, 0}};
+    for (const std::string& rule : light_choice_rules())
+        EXPECT_TRUE(test_light_choice(*make_light_choice_setup(scene, rule), below, 100'000, 1, 0.01).accepted) << rule;
+    LightChoiceSetup wrong = *make_light_choice_setup(scene, "uniform");
+    wrong.chooser = LightChooser(scene->emitters(), LightChoice::Power);
+    const LightChoiceResult r = test_light_choice(wrong, below, 100'000, 1, 0.01);
+    EXPECT_FALSE(r.accepted);
+    EXPECT_NE(r.reason.find("chi2"), std::string::npos) << r.reason;
+}
+
+TEST(LightChoiceChecks, UnknownRuleIsAnInputError) {
+    EXPECT_THROW(make_light_choice_setup(veach(), "brightest"), InputError);
+}
+
+}  // namespace
+}  // namespace wb::checks

@@ -135,7 +135,16 @@ struct PendingChi2 {
     std::string expected = "pass";
     bool standalone_zoo = false;  // a zoo warp: its chi2 record is its verdict
     std::string kind = "chi2";    // "emitter_chi2" for light sampling
+    uint64_t max_samples = UINT64_MAX;  // caps the level's chi2 sample count
 };
+
+// Light sampling is chi2-tested with at most 10^5 samples at every level:
+// at 10^6 the cubature of polygonal lights' outlines (not converged within
+// the cell budget) is no longer far below the counts' noise (seed 2 of the
+// default level: p 4.8e-5 for the mesh, 3.3e-4 for the rectangle, and one
+// sample in a cell integrated to zero); at 10^5, 0 of 50 correct tests
+// had p < 0.01 over 10 seeds (docs/validation.md).
+constexpr uint64_t EmitterChi2Samples = 100'000;
 
 CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, const SuiteBudget& budget,
                              double significance) {
@@ -143,7 +152,7 @@ CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, 
     try {
         const Chi2Case c = t.make(seed);
         stats::Chi2Config config;
-        config.samples = budget.chi2_samples;
+        config.samples = std::min(budget.chi2_samples, t.max_samples);
         config.res_x = c.res_x;
         config.res_y = c.res_y;
         config.seed = seed;
@@ -248,7 +257,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
             if (options.level == SuiteLevel::Quick && ref.name != "close" && setup->references.size() > 1) continue;
             chi2_tests.push_back({fmt::format("emitter {} ref={}", kind, ref.name), [kind, ref](uint64_t seed) {
                                       return make_emitter_case(make_emitter_setup(kind), ref, seed);
-                                  }, "pass", false, "emitter_chi2"});
+                                  }, "pass", false, "emitter_chi2", EmitterChi2Samples});
         }
     }
     struct EmitterZooCase {
@@ -266,7 +275,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
             z.chi2_indices.push_back(chi2_tests.size());
             chi2_tests.push_back({fmt::format("zoo emitter {} ref={}", e.name, ref.name), [e, ref](uint64_t seed) {
                                       return make_emitter_case(make_emitter_setup(e.shape, e.name), ref, seed);
-                                  }, "fail", false, "emitter_chi2"});
+                                  }, "fail", false, "emitter_chi2", EmitterChi2Samples});
         }
         emitter_zoo_cases.push_back(std::move(z));
     }

@@ -1,9 +1,15 @@
 #include "validation/checks/suite.h"
 
 #include "renderer/bsdfs/catalog.h"
+#include "renderer/core/log.h"
 #include "renderer/core/pcg32.h"
+#include "renderer/emitters/zoo/zoo.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/plugin_suite.h"
+#include "validation/checks/emitter_checks.h"
+#include "validation/checks/light_choice_checks.h"
+#include "validation/checks/mis_checks.h"
+#include "renderer/integrators/zoo/mis_zoo.h"
 #include "validation/checks/warp_checks.h"
 #include "validation/stats/special_functions.h"
 
@@ -114,7 +120,17 @@ struct PendingChi2 {
     std::function<Chi2Case(uint64_t seed)> make;
     std::string expected = "pass";
     bool standalone_zoo = false;  // a zoo warp: its chi2 record is its verdict
+    std::string kind = "chi2";    // "emitter_chi2" for light sampling
+    uint64_t max_samples = UINT64_MAX;  // caps the level's chi2 sample count
 };
+
+// Light sampling is chi2-tested with at most 10^5 samples at every level:
+// at 10^6 the cubature of polygonal lights' outlines (not converged within
+// the cell budget) is no longer far below the counts' noise (seed 2 of the
+// default level: p 4.8e-5 for the mesh, 3.3e-4 for the rectangle, and one
+// sample in a cell integrated to zero); at 10^5, 0 of 50 correct tests
+// had p < 0.01 over 10 seeds (docs/validation.md).
+constexpr uint64_t EmitterChi2Samples = 100'000;
 
 CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, const SuiteBudget& budget,
                              double significance) {
@@ -122,18 +138,19 @@ CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, 
     try {
         const Chi2Case c = t.make(seed);
         stats::Chi2Config config;
-        config.samples = budget.chi2_samples;
+        config.samples = std::min(budget.chi2_samples, t.max_samples);
         config.res_x = c.res_x;
         config.res_y = c.res_y;
         config.seed = seed;
         config.significance = significance;
         CheckRecord r = chi2_record(t.name, stats::chi2_test(c.sample, c.pdf, *c.domain, config));
+        r.kind = t.kind;
         r.expected = t.expected;
         return r;
     } catch (const std::exception& e) {
         CheckRecord r;
         r.name = t.name;
-        r.kind = "chi2";
+        r.kind = t.kind;
         r.expected = t.expected;
         r.reason = fmt::format("could not set up: {}", e.what());
         return r;
@@ -225,7 +242,54 @@ SuiteResult run_suite(const SuiteOptions& options) {
         }
         for (const BsdfConfiguration& c : stability_sweep(e)) stability_configs.push_back(c);
     }
-    const double significance = stats::sidak_significance(options.significance, double(chi2_tests.size()));
+    // Light sampling: every emitter from each of its reference points, and
+    // the emitter zoo from the reference points of the light it derives from.
+    for (const std::string& kind : emitter_kinds()) {
+        const auto setup = make_emitter_setup(kind);
+        if (setup->emitter->is_delta()) continue;  // no density to test: consistency only
+        for (const ReferencePoint& ref : setup->references) {
+            // --quick: the closest point only (the widest lobe, the most cells).
+            if (options.level == SuiteLevel::Quick && ref.name != "close" && setup->references.size() > 1) continue;
+            chi2_tests.push_back({fmt::format("emitter {} ref={}", kind, ref.name), [kind, ref](uint64_t seed) {
+                                      return make_emitter_case(make_emitter_setup(kind), ref, seed);
+                                  }, "pass", false, "emitter_chi2", EmitterChi2Samples});
+        }
+    }
+    struct EmitterZooCase {
+        emitter_zoo::Entry entry;
+        std::vector<size_t> chi2_indices;
+    };
+    std::vector<EmitterZooCase> emitter_zoo_cases;
+    for (const emitter_zoo::Entry& e : emitter_zoo::catalog()) {
+        EmitterZooCase z{e, {}};
+        const auto setup = make_emitter_setup(e.shape, e.name);
+        // Entries whose sampling is right (caught by consistency) get no
+        // chi2; --quick tests the others from afar only.
+        for (const ReferencePoint& ref : setup->references) {
+            if (e.caught_by != "emitter_chi2" || (options.level == SuiteLevel::Quick && ref.name != "far")) continue;
+            z.chi2_indices.push_back(chi2_tests.size());
+            chi2_tests.push_back({fmt::format("zoo emitter {} ref={}", e.name, ref.name), [e, ref](uint64_t seed) {
+                                      return make_emitter_case(make_emitter_setup(e.shape, e.name), ref, seed);
+                                  }, "fail", false, "emitter_chi2", EmitterChi2Samples});
+        }
+        emitter_zoo_cases.push_back(std::move(z));
+    }
+    // The light choice of the veach scene from points on its four plates,
+    // for every rule: statistical tests too, counted in the correction.
+    const std::string veach_path =
+        (options.scenes_dir.empty() ? std::string(WARPBENCH_SCENES_DIR) : options.scenes_dir) + "/veach/veach.xml";
+    std::shared_ptr<const Scene> veach;
+    std::string veach_error;
+    try {
+        veach = load_scene(veach_path);
+    } catch (const std::exception& e) {
+        veach_error = e.what();
+    }
+    const std::vector<ReferencePoint> plates =
+        veach ? plate_points(*veach, 4) : std::vector<ReferencePoint>{{"plate0"}, {"plate1"}, {"plate2"}, {"plate3"}};
+    const size_t light_choice_tests = light_choice_rules().size() * plates.size();
+    const double significance =
+        stats::sidak_significance(options.significance, double(chi2_tests.size() + light_choice_tests));
 
     std::vector<CheckRecord> chi2_records;
     for (const PendingChi2& t : chi2_tests) {
@@ -237,6 +301,28 @@ SuiteResult run_suite(const SuiteOptions& options) {
             emit(std::move(r));
         }
     }
+
+    for (const std::string& rule : light_choice_rules())
+        for (const ReferencePoint& ref : plates) {
+            CheckRecord r;
+            r.name = fmt::format("light_choice veach rule={} ref={}", rule, ref.name);
+            r.kind = "light_choice_chi2";
+            try {
+                if (!veach) throw InputError(fmt::format("{}: {}", veach_path, veach_error));
+                const LightChoiceResult t = test_light_choice(*make_light_choice_setup(veach, rule), ref, budget.chi2_samples,
+                                                              test_seed(options.seed, r.name), significance);
+                r.passed = t.accepted;
+                r.p_value = t.p_value;
+                r.statistic = t.statistic;
+                r.dof = t.dof;
+                r.samples = t.samples;
+                r.seconds = t.seconds;
+                r.reason = t.reason;
+            } catch (const std::exception& e) {
+                r.reason = fmt::format("could not set up: {}", e.what());
+            }
+            emit(std::move(r));
+        }
 
     auto timed = [](auto&& fn) {
         const double t0 = now_seconds();
@@ -260,6 +346,49 @@ SuiteResult run_suite(const SuiteOptions& options) {
              });
              return outcome_record("stability " + c.name(), "stability", o, s);
          }))
+        emit(std::move(r));
+
+    const std::vector<std::string>& kinds = emitter_kinds();
+    for (CheckRecord& r : parallel_records(kinds.size(), [&](size_t i) {
+             const std::string name = "emitter " + kinds[i];
+             const auto [o, s] = timed([&] {
+                 return check_emitter_consistency(*make_emitter_setup(kinds[i]), budget.consistency_samples,
+                                                  test_seed(options.seed, "consistency " + name));
+             });
+             return outcome_record("consistency " + name, "emitter_consistency", o, s);
+         }))
+        emit(std::move(r));
+
+    // MIS weights of every integrator that combines strategies, with every
+    // non-delta catalogue BSDF on the floor of the MIS scene.
+    std::shared_ptr<const Scene> mis_scene;
+    std::string mis_error;
+    try {
+        mis_scene = make_mis_scene();
+    } catch (const std::exception& e) {
+        mis_error = e.what();
+    }
+    struct MisCase {
+        std::string name;
+        MisRule rule;
+        std::string bsdf;
+    };
+    std::vector<MisCase> mis_cases;
+    std::vector<std::string> mis_bsdfs;
+    for (const BSDFCatalogEntry& e : bsdf_catalog())
+        if (!e.zoo && !make_bsdf_setup(e.type, {}).bsdf->is_delta()) mis_bsdfs.push_back(e.type);
+    for (const MisIntegrator& integrator : mis_integrators())
+        for (const std::string& bsdf : mis_bsdfs)
+            mis_cases.push_back({fmt::format("mis {} bsdf {}", integrator.name, bsdf), integrator.rule, bsdf});
+    auto mis_record = [&](const MisCase& m, const std::string& kind) {
+        const auto [o, s] = timed([&] {
+            if (!mis_scene) return CheckOutcome{false, "could not build the MIS scene: " + mis_error};
+            return check_mis_partition(*mis_scene, m.rule, make_bsdf_setup(m.bsdf, {}), budget.consistency_samples / 10,
+                                       test_seed(options.seed, m.name));
+        });
+        return outcome_record(m.name, kind, o, s);
+    };
+    for (CheckRecord& r : parallel_records(mis_cases.size(), [&](size_t i) { return mis_record(mis_cases[i], "mis_partition"); }))
         emit(std::move(r));
 
     // The zoo: each entry must fail chi2 or consistency; the record says which.
@@ -286,6 +415,49 @@ SuiteResult run_suite(const SuiteOptions& options) {
             r.reason = fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug);
         }
         r.passed = !chi2_caught && consistency.passed;
+        emit(std::move(r));
+    }
+
+    for (const EmitterZooCase& z : emitter_zoo_cases) {
+        const emitter_zoo::Entry& e = z.entry;
+        const std::string name = "zoo emitter " + e.name;
+        const auto [consistency, seconds] = timed([&] {
+            return check_emitter_consistency(*make_emitter_setup(e.shape, e.name), budget.consistency_samples,
+                                             test_seed(options.seed, name));
+        });
+        CheckRecord r;
+        r.name = name;
+        r.expected = "fail";
+        r.seconds = seconds;
+        r.samples = consistency.samples;
+        const CheckRecord* caught = nullptr;
+        for (size_t i : z.chi2_indices) {
+            r.seconds += chi2_records[i].seconds;
+            if (!caught && !chi2_records[i].passed) caught = &chi2_records[i];
+        }
+        if (caught) {
+            const std::string reason = caught->reason;
+            r = CheckRecord(*caught);
+            r.name = name;
+            r.expected = "fail";
+            r.kind = "emitter_chi2";
+            r.reason = fmt::format("caught by chi2 at {}: {}", caught->name.substr(caught->name.rfind(' ') + 1), reason);
+        } else if (!consistency.passed) {
+            r.kind = "emitter_consistency";
+            r.statistic = consistency.statistic;
+            r.reason = "caught by consistency: " + consistency.reason;
+        } else {
+            r.kind = e.caught_by;
+            r.reason = fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug);
+        }
+        r.passed = !caught && consistency.passed;
+        emit(std::move(r));
+    }
+
+    for (const mis_zoo::Entry& e : mis_zoo::catalog()) {
+        CheckRecord r = mis_record({"zoo mis " + e.name, e.rule, "diffuse"}, "mis_partition");
+        r.expected = "fail";
+        r.reason = r.passed ? fmt::format("not caught (expected by {}): {}", e.caught_by, e.bug) : "caught by mis_partition: " + r.reason;
         emit(std::move(r));
     }
 

@@ -1,12 +1,15 @@
 // The whole validation suite run by `warpbench check`: chi2 of every warp,
 // chi2 of every BSDF over a sweep of roughness x IOR x incidence angle,
-// consistency and stability of every BSDF configuration, and the bug zoo,
-// whose entries must be caught. See docs/validation.md for the sweeps.
+// consistency and stability of every BSDF configuration, chi2 and
+// consistency of every emitter from its reference points, the MIS partition
+// of unity of every combining integrator, and the bug zoo (BSDFs, warps,
+// emitters, MIS), whose entries must be caught. See docs/validation.md.
 #pragma once
 
 #include "validation/checks/record.h"
 
 #include <functional>
+#include <string>
 
 namespace wb::checks {
 
@@ -18,6 +21,9 @@ struct SuiteOptions {
     // Family-wise significance of the run's statistical tests; each test
     // uses the Sidak-corrected level.
     double significance = 0.01;
+    // Where the light-choice check finds veach/veach.xml; empty: the
+    // source tree's scenes/ (recorded at build time).
+    std::string scenes_dir;
     // Called after each record, in suite order (progress output).
     std::function<void(const CheckRecord&)> on_record;
 

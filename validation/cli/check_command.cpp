@@ -1,4 +1,4 @@
-// warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE]
+// warpbench check [--seed K] [--quick|--full] [--json FILE] [--junit FILE] [--scenes DIR]
 //                 [--plugin LIB [--only REGEX] [--plugin-timeout S] [--no-isolate]]
 #include "validation/cli/check_command.h"
 
@@ -16,7 +16,7 @@ namespace {
 struct CheckOptions {
     uint64_t seed = 1;
     bool quick = false, full = false, verbose = false;
-    std::string json, junit;
+    std::string json, junit, scenes;
     std::string plugin, only;
     double plugin_timeout = 60, significance = 0.01;
     bool no_isolate = false;
@@ -33,6 +33,7 @@ checks::SuiteResult run_selected_suite(const CheckOptions& o, const checks::Suit
 int run_check(const CheckOptions& o) {
     checks::SuiteOptions options;
     options.seed = o.seed;
+    options.scenes_dir = o.scenes;
     options.level = o.quick ? checks::SuiteLevel::Quick : o.full ? checks::SuiteLevel::Full : checks::SuiteLevel::Default;
     options.plugin = o.plugin;
     options.only = o.only;
@@ -66,13 +67,14 @@ int run_check(const CheckOptions& o) {
 
 Subcommand add_check_command(CLI::App& app) {
     auto o = std::make_shared<CheckOptions>();
-    CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, bug zoo)");
+    CLI::App* sub = app.add_subcommand("check", "run the whole validation suite (warps, BSDFs, emitters, MIS weights, bug zoo)");
     sub->add_option("--seed", o->seed, "random seed");
     auto* quick = sub->add_flag("--quick", o->quick, "fewer samples and configurations (what ctest runs)");
     sub->add_flag("--full", o->full, "the full sample counts (100 000 per stability configuration)")->excludes(quick);
     sub->add_flag("--verbose", o->verbose, "print every record, not only the unexpected ones");
     sub->add_option("--json", o->json, "write every record and a summary as JSON");
     sub->add_option("--junit", o->junit, "write a JUnit XML report");
+    sub->add_option("--scenes", o->scenes, "scenes directory of the light-choice check (veach/veach.xml); default: the source tree's");
     sub->add_option("--plugin", o->plugin,
                     "check the BSDFs and warps of this plugin library instead (docs/plugins.md); any failing record "
                     "exits 1");

@@ -375,8 +375,8 @@ SuiteResult run_suite(const SuiteOptions& options) {
     };
     std::vector<MisCase> mis_cases;
     std::vector<std::string> mis_bsdfs;
-    for (const BSDFCatalogEntry& e : bsdf_catalog())
-        if (!e.zoo && !make_bsdf_setup(e.type, {}).bsdf->is_delta()) mis_bsdfs.push_back(e.type);
+    for (const auto& e : bsdf_catalog())
+        if (!e->zoo && e->plugin.empty() && !make_bsdf_setup(e->type, {}).bsdf->is_delta()) mis_bsdfs.push_back(e->type);
     for (const MisIntegrator& integrator : mis_integrators())
         for (const std::string& bsdf : mis_bsdfs)
             mis_cases.push_back({fmt::format("mis {} bsdf {}", integrator.name, bsdf), integrator.rule, bsdf});

@@ -36,6 +36,33 @@ struct LineBuffer {
 
 constexpr size_t StderrTailBytes = 2000;
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool SanitizerBuild = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool SanitizerBuild = true;
+#else
+constexpr bool SanitizerBuild = false;
+#endif
+#else
+constexpr bool SanitizerBuild = false;
+#endif
+
+// The child's environment. In a sanitizer build AddressSanitizer would catch
+// a plugin's SIGSEGV itself and exit with status 1; its handlers are turned
+// off in the child so that the signal reaches this process as a signal.
+std::vector<std::string> child_environment() {
+    std::vector<std::string> env;
+    std::string asan = "ASAN_OPTIONS=";
+    for (char** e = environ; *e; ++e) {
+        if (std::strncmp(*e, "ASAN_OPTIONS=", 13) == 0) asan = std::string(*e) + ":";
+        else env.emplace_back(*e);
+    }
+    if (SanitizerBuild) env.push_back(asan + "handle_segv=0:handle_sigbus=0:handle_sigfpe=0:handle_abort=0");
+    else if (asan.size() > 13) env.push_back(asan.substr(0, asan.size() - 1));
+    return env;
+}
+
 }  // namespace
 
 std::string ChildOutcome::describe(double idle_timeout) const {
@@ -65,7 +92,11 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
     for (std::string& s : storage) argv.push_back(s.data());
     argv.push_back(nullptr);
     pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+    std::vector<std::string> env_storage = child_environment();
+    std::vector<char*> envp;
+    for (std::string& e : env_storage) envp.push_back(e.data());
+    envp.push_back(nullptr);
+    const int spawned = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), envp.data());
     posix_spawn_file_actions_destroy(&actions);
     close(out_pipe[1]);
     close(err_pipe[1]);

@@ -16,6 +16,7 @@ namespace wb::stats {
 namespace {
 
 constexpr uint64_t ChunkSize = 1 << 16;
+constexpr uint64_t SampleBatchSize = 4096;
 
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -42,25 +43,30 @@ std::optional<std::string> classify_sample(const Sample& s, const Domain& domain
     return std::nullopt;
 }
 
-ChunkHistogram sample_chunk(const SampleFunction& sample, const Domain& domain, const Chi2Config& config,
+ChunkHistogram sample_chunk(const SampleBatchFunction& sample, const Domain& domain, const Chi2Config& config,
                             uint64_t chunk) {
     ChunkHistogram h;
     h.counts.assign(static_cast<size_t>(config.res_x) * config.res_y, 0.0);
     IndependentSampler sampler(1, config.seed);
     sampler.start_stream(chunk);
+    std::vector<Sample> batch(SampleBatchSize);
     const uint64_t begin = chunk * ChunkSize, end = std::min(config.samples, begin + ChunkSize);
-    for (uint64_t i = begin; i < end; ++i) {
-        const Sample s = sample(sampler);
-        if (s.absorbed) {
-            ++h.absorbed;
-            continue;
+    for (uint64_t first = begin; first < end; first += SampleBatchSize) {
+        const size_t n = static_cast<size_t>(std::min<uint64_t>(SampleBatchSize, end - first));
+        sample(sampler, n, batch.data());
+        for (size_t j = 0; j < n; ++j) {
+            const Sample& s = batch[j];
+            if (s.absorbed) {
+                ++h.absorbed;
+                continue;
+            }
+            int cell = 0;
+            if (auto failure = classify_sample(s, domain, first + j, cell, config.res_x, config.res_y)) {
+                h.failure = std::move(failure);
+                return h;
+            }
+            h.counts[cell] += s.weight;
         }
-        int cell = 0;
-        if (auto failure = classify_sample(s, domain, i, cell, config.res_x, config.res_y)) {
-            h.failure = std::move(failure);
-            break;
-        }
-        h.counts[cell] += s.weight;
     }
     return h;
 }
@@ -72,44 +78,93 @@ struct CellIntegral {
     std::optional<std::string> failure;  // NaN/Inf or negative pdf met while integrating
 };
 
-CellIntegral integrate_cell(const PdfFunction& pdf, const Domain& domain, const Chi2Config& config, int cell,
-                            int initial_split) {
-    CellIntegral out;
-    const double n = static_cast<double>(config.samples);
-    // Pieces: outside the chart, and the two hemispheres (the densities of
-    // BSDFs jump at the horizon; planar points all have z = 0).
-    auto integrand = [&](const Vec2& p) -> Evaluation {
-        const Chart c = domain.chart(p);
-        if (!c.valid) return {0.0, 0};
-        const int piece = c.point.z() >= 0 ? 1 : 2;
-        const double value = pdf(c.point);
-        if (!std::isfinite(value) || value < 0) {
-            if (!out.failure) {
-                const std::string what = std::isfinite(value) ? fmt::format("negative ({:.6g})", value) : fmt::format("{}", value);
-                out.failure = fmt::format("pdf is {} at {}", what, format_point(c.point));
-            }
-            return {0.0, piece};
+// The integration of one cell in flight, and the chart of each point it asked for.
+struct CellProcess {
+    int cell = 0;
+    AdaptiveIntegration integration;
+    std::optional<std::string> failure;
+    std::vector<Chart> charts;
+    std::vector<Evaluation> values;
+};
+
+Eigen::Vector2d cell_corner(const Chi2Config& config, int cell, int dx, int dy) {
+    return {double(cell % config.res_x + dx) / config.res_x, double(cell / config.res_x + dy) / config.res_y};
+}
+
+// The pdf's value at a chart point as the integrand of the expected count,
+// with the piece of the domain it lies in: outside the chart, and the two
+// hemispheres (the densities of BSDFs jump at the horizon; planar points
+// all have z = 0), each split where the density is zero.
+Evaluation expected_count_density(const Chart& c, double value, double samples, std::optional<std::string>& failure) {
+    const int piece = c.point.z() >= 0 ? 1 : 2;
+    if (!std::isfinite(value) || value < 0) {
+        if (!failure) {
+            const std::string what = std::isfinite(value) ? fmt::format("negative ({:.6g})", value) : fmt::format("{}", value);
+            failure = fmt::format("pdf is {} at {}", what, format_point(c.point));
         }
-        return {n * value * c.jacobian, piece + (value > 0 ? 0 : 2)};
-    };
+        return {0.0, piece};
+    }
+    return {samples * value * c.jacobian, piece + (value > 0 ? 0 : 2)};
+}
+
+// Integrates the cells of a block in lockstep: each round gathers the rule
+// points every unfinished cell asks for, evaluates the pdf at all of them in
+// one batch, and feeds each cell its values. Every cell refines exactly as
+// it would alone, so the result does not depend on the blocks.
+void integrate_block(const PdfBatchFunction& pdf, const Domain& domain, const Chi2Config& config,
+                     std::vector<CellProcess>& block) {
+    const double n = static_cast<double>(config.samples);
     // The cell's sampling noise is sqrt(expected); an error well below it
     // (and below one sample for nearly empty cells) leaves the statistic's
     // distribution unchanged.
     auto tolerance = [&](double expected) { return config.integration_fraction * std::sqrt(std::max(expected, 1.0)); };
-    const int ix = cell % config.res_x, iy = cell / config.res_x;
-    const Vec2 lo(double(ix) / config.res_x, double(iy) / config.res_y);
-    const Vec2 hi(double(ix + 1) / config.res_x, double(iy + 1) / config.res_y);
+    std::vector<Vec3> points;
+    std::vector<double> densities;
+    for (;;) {
+        points.clear();
+        for (CellProcess& p : block) {
+            p.charts.clear();
+            for (const AdaptiveIntegration::Request& r : p.integration.requests())
+                for (int k = 0; k < RulePoints; ++k) {
+                    p.charts.push_back(domain.chart(rule_point(r.centre, r.half, k)));
+                    if (p.charts.back().valid) points.push_back(p.charts.back().point);
+                }
+        }
+        if (std::all_of(block.begin(), block.end(), [](const CellProcess& p) { return p.integration.done(); })) return;
+        densities.assign(points.size(), 0.0);
+        if (!points.empty()) pdf(points.size(), points.data(), densities.data());
+        size_t next = 0;
+        for (CellProcess& p : block) {
+            if (p.integration.done()) continue;
+            p.values.clear();
+            for (const Chart& c : p.charts)
+                p.values.push_back(c.valid ? expected_count_density(c, densities[next++], n, p.failure) : Evaluation{0.0, 0});
+            p.integration.feed(p.values.data(), tolerance);
+        }
+    }
+}
+
+constexpr size_t CellsPerBlock = 64;
+
+// The integrals of the given cells, each started on an initial_split^2 grid.
+std::vector<CellIntegral> integrate_cells(const PdfBatchFunction& pdf, const Domain& domain, const Chi2Config& config,
+                                          const std::vector<int>& cells, int initial_split) {
     IntegrationOptions options;
     options.max_evaluations = config.max_evaluations_per_cell;
     options.initial_split = initial_split;
-    out.result = integrate_adaptive(integrand, lo, hi, tolerance, options);
+    std::vector<CellIntegral> out(cells.size());
+    const size_t blocks = (cells.size() + CellsPerBlock - 1) / CellsPerBlock;
+    tbb::parallel_for(size_t(0), blocks, [&](size_t b) {
+        std::vector<CellProcess> block;
+        const size_t first = b * CellsPerBlock, last = std::min(cells.size(), first + CellsPerBlock);
+        for (size_t i = first; i < last; ++i)
+            block.push_back({cells[i],
+                             AdaptiveIntegration(cell_corner(config, cells[i], 0, 0), cell_corner(config, cells[i], 1, 1), options),
+                             std::nullopt, {}, {}});
+        integrate_block(pdf, domain, config, block);
+        for (size_t i = first; i < last; ++i) out[i] = {block[i - first].integration.result(), block[i - first].failure};
+    });
     return out;
-}
-
-std::vector<CellIntegral> integrate_cells(const PdfFunction& pdf, const Domain& domain, const Chi2Config& config) {
-    std::vector<CellIntegral> cells(static_cast<size_t>(config.res_x) * config.res_y);
-    tbb::parallel_for(size_t(0), cells.size(), [&](size_t i) { cells[i] = integrate_cell(pdf, domain, config, int(i), 2); });
-    return cells;
 }
 
 // ---- Verdict ----------------------------------------------------------------
@@ -179,7 +234,24 @@ PooledStatistic pooled_chi2_statistic(const std::vector<double>& observed, const
     return s;
 }
 
+SampleBatchFunction batched(SampleFunction sample) {
+    return [sample = std::move(sample)](IndependentSampler& sampler, size_t n, Sample* out) {
+        for (size_t i = 0; i < n; ++i) out[i] = sample(sampler);
+    };
+}
+
+PdfBatchFunction batched(PdfFunction pdf) {
+    return [pdf = std::move(pdf)](size_t n, const Vec3* points, double* out) {
+        for (size_t i = 0; i < n; ++i) out[i] = pdf(points[i]);
+    };
+}
+
 Chi2Result chi2_test(const SampleFunction& sample, const PdfFunction& pdf, const Domain& domain, const Chi2Config& config) {
+    return chi2_test(batched(sample), batched(pdf), domain, config);
+}
+
+Chi2Result chi2_test(const SampleBatchFunction& sample, const PdfBatchFunction& pdf, const Domain& domain,
+                     const Chi2Config& config) {
     const auto start = std::chrono::steady_clock::now();
     Chi2Result r;
     r.domain = domain.name();
@@ -216,11 +288,14 @@ Chi2Result chi2_test(const SampleFunction& sample, const PdfFunction& pdf, const
     // Expected counts. A cell that received samples but integrated to zero
     // is integrated again on a finer initial grid before it is blamed.
     const auto integration_start = std::chrono::steady_clock::now();
-    std::vector<CellIntegral> cells = integrate_cells(pdf, domain, config);
-    tbb::parallel_for(size_t(0), cell_count, [&](size_t i) {
-        if (r.observed[i] > 0 && cells[i].result.value == 0)
-            cells[i] = integrate_cell(pdf, domain, config, int(i), 16);
-    });
+    std::vector<int> all(cell_count);
+    std::iota(all.begin(), all.end(), 0);
+    std::vector<CellIntegral> cells = integrate_cells(pdf, domain, config, all, 2);
+    std::vector<int> empty_but_hit;
+    for (size_t i = 0; i < cell_count; ++i)
+        if (r.observed[i] > 0 && cells[i].result.value == 0) empty_but_hit.push_back(int(i));
+    const std::vector<CellIntegral> finer = integrate_cells(pdf, domain, config, empty_but_hit, 16);
+    for (size_t j = 0; j < empty_but_hit.size(); ++j) cells[empty_but_hit[j]] = finer[j];
     r.expected.resize(cell_count);
     const double n = static_cast<double>(config.samples);
     for (size_t i = 0; i < cell_count; ++i) {

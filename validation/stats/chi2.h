@@ -44,6 +44,18 @@ using SampleFunction = std::function<Sample(IndependentSampler&)>;
 // The claimed density at a point of the domain (area or solid angle).
 using PdfFunction = std::function<double(const Vec3&)>;
 
+// The batched forms the engine calls: n samples at once (taking their
+// variates from the sampler in the order n calls of a SampleFunction would),
+// and the density at n points. Code that is faster on arrays (a plugin's
+// batched entry points, a numpy callback) gives these; the engine's batches
+// are large (up to 4096 samples, and the cubature points of many cells).
+using SampleBatchFunction = std::function<void(IndependentSampler& sampler, size_t n, Sample* out)>;
+using PdfBatchFunction = std::function<void(size_t n, const Vec3* points, double* out)>;
+
+// One call per sample or point, batched.
+SampleBatchFunction batched(SampleFunction sample);
+PdfBatchFunction batched(PdfFunction pdf);
+
 struct Chi2Config {
     uint64_t samples = 1'000'000;
     int res_x = 40, res_y = 20;
@@ -81,6 +93,9 @@ struct Chi2Result {
     double seconds = 0, sampling_seconds = 0, integration_seconds = 0;
 };
 
+Chi2Result chi2_test(const SampleBatchFunction& sample, const PdfBatchFunction& pdf, const Domain& domain,
+                     const Chi2Config& config);
+// The same test of a routine given one sample or point at a time.
 Chi2Result chi2_test(const SampleFunction& sample, const PdfFunction& pdf, const Domain& domain, const Chi2Config& config);
 
 // The pooling step on its own: cells sorted by expected count and merged

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -66,46 +67,64 @@ struct GenzMalik2D {
     static constexpr double v1 = -971.0 / 729, v2 = 245.0 / 486, v3 = 65.0 / 1458, v4 = 25.0 / 729;
 };
 
-template <typename F>
-Rectangle evaluate_rectangle(F& f, const Eigen::Vector2d& centre, const Eigen::Vector2d& half) {
+}  // namespace detail
+
+// The rule's points on a rectangle, in units of its half-sides from its
+// centre: the centre; +-lambda2 and +-lambda4 on the x axis, then on the y
+// axis; the four (+-lambda4, +-lambda4); the four (+-lambda5, +-lambda5).
+inline constexpr int RulePoints = 17;
+inline constexpr std::array<std::array<double, 2>, RulePoints> RuleOffsets = [] {
+    using R = detail::GenzMalik2D;
+    std::array<std::array<double, 2>, RulePoints> o{};
+    int k = 1;
+    for (int axis = 0; axis < 2; ++axis)
+        for (double l : {R::lambda2, -R::lambda2, R::lambda4, -R::lambda4}) o[k++] = axis == 0 ? std::array{l, 0.0} : std::array{0.0, l};
+    for (double l : {R::lambda4, R::lambda5})
+        for (auto [sx, sy] : std::array<std::array<double, 2>, 4>{{{1, 1}, {-1, 1}, {1, -1}, {-1, -1}}})
+            o[k++] = {sx * l, sy * l};
+    return o;
+}();
+
+// Point `k` of the rule on the rectangle (centre, half).
+inline Eigen::Vector2d rule_point(const Eigen::Vector2d& centre, const Eigen::Vector2d& half, int k) {
+    return {centre.x() + RuleOffsets[k][0] * half.x(), centre.y() + RuleOffsets[k][1] * half.y()};
+}
+
+namespace detail {
+
+// The rule's estimate and error on a rectangle from its 17 values (in
+// RuleOffsets order).
+inline Rectangle combine_rule(const Eigen::Vector2d& centre, const Eigen::Vector2d& half, const Evaluation* e) {
     using R = GenzMalik2D;
     int min_piece = INT32_MAX, max_piece = INT32_MIN;
     // Pieces seen on each axis line through the centre (the centre and the
     // points at +-lambda2, +-lambda4 along that axis).
     int axis_min[2] = {INT32_MAX, INT32_MAX}, axis_max[2] = {INT32_MIN, INT32_MIN};
     double max_magnitude = 0;
-    auto at = [&](double dx, double dy) {
-        const auto e = f(Eigen::Vector2d(centre.x() + dx * half.x(), centre.y() + dy * half.y()));
-        if constexpr (std::is_same_v<std::decay_t<decltype(e)>, Evaluation>) {
-            min_piece = std::min(min_piece, e.piece);
-            max_piece = std::max(max_piece, e.piece);
-            for (int axis = 0; axis < 2; ++axis)
-                if ((axis == 0 ? dy : dx) == 0) {
-                    axis_min[axis] = std::min(axis_min[axis], e.piece);
-                    axis_max[axis] = std::max(axis_max[axis], e.piece);
-                }
-            max_magnitude = std::max(max_magnitude, std::abs(e.value));
-            return e.value;
-        } else {
-            return static_cast<double>(e);
-        }
-    };
-    const double f0 = at(0, 0);
+    for (int k = 0; k < RulePoints; ++k) {
+        min_piece = std::min(min_piece, e[k].piece);
+        max_piece = std::max(max_piece, e[k].piece);
+        for (int axis = 0; axis < 2; ++axis)
+            if (RuleOffsets[k][1 - axis] == 0) {
+                axis_min[axis] = std::min(axis_min[axis], e[k].piece);
+                axis_max[axis] = std::max(axis_max[axis], e[k].piece);
+            }
+        max_magnitude = std::max(max_magnitude, std::abs(e[k].value));
+    }
+    const double f0 = e[0].value;
     double sum2 = 0, sum3 = 0, fourth_difference[2];
     for (int axis = 0; axis < 2; ++axis) {
-        const double a = axis == 0 ? 1 : 0, b = 1 - a;
-        const double s2 = at(a * R::lambda2, b * R::lambda2) + at(-a * R::lambda2, -b * R::lambda2);
-        const double s3 = at(a * R::lambda4, b * R::lambda4) + at(-a * R::lambda4, -b * R::lambda4);
+        const Evaluation* line = e + 1 + 4 * axis;
+        const double s2 = line[0].value + line[1].value;
+        const double s3 = line[2].value + line[3].value;
         sum2 += s2;
         sum3 += s3;
         // Fourth difference along the axis (Genz & Malik, section 3).
         constexpr double ratio = R::lambda2 * R::lambda2 / (R::lambda4 * R::lambda4);
         fourth_difference[axis] = std::abs(s2 - 2 * f0 - ratio * (s3 - 2 * f0));
     }
-    const double sum4 = at(R::lambda4, R::lambda4) + at(-R::lambda4, R::lambda4) + at(R::lambda4, -R::lambda4) +
-                        at(-R::lambda4, -R::lambda4);
-    const double sum5 = at(R::lambda5, R::lambda5) + at(-R::lambda5, R::lambda5) + at(R::lambda5, -R::lambda5) +
-                        at(-R::lambda5, -R::lambda5);
+    const double sum4 = e[9].value + e[10].value + e[11].value + e[12].value;
+    const double sum5 = e[13].value + e[14].value + e[15].value + e[16].value;
     const double volume = 4 * half.x() * half.y();
     const double degree7 = volume * (R::w1 * f0 + R::w2 * sum2 + R::w3 * sum3 + R::w4 * sum4 + R::w5 * sum5);
     const double degree5 = volume * (R::v1 * f0 + R::v2 * sum2 + R::v3 * sum3 + R::v4 * sum4);
@@ -123,65 +142,120 @@ Rectangle evaluate_rectangle(F& f, const Eigen::Vector2d& centre, const Eigen::V
     return {centre, half, degree7, error, axis};
 }
 
-inline constexpr uint64_t EvaluationsPerRule = 17;
+inline constexpr uint64_t EvaluationsPerRule = RulePoints;
 
 }  // namespace detail
+
+// The adaptive integration of one region as a process that asks for rule
+// evaluations and is fed their values, so that a caller can evaluate the
+// points of many regions in one call (a plugin's batched entry point, a
+// numpy callback) without changing any region's result: each region refines
+// exactly as integrate_adaptive() below, which drives one process alone.
+//
+// Each step: `requests()` names the rectangles whose RulePoints points must
+// be evaluated (rule_point()); `feed()` takes their values in that order and
+// prepares the next step. Deterministic: no threads, no randomness.
+class AdaptiveIntegration {
+public:
+    struct Request {
+        Eigen::Vector2d centre, half;
+    };
+
+    AdaptiveIntegration(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, const IntegrationOptions& options)
+        : max_evaluations_(options.max_evaluations) {
+        const int n = std::max(options.initial_split, 1);
+        const Eigen::Vector2d half = (hi - lo) / (2.0 * n);
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i)
+                requests_.push_back({lo + Eigen::Vector2d((2 * i + 1) * half.x(), (2 * j + 1) * half.y()), half});
+    }
+
+    bool done() const { return requests_.empty(); }
+    const std::vector<Request>& requests() const { return requests_; }
+    const IntegrationResult& result() const { return result_; }
+
+    // `values` holds RulePoints evaluations per request; `tolerance(value)`
+    // is the admissible absolute error for the current estimate.
+    template <typename Tolerance>
+    void feed(const Evaluation* values, Tolerance&& tolerance) {
+        std::vector<detail::Rectangle> children;
+        for (size_t r = 0; r < requests_.size(); ++r)
+            children.push_back(detail::combine_rule(requests_[r].centre, requests_[r].half, values + r * RulePoints));
+        result_.evaluations += children.size() * detail::EvaluationsPerRule;
+        requests_.clear();
+        if (heap_.empty()) {
+            heap_ = std::move(children);
+            std::make_heap(heap_.begin(), heap_.end(), larger_error);
+            totals();
+        } else {
+            for (const detail::Rectangle& child : children) {
+                heap_.push_back(child);
+                std::push_heap(heap_.begin(), heap_.end(), larger_error);
+            }
+            result_.value += children[0].value + children[1].value - split_.value;
+            result_.error += children[0].error + children[1].error - split_.error;
+            // Incremental sums drift; recompute exactly now and then.
+            if (heap_.size() % 256 == 0) totals();
+        }
+        if (!(result_.error > tolerance(result_.value))) {
+            totals();
+            result_.converged = result_.error <= tolerance(result_.value);
+            return;
+        }
+        if (result_.evaluations + 2 * detail::EvaluationsPerRule > max_evaluations_) {
+            result_.converged = false;
+            return;
+        }
+        // Halve the rectangle with the largest error.
+        std::pop_heap(heap_.begin(), heap_.end(), larger_error);
+        split_ = heap_.back();
+        heap_.pop_back();
+        Eigen::Vector2d child_half = split_.half;
+        child_half[split_.split_axis] /= 2;
+        Eigen::Vector2d offset = Eigen::Vector2d::Zero();
+        offset[split_.split_axis] = child_half[split_.split_axis];
+        requests_ = {{split_.centre - offset, child_half}, {split_.centre + offset, child_half}};
+    }
+
+private:
+    static bool larger_error(const detail::Rectangle& a, const detail::Rectangle& b) { return a.error < b.error; }
+    void totals() {
+        result_.value = result_.error = 0;
+        for (const detail::Rectangle& r : heap_) {
+            result_.value += r.value;
+            result_.error += r.error;
+        }
+    }
+
+    uint64_t max_evaluations_;
+    std::vector<Request> requests_;
+    std::vector<detail::Rectangle> heap_;
+    detail::Rectangle split_{};
+    IntegrationResult result_;
+};
 
 // Integral of f over [lo, hi]; `tolerance(value)` gives the admissible
 // absolute error for the current estimate of the integral, so that the
 // accuracy can follow the size of the answer (the chi-square test ties it to
-// the expected count). Deterministic: no threads, no randomness.
+// the expected count). f returns a double or an Evaluation.
 template <typename F, typename Tolerance>
 IntegrationResult integrate_adaptive(F&& f, const Eigen::Vector2d& lo, const Eigen::Vector2d& hi, Tolerance&& tolerance,
                                      const IntegrationOptions& options = {}) {
-    using detail::Rectangle;
-    auto larger_error = [](const Rectangle& a, const Rectangle& b) { return a.error < b.error; };
-    std::vector<Rectangle> heap;
-    IntegrationResult result;
-    const int n = std::max(options.initial_split, 1);
-    const Eigen::Vector2d half = (hi - lo) / (2.0 * n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            const Eigen::Vector2d centre = lo + Eigen::Vector2d((2 * i + 1) * half.x(), (2 * j + 1) * half.y());
-            heap.push_back(detail::evaluate_rectangle(f, centre, half));
-            result.evaluations += detail::EvaluationsPerRule;
-        }
-    std::make_heap(heap.begin(), heap.end(), larger_error);
-    auto totals = [&] {
-        result.value = result.error = 0;
-        for (const Rectangle& r : heap) {
-            result.value += r.value;
-            result.error += r.error;
-        }
-    };
-    totals();
-    while (result.error > tolerance(result.value)) {
-        if (result.evaluations + 2 * detail::EvaluationsPerRule > options.max_evaluations) {
-            result.converged = false;
-            return result;
-        }
-        std::pop_heap(heap.begin(), heap.end(), larger_error);
-        const Rectangle worst = heap.back();
-        heap.pop_back();
-        Eigen::Vector2d child_half = worst.half;
-        child_half[worst.split_axis] /= 2;
-        Eigen::Vector2d offset = Eigen::Vector2d::Zero();
-        offset[worst.split_axis] = child_half[worst.split_axis];
-        const Rectangle first = detail::evaluate_rectangle(f, worst.centre - offset, child_half);
-        const Rectangle second = detail::evaluate_rectangle(f, worst.centre + offset, child_half);
-        for (const Rectangle& child : {first, second}) {
-            heap.push_back(child);
-            std::push_heap(heap.begin(), heap.end(), larger_error);
-        }
-        result.evaluations += 2 * detail::EvaluationsPerRule;
-        result.value += first.value + second.value - worst.value;
-        result.error += first.error + second.error - worst.error;
-        // Incremental sums drift; recompute exactly now and then.
-        if (heap.size() % 256 == 0) totals();
+    AdaptiveIntegration process(lo, hi, options);
+    std::vector<Evaluation> values;
+    while (!process.done()) {
+        values.clear();
+        for (const AdaptiveIntegration::Request& r : process.requests())
+            for (int k = 0; k < RulePoints; ++k) {
+                const auto e = f(rule_point(r.centre, r.half, k));
+                if constexpr (std::is_same_v<std::decay_t<decltype(e)>, Evaluation>)
+                    values.push_back(e);
+                else
+                    values.push_back({static_cast<double>(e), 0});
+            }
+        process.feed(values.data(), tolerance);
     }
-    totals();
-    result.converged = result.error <= tolerance(result.value);
-    return result;
+    return process.result();
 }
 
 }  // namespace wb::stats

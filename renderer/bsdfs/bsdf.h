@@ -30,6 +30,7 @@
 #include "renderer/core/color.h"
 #include "renderer/core/frame.h"
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -86,6 +87,13 @@ public:
     virtual float pdf(const BSDFQuery& rec) const = 0;
     // Samples rec.wo given rec.wi; fills wo, eta, measure and lobe.
     virtual BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const = 0;
+
+    // The same for n independent queries. The defaults call the forms above;
+    // a BSDF whose code is faster on arrays (a plugin's batched entry points,
+    // a numpy callback) overrides them, and the chi2 tests call these.
+    virtual void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const;
+    virtual void pdf_n(size_t n, const BSDFQuery* recs, float* out) const;
+    virtual void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const;
 
     // True when every lobe is a Dirac delta (mirror, smooth dielectric).
     virtual bool is_delta() const { return false; }

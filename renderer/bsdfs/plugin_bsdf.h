@@ -21,6 +21,10 @@ public:
     Color3f eval(const BSDFQuery& rec) const override;
     float pdf(const BSDFQuery& rec) const override;
     BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const override;
+    // The plugin's batched entry points when it has them.
+    void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const override;
+    void pdf_n(size_t n, const BSDFQuery* recs, float* out) const override;
+    void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const override;
     bool is_delta() const override { return (type_.flags & WB_BSDF_DIRAC) != 0; }
     bool has_transmission() const override { return (type_.flags & WB_BSDF_TRANSMISSIVE) != 0; }
     std::string to_string() const override { return description_; }

@@ -2,6 +2,8 @@
 
 #include "renderer/plugins/plugin_registry.h"
 
+#include <vector>
+
 namespace wb {
 
 PluginWarp::PluginWarp(std::shared_ptr<const PluginLibrary> lib, int index, const Properties& props)
@@ -19,6 +21,31 @@ Vector3f PluginWarp::sample(const Point2f& u) const {
 }
 
 float PluginWarp::pdf(const Vector3f& p) const { return type_.pdf(object_, {p.x(), p.y(), p.z()}); }
+
+void PluginWarp::sample_n(size_t n, const Point2f* u, Vector3f* out) const {
+    if (!type_.sample_n) {
+        for (size_t i = 0; i < n; ++i) out[i] = sample(u[i]);
+        return;
+    }
+    std::vector<float> uu(2 * n);
+    for (size_t i = 0; i < n; ++i) {
+        uu[2 * i] = u[i].x();
+        uu[2 * i + 1] = u[i].y();
+    }
+    std::vector<wb_vec3> points(n);
+    type_.sample_n(object_, n, uu.data(), points.data());
+    for (size_t i = 0; i < n; ++i) out[i] = {points[i].x, points[i].y, points[i].z};
+}
+
+void PluginWarp::pdf_n(size_t n, const Vector3f* p, float* out) const {
+    if (!type_.pdf_n) {
+        for (size_t i = 0; i < n; ++i) out[i] = pdf(p[i]);
+        return;
+    }
+    std::vector<wb_vec3> points(n);
+    for (size_t i = 0; i < n; ++i) points[i] = {p[i].x(), p[i].y(), p[i].z()};
+    type_.pdf_n(object_, n, points.data(), out);
+}
 
 std::optional<Point2f> PluginWarp::inverse(const Vector3f& p) const {
     float u1 = 0, u2 = 0;

@@ -20,6 +20,10 @@ public:
 
     Vector3f sample(const Point2f& u) const;
     float pdf(const Vector3f& p) const;
+    // The same for n points at once: the plugin's batched entry points when
+    // it has them.
+    void sample_n(size_t n, const Point2f* u, Vector3f* out) const;
+    void pdf_n(size_t n, const Vector3f* p, float* out) const;
     // The variates that sample() maps to p, when the plugin has an inverse.
     bool has_inverse() const { return type_.inverse != nullptr; }
     std::optional<Point2f> inverse(const Vector3f& p) const;

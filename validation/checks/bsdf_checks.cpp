@@ -107,15 +107,29 @@ Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t see
     Chi2Case c;
     c.name = fmt::format("bsdf {} theta={:.4g}", setup.label(), rad_to_deg(safe_acos(wi.z())));
     std::shared_ptr<const BSDF> bsdf = setup.bsdf;
-    c.sample = [bsdf, wi](IndependentSampler& s) {
-        BSDFQuery rec(wi);
-        const BSDFSample r = draw(*bsdf, rec, s);
-        if (!(r.pdf > 0) || rec.measure == Measure::Discrete) return stats::Sample::absorbed_sample();
-        return stats::Sample{rec.wo.cast<double>(), 1, false, int(rec.lobe)};
+    // Batched through BSDF::sample_n / pdf_n, the variates taken as draw() takes them.
+    c.sample = [bsdf, wi](IndependentSampler& s, size_t n, stats::Sample* out) {
+        std::vector<float> u_lobe(n);
+        std::vector<Point2f> u(n);
+        for (size_t i = 0; i < n; ++i) {
+            u_lobe[i] = s.next_1d();
+            u[i] = s.next_2d();
+        }
+        std::vector<BSDFQuery> recs(n, BSDFQuery(wi));
+        std::vector<BSDFSample> r(n);
+        bsdf->sample_n(n, recs.data(), u_lobe.data(), u.data(), r.data());
+        for (size_t i = 0; i < n; ++i)
+            out[i] = !(r[i].pdf > 0) || recs[i].measure == Measure::Discrete
+                         ? stats::Sample::absorbed_sample()
+                         : stats::Sample{recs[i].wo.cast<double>(), 1, false, int(recs[i].lobe)};
     };
-    c.pdf = [bsdf, wi](const Vec3& d) {
-        const BSDFQuery rec(wi, d.cast<float>().normalized());
-        return double(bsdf->pdf(rec));
+    c.pdf = [bsdf, wi](size_t n, const Vec3* d, double* out) {
+        std::vector<BSDFQuery> recs;
+        recs.reserve(n);
+        for (size_t i = 0; i < n; ++i) recs.emplace_back(wi, d[i].cast<float>().normalized());
+        std::vector<float> values(n);
+        bsdf->pdf_n(n, recs.data(), values.data());
+        std::copy(values.begin(), values.end(), out);
     };
     c.domain = stats::make_sphere_domain();
     set_resolution(c, 20);

@@ -12,8 +12,10 @@ namespace wb::checks {
 
 struct Chi2Case {
     std::string name;
-    stats::SampleFunction sample;
-    stats::PdfFunction pdf;
+    // Batched (stats::batched() wraps one-at-a-time code), so that a plugin's
+    // or a numpy callback's array entry points serve every call.
+    stats::SampleBatchFunction sample;
+    stats::PdfBatchFunction pdf;
     std::shared_ptr<const stats::Domain> domain;
     int res_x = 40, res_y = 20;
 };

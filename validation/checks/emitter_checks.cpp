@@ -142,41 +142,18 @@ Chi2Case make_emitter_case(std::shared_ptr<const EmitterSetup> setup, const Refe
     Chi2Case c;
     c.name = fmt::format("emitter {} ref={}", setup->label(), ref.name);
     const Point3f o = ref.p;
-    c.sample = [setup, o](IndependentSampler& sampler) {
+    c.sample = stats::batched([setup, o](IndependentSampler& sampler) {
         EmitterQuery q(o);
         const EmitterSample s = setup->emitter->sample(q, sampler.next_2d());
         if (!(s.pdf > 0) || hidden(*setup, q)) return stats::Sample::absorbed_sample();
         return stats::Sample{q.wi.cast<double>(), 1, false, 0};
-    };
-    c.pdf = [setup, o](const Vec3& d) { return solid_angle_pdf(*setup, o, d.cast<float>().normalized()); };
+    });
+    c.pdf = stats::batched([setup, o](const Vec3& d) { return solid_angle_pdf(*setup, o, d.cast<float>().normalized()); });
     if (setup->emitter->is_environment()) {
         c.domain = stats::make_sphere_domain();
     } else {
         const Vec3 centre = (setup->centre - o).cast<double>().normalized();
-        double k = 1;
-        if (const auto spread = pilot_cone_spread(c.sample, centre, seed)) {
-            k = spread->median;
-            // Rows are circles around the centre, and a sphere light's
-            // outline is one of them (u = 1 - cos theta_max). The cubature
-            // does not see an edge that runs along a rectangle within 2.5 %
-            // of its side (outside the outermost Genz-Malik points) and then
-            // integrates it as if smooth: with the median alone, a far
-            // sphere's pdf integrated to 1.0009 for 1 seed in 3. So k is
-            // chosen to put the outermost pilot sample (within ~1/4096 in u
-            // of the outline) a third into a rectangle of the cubature's
-            // 2 x 2 start, y = (j + 1/3) / (2 res): halving keeps it a third
-            // (or two thirds) into every rectangle it straddles, where the
-            // rule points see it, until the pilot's error matters (rectangles
-            // 1/64 of a row, whose error is then ~1e-5 of the integral).
-            // A dyadic place (a quarter) would land on a boundary, then in
-            // the blind band: measured 0.99961 for 2 seeds of 5.
-            // k = 2 u (1 - y) / (2 y - u) inverts y = u / (u + k) (2 + k) / 2.
-            const double u = spread->max, halves = 2.0 * Resolution;
-            const double y0 = u / (u + k) * (2 + k) / 2;
-            const double y = (std::floor(y0 * halves) + 1.0 / 3.0) / halves;
-            if (2 * y > u && y < 1) k = std::clamp(2 * u * (1 - y) / (2 * y - u), 1e-12, 2.0);
-        }
-        c.domain = stats::make_warped_sphere_domain(centre, k);
+        c.domain = make_cone_domain(c.sample, centre, Resolution, seed);
     }
     set_resolution(c, Resolution);
     return c;

@@ -56,22 +56,12 @@ double expected_share(const LightChoiceSetup& s, const Emitter& e, const Point3f
         for (const auto& shape : s.scene->shapes())
             if (shape->emitter() == &e) centre_point = shape->bbox().center();
         const stats::Vec3 centre = (centre_point - o).cast<double>().normalized();
-        auto sample_this = [&e, o](IndependentSampler& sampler) {
+        auto sample_this = stats::batched([&e, o](IndependentSampler& sampler) {
             EmitterQuery q(o);
             if (!(e.sample(q, sampler.next_2d()).pdf > 0)) return stats::Sample::absorbed_sample();
             return stats::Sample{q.wi.cast<double>(), 1, false, 0};
-        };
-        double k = 1;
-        if (const auto spread = pilot_cone_spread(sample_this, centre, seed)) {
-            k = spread->median;
-            // As in make_emitter_case: the outline of a sphere light a third
-            // into a start rectangle of a cell.
-            const double u = spread->max, halves = 2.0 * ShareCells;
-            const double y0 = u / (u + k) * (2 + k) / 2;
-            const double y = (std::floor(y0 * halves) + 1.0 / 3.0) / halves;
-            if (2 * y > u && y < 1) k = std::clamp(2 * u * (1 - y) / (2 * y - u), 1e-12, 2.0);
-        }
-        domain = stats::make_warped_sphere_domain(centre, k);
+        });
+        domain = make_cone_domain(sample_this, centre, ShareCells, seed);
     }
     std::vector<double> cells(ShareCells * ShareCells);
     tbb::parallel_for(size_t(0), cells.size(), [&](size_t c) {

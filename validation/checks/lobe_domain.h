@@ -26,7 +26,7 @@ inline constexpr double SharpLobeAlpha = 0.05;
 // microfacet: diffuse plus a lobe of alpha 0.001), and the sharp lobe then
 // falls between the integration points of the first row. Nothing when no
 // pilot sample fell in that hemisphere.
-std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, const stats::Vec3& centre, bool upper,
+std::optional<double> pilot_lobe_width(const stats::SampleBatchFunction& sample, const stats::Vec3& centre, bool upper,
                                        uint64_t seed);
 
 // The spread of a sampler's directions around `centre`, from a pilot run:
@@ -38,11 +38,19 @@ std::optional<double> pilot_lobe_width(const stats::SampleFunction& sample, cons
 struct ConeSpread {
     double median = 1, max = 2;
 };
-std::optional<ConeSpread> pilot_cone_spread(const stats::SampleFunction& sample, const stats::Vec3& centre, uint64_t seed);
+std::optional<ConeSpread> pilot_cone_spread(const stats::SampleBatchFunction& sample, const stats::Vec3& centre,
+                                            uint64_t seed);
+
+// The warped sphere centred on `centre` (stats::make_warped_sphere_domain)
+// for a sampler whose directions fill a cone around it (a light seen from a
+// point), binned with `rows` rows; the sphere itself when the pilot draws
+// nothing.
+std::unique_ptr<stats::Domain> make_cone_domain(const stats::SampleBatchFunction& sample, const stats::Vec3& centre,
+                                                int rows, uint64_t seed);
 
 // Split sphere with the upper chart centred on `upper_centre` and the lower
 // one on `lower_centre`.
-std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleFunction& sample, const stats::Vec3& upper_centre,
+std::unique_ptr<stats::Domain> make_lobe_domain(const stats::SampleBatchFunction& sample, const stats::Vec3& upper_centre,
                                                 const stats::Vec3& lower_centre, uint64_t seed);
 
 }  // namespace wb::checks

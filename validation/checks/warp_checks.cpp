@@ -30,11 +30,11 @@ using SphericalPdf = std::function<float(const Vector3f&)>;
 
 Chi2Case planar_case(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats::Domain> domain) {
     Chi2Case c;
-    c.sample = [warp](IndependentSampler& s) {
+    c.sample = stats::batched([warp](IndependentSampler& s) {
         const Point2f p = warp(s.next_2d());
         return Sample{Vec3(p.x(), p.y(), 0.0)};
-    };
-    c.pdf = [pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); };
+    });
+    c.pdf = stats::batched([pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); });
     c.domain = std::move(domain);
     set_resolution(c, 20);
     return c;
@@ -42,8 +42,8 @@ Chi2Case planar_case(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats
 
 Chi2Case spherical_case(SphericalWarp warp, SphericalPdf pdf) {
     Chi2Case c;
-    c.sample = [warp](IndependentSampler& s) { return Sample{warp(s.next_2d()).cast<double>()}; };
-    c.pdf = [pdf](const Vec3& d) { return double(pdf(d.cast<float>())); };
+    c.sample = stats::batched([warp](IndependentSampler& s) { return Sample{warp(s.next_2d()).cast<double>()}; });
+    c.pdf = stats::batched([pdf](const Vec3& d) { return double(pdf(d.cast<float>())); });
     c.domain = stats::make_sphere_domain();
     set_resolution(c, 20);
     return c;
@@ -161,18 +161,35 @@ Chi2Case plugin_warp_case(const PluginWarpRef& ref, ParamList& params) {
         throw InputError(fmt::format("parameter {}: warp '{}' ({}) declares no such parameter", unused.front(),
                                      warp->name(), ref.lib->path()));
     params.values().clear();
-    auto planar = [&](std::unique_ptr<stats::Domain> domain) {
-        return planar_case([warp](const Point2f& u) { return Point2f(warp->sample(u).head<2>()); },
-                           [warp](const Point2f& p) { return warp->pdf(Vector3f(p.x(), p.y(), 0)); }, std::move(domain));
+    const wb_domain domain = warp->domain();
+    const bool planar = domain == WB_DOMAIN_SQUARE || domain == WB_DOMAIN_SYMMETRIC_SQUARE || domain == WB_DOMAIN_DISK;
+    // Batched through the plugin's array entry points; planar points lie in z = 0.
+    Chi2Case c;
+    c.sample = [warp, planar](IndependentSampler& s, size_t n, Sample* out) {
+        std::vector<Point2f> u(n);
+        for (Point2f& x : u) x = s.next_2d();
+        std::vector<Vector3f> points(n);
+        warp->sample_n(n, u.data(), points.data());
+        for (size_t i = 0; i < n; ++i) {
+            if (planar) points[i].z() = 0;
+            out[i] = Sample{points[i].cast<double>()};
+        }
     };
-    switch (warp->domain()) {
-        case WB_DOMAIN_SQUARE: return planar(stats::make_square_domain());
-        case WB_DOMAIN_SYMMETRIC_SQUARE: return planar(stats::make_symmetric_square_domain());
-        case WB_DOMAIN_DISK: return planar(stats::make_disk_domain());
-        default:
-            return spherical_case([warp](const Point2f& u) { return warp->sample(u); },
-                                  [warp](const Vector3f& d) { return warp->pdf(d); });
+    c.pdf = [warp, planar](size_t n, const Vec3* x, double* out) {
+        std::vector<Vector3f> points(n);
+        for (size_t i = 0; i < n; ++i) points[i] = planar ? Vector3f(float(x[i].x()), float(x[i].y()), 0) : x[i].cast<float>();
+        std::vector<float> values(n);
+        warp->pdf_n(n, points.data(), values.data());
+        std::copy(values.begin(), values.end(), out);
+    };
+    switch (domain) {
+        case WB_DOMAIN_SQUARE: c.domain = stats::make_square_domain(); break;
+        case WB_DOMAIN_SYMMETRIC_SQUARE: c.domain = stats::make_symmetric_square_domain(); break;
+        case WB_DOMAIN_DISK: c.domain = stats::make_disk_domain(); break;
+        default: c.domain = stats::make_sphere_domain();
     }
+    set_resolution(c, 20);
+    return c;
 }
 
 }  // namespace

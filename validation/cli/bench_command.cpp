@@ -7,12 +7,17 @@
 #include "validation/checks/warp_checks.h"
 #include "validation/cli/load_average.h"
 #include "validation/cli/peak_rss.h"
+#include "validation/cli/plugin_option.h"
+#include "renderer/core/log.h"
+#include "renderer/warps/plugin_warp.h"
 
 #include <fmt/format.h>
 #include <sys/resource.h>
 
 #include <chrono>
+#include <algorithm>
 #include <fstream>
+#include <sstream>
 #include <thread>
 
 namespace wb::cli {
@@ -21,6 +26,9 @@ namespace {
 struct BenchOptions {
     bool skip_check = false;
     int repeats = 3;
+    std::vector<std::string> plugins;
+    // "PLUGIN_OBJECT k=v ... vs BUILTIN k=v ...": timed side by side.
+    std::vector<std::string> pairs;
 };
 
 // Wall and CPU (user + system, all threads) seconds of a piece of work: on a
@@ -44,7 +52,8 @@ Timing timed(F&& work) {
     return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), process_cpu_seconds() - cpu0};
 }
 
-void time_case(const checks::Chi2Case& c, int repeats) {
+// Best wall time of `repeats` runs, printed as one row.
+Timing time_case(const checks::Chi2Case& c, int repeats) {
     stats::Chi2Config config;
     config.res_x = c.res_x;
     config.res_y = c.res_y;
@@ -59,8 +68,10 @@ void time_case(const checks::Chi2Case& c, int repeats) {
             fastest = r;
         }
     }
-    fmt::print("  {:<62} {:6.3f} {:6.3f}   {:6.3f} {:6.3f} {:>9}\n", c.name, best.wall, best.cpu,
-               fastest.sampling_seconds, fastest.integration_seconds, fastest.pdf_evaluations);
+    fmt::print("  {:<62} {:6.3f} {:6.3f}   {:6.3f} {:6.3f} {:>9}{}\n", c.name, best.wall, best.cpu,
+               fastest.sampling_seconds, fastest.integration_seconds, fastest.pdf_evaluations,
+               fastest.accepted ? "" : "  (rejected: " + fastest.reason + ")");
+    return best;
 }
 
 Timing time_check(checks::SuiteLevel level) {
@@ -75,6 +86,37 @@ checks::Chi2Case warp(const std::string& name, std::map<std::string, std::string
 
 checks::Chi2Case bsdf(const std::string& type, const std::vector<std::pair<std::string, std::string>>& params) {
     return checks::make_bsdf_case(checks::make_bsdf_setup(type, params), checks::incident_direction(60), 0);
+}
+
+// "name k=v k=v": a warp's or a BSDF's case (BSDFs at theta 60 degrees).
+checks::Chi2Case object_case(const std::string& spec) {
+    std::istringstream words(spec);
+    std::string name, word;
+    words >> name;
+    std::vector<std::pair<std::string, std::string>> params;
+    while (words >> word) {
+        const size_t eq = word.find('=');
+        if (eq == std::string::npos) throw InputError(fmt::format("--pair '{}': expected k=v, got '{}'", spec, word));
+        params.emplace_back(word.substr(0, eq), word.substr(eq + 1));
+    }
+    const auto warps = checks::warp_names();
+    if (std::find(warps.begin(), warps.end(), name) != warps.end() || find_plugin_warp(name))
+        return warp(name, std::map<std::string, std::string>(params.begin(), params.end()));
+    return bsdf(name, params);
+}
+
+// A plugin's objects against the built-ins of the same math: the time of
+// each and their ratio (target: the plugin within 1.3x, docs/performance.md).
+void time_pairs(const BenchOptions& o) {
+    fmt::print("plugin objects against built-ins (--pair), seconds per 1M-sample chi2 test, best of {}\n", o.repeats);
+    for (const std::string& pair : o.pairs) {
+        const size_t vs = pair.find(" vs ");
+        if (vs == std::string::npos) throw InputError(fmt::format("--pair '{}': expected 'PLUGIN_OBJECT ... vs BUILTIN ...'", pair));
+        const Timing plugin = time_case(object_case(pair.substr(0, vs)), o.repeats);
+        const Timing builtin = time_case(object_case(pair.substr(vs + 4)), o.repeats);
+        fmt::print("  plugin / built-in: wall {:.2f}x, cpu {:.2f}x (target <= 1.3x)\n", plugin.wall / builtin.wall,
+                   plugin.cpu / builtin.cpu);
+    }
 }
 
 int run_bench(const BenchOptions& o) {
@@ -100,6 +142,8 @@ int run_bench(const BenchOptions& o) {
              bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
          })
         time_case(c, o.repeats);
+    load_plugins(o.plugins);
+    if (!o.pairs.empty()) time_pairs(o);
     if (!o.skip_check) {
         const Timing quick = time_check(checks::SuiteLevel::Quick);
         fmt::print("check --quick: wall {:.1f} s, cpu {:.1f} s (target <= 15 s wall)\n", quick.wall, quick.cpu);
@@ -119,6 +163,9 @@ Subcommand add_bench_command(CLI::App& app) {
     CLI::App* chi2 = bench->add_subcommand("chi2", "seconds per chi2 test and the wall time of `check`");
     chi2->add_flag("--skip-check", o->skip_check, "do not time `check`");
     chi2->add_option("--repeats", o->repeats, "repetitions per test (the best is printed)")->check(CLI::PositiveNumber);
+    add_plugin_option(chi2, o->plugins);
+    chi2->add_option("--pair", o->pairs,
+                     "'OBJECT k=v ... vs BUILTIN k=v ...': a plugin's BSDF or warp timed beside the built-in of the same math");
     const Subcommand render = add_bench_render_command(*bench);
     return {bench, [o, chi2, render] { return chi2->parsed() ? run_bench(*o) : render.run(); }};
 }

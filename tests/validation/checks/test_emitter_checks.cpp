@@ -51,8 +51,10 @@ TEST(EmitterChecks, HiddenCubeFacesAreAbsorbed) {
     const Chi2Case c = make_emitter_case(setup, setup->references[0], 1);
     IndependentSampler sampler(1, 2);
     sampler.start_stream(0);
+    std::vector<stats::Sample> samples(4000);
+    c.sample(sampler, samples.size(), samples.data());
     int absorbed = 0;
-    for (int i = 0; i < 4000; ++i) absorbed += c.sample(sampler).absorbed;
+    for (const stats::Sample& s : samples) absorbed += s.absorbed;
     // From afar about half of the cube's area faces away.
     EXPECT_GT(absorbed, 1400);
     EXPECT_LT(absorbed, 2600);

@@ -34,7 +34,7 @@ stats::SampleFunction wide_plus_sharp(bool tag_components) {
 }  // namespace
 
 TEST(LobeDomain, PilotWidthIsThatOfTheNarrowestComponent) {
-    const auto width = pilot_lobe_width(wide_plus_sharp(true), stats::Vec3(0, 0, 1), true, 7);
+    const auto width = pilot_lobe_width(stats::batched(wide_plus_sharp(true)), stats::Vec3(0, 0, 1), true, 7);
     ASSERT_TRUE(width.has_value());
     EXPECT_GT(*width, 3e-5);
     EXPECT_LT(*width, 7e-5);
@@ -43,11 +43,11 @@ TEST(LobeDomain, PilotWidthIsThatOfTheNarrowestComponent) {
 TEST(LobeDomain, UntaggedMixtureGetsTheWideMedian) {
     // The same samples without component tags: one median over the mixture
     // lands on the wide lobe, which is why the components are told apart.
-    const auto width = pilot_lobe_width(wide_plus_sharp(false), stats::Vec3(0, 0, 1), true, 7);
+    const auto width = pilot_lobe_width(stats::batched(wide_plus_sharp(false)), stats::Vec3(0, 0, 1), true, 7);
     ASSERT_TRUE(width.has_value());
     EXPECT_GT(*width, 0.1);
 }
 
 TEST(LobeDomain, NothingWhenNoSampleInTheHemisphere) {
-    EXPECT_FALSE(pilot_lobe_width(wide_plus_sharp(true), stats::Vec3(0, 0, -1), false, 7).has_value());
+    EXPECT_FALSE(pilot_lobe_width(stats::batched(wide_plus_sharp(true)), stats::Vec3(0, 0, -1), false, 7).has_value());
 }

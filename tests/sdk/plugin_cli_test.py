@@ -173,7 +173,7 @@ def chi2_correct(ctx):
 def check_wrong(ctx):
     records, _ = ctx.check(ctx.plugin("wrong"), expected_rc=1)
     for name, kind in (("lambert_pdf_missing_cosine", "chi2"), ("lambert_weight_missing_cosine", "consistency"),
-                       ("disk_linear_radius", "chi2")):
+                       ("lambert_eval_n_doubled", "batch"), ("disk_linear_radius", "chi2")):
         mine = of(records, name)
         expect(mine, f"no record of {name}:\n" + describe(records))
         expect(any(not r["passed"] for r in of(records, name, kind)),

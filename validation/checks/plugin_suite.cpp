@@ -2,6 +2,8 @@
 
 #include "renderer/bsdfs/catalog.h"
 #include "renderer/plugins/plugin_registry.h"
+#include "renderer/warps/plugin_warp.h"
+#include "validation/checks/batch_checks.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/warp_checks.h"
 #include "validation/stats/special_functions.h"
@@ -17,6 +19,10 @@ namespace wb::checks {
 namespace {
 
 using Setting = std::map<std::string, std::string>;
+
+// Queries per batch-agreement record: enough to meet every branch of a
+// BSDF's code at one incidence, cheap next to a chi2 test.
+constexpr uint64_t BatchQueries = 4096;
 
 double monotonic_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -91,6 +97,16 @@ void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
                                                                          budget.consistency_samples, seed));
                              }});
         }
+        if (type.sample_n || type.eval_n || type.pdf_n)
+            for (float theta : chi2_thetas(transmissive)) {
+                const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
+                tasks.push_back({name, "batch " + config, false, [=](uint64_t seed, double) {
+                                     return plugin_outcome_record("batch " + config, "batch",
+                                                                  check_bsdf_batches(*make_bsdf_setup(name, as_params(s)).bsdf,
+                                                                                     incident_direction(theta),
+                                                                                     BatchQueries, seed));
+                                 }});
+            }
         for (float theta : stability_thetas(transmissive)) {
             const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
             tasks.push_back({name, "stability " + config, false, [=](uint64_t seed, double) {
@@ -104,13 +120,23 @@ void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
 }
 
 void add_warp_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, int index, const SuiteOptions& options) {
-    const std::string name = lib.table().warps[index].name;
+    const wb_warp_type& type = lib.table().warps[index];
+    const std::string name = type.name;
     for (const Setting& s : declared_sweep(lib.warp_params(index), options.level)) {
         const std::string record = "warp " + name + setting_label(s);
         tasks.push_back({name, record, true, [=](uint64_t seed, double significance) {
                              return run_chi2_case(record, make_warp_case(name, ParamList(s), 0, 0, seed), options, seed,
                                                   significance);
                          }});
+        if (type.sample_n || type.pdf_n)
+            tasks.push_back({name, "batch warp " + name + setting_label(s), false, [=](uint64_t seed, double) {
+                                 const PluginWarpRef ref = *find_plugin_warp(name);
+                                 Properties props({"<parameters>", 0});
+                                 for (const auto& [key, text] : s) props.set(key, parse_param_value(text));
+                                 const PluginWarp warp(ref.lib, ref.index, props);
+                                 return plugin_outcome_record("batch warp " + name + setting_label(s), "batch",
+                                                              check_warp_batches(warp, BatchQueries, seed));
+                             }});
     }
 }
 

@@ -2,6 +2,7 @@
  * each with the check named below, and exit 1.
  *   lambert_pdf_missing_cosine     cosine-weighted samples, pdf() says 1/pi   -> chi2
  *   lambert_weight_missing_cosine  weight f / pdf, without |cos theta_o|      -> consistency
+ *   lambert_eval_n_doubled         eval_n twice eval (sample, eval, pdf right) -> batch
  *   disk_linear_radius (warp)      r = u1 on the disk, pdf says 1/pi          -> chi2
  * Everything else about them is right, so that only that check trips. */
 #include <warpbench/plugin.h>
@@ -79,6 +80,21 @@ static wb_bsdf_sample sample_weight_missing_cosine(const void* b, wb_vec3 wi, fl
     return s;
 }
 
+/* All right one query at a time; the batched eval answers twice eval. */
+static wb_bsdf_sample sample_right(const void* b, wb_vec3 wi, float u_lobe, float u1, float u2) {
+    wb_bsdf_sample s = {{0, 0, 1}, {0, 0, 0}, 0, 1, WB_MEASURE_SOLID_ANGLE};
+    (void)u_lobe;
+    if (wi.z <= 0) return s;
+    s.wo = cosine_direction(u1, u2);
+    s.pdf = pdf_right(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE);
+    if (s.pdf > 0) s.weight = scaled(eval(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE), s.wo.z / s.pdf);
+    return s;
+}
+static void eval_n_doubled(const void* b, size_t n, const wb_vec3* wi, const wb_vec3* wo, wb_measure measure,
+                           wb_rgb* out) {
+    for (size_t i = 0; i < n; ++i) out[i] = scaled(eval(b, wi[i], wo[i], measure), 2);
+}
+
 /* ---- disk_linear_radius: r = u1 instead of sqrt(u1) --------------------- */
 
 static int warp_object;
@@ -104,6 +120,9 @@ static const wb_bsdf_type bsdfs[] = {
     {.name = "lambert_weight_missing_cosine", .description = "weight = f / pdf, no cosine (wrong)",
      .params = params, .param_count = 1, .create = create, .destroy = destroy, .eval = eval,
      .pdf = pdf_right, .sample = sample_weight_missing_cosine},
+    {.name = "lambert_eval_n_doubled", .description = "eval_n = 2 eval, the rest right (wrong)",
+     .params = params, .param_count = 1, .create = create, .destroy = destroy, .eval = eval,
+     .pdf = pdf_right, .sample = sample_right, .eval_n = eval_n_doubled},
 };
 
 static const wb_warp_type warps[] = {
@@ -112,6 +131,6 @@ static const wb_warp_type warps[] = {
      .pdf = disk_pdf},
 };
 
-static const wb_plugin plugin = {WB_PLUGIN_ABI_VERSION, "wrong", bsdfs, 2, warps, 1};
+static const wb_plugin plugin = {WB_PLUGIN_ABI_VERSION, "wrong", bsdfs, 3, warps, 1};
 
 WB_PLUGIN_EXPORT const wb_plugin* warpbench_plugin(void) { return &plugin; }

@@ -1,0 +1,23 @@
+// The batched entry points of a BSDF or a plugin warp against their
+// one-query forms. The chi2 tests call the batched forms (sample_n, pdf_n)
+// and the renderers and the other checks the one-query forms, so a plugin
+// whose two forms differ could pass one set of checks with code that is not
+// the code the other set, or a render, runs. The ABI asks them to agree
+// exactly; agreement is checked to float rounding (a compiler may contract
+// a vectorised loop differently from the scalar one).
+#pragma once
+
+#include "renderer/bsdfs/bsdf.h"
+#include "renderer/warps/plugin_warp.h"
+#include "validation/checks/bsdf_checks.h"
+
+namespace wb::checks {
+
+// sample_n, eval_n and pdf_n against sample, eval and pdf for `samples`
+// queries at wi: the sampled directions and as many uniform ones.
+CheckOutcome check_bsdf_batches(const BSDF& bsdf, const Vector3f& wi, uint64_t samples, uint64_t seed);
+
+// A plugin warp's sample_n and pdf_n against sample and pdf.
+CheckOutcome check_warp_batches(const PluginWarp& warp, uint64_t samples, uint64_t seed);
+
+}  // namespace wb::checks

@@ -48,7 +48,7 @@ endforeach()
 
 # The CLI on the plugins. The hanging plugin waits for the CLI's time limit.
 set(cli_cases
-  check_correct check_minimal check_only chi2_correct check_wrong chi2_wrong
+  check_correct check_minimal check_only chi2_correct check_wrong chi2_wrong bench_pair
   bad_not_a_library bad_no_entry bad_wrong_abi bad_duplicate_name bad_shadows_builtin bad_no_default
   bad_create_fails chi2_bad_plugin
   crash_segfaults crash_aborts crash_throws crash_hangs bad_values

@@ -189,6 +189,22 @@ def chi2_wrong(ctx):
     expect(rc == 1, f"chi2 --warp disk_linear_radius: exit {rc}, expected 1")
 
 
+@case
+def bench_pair(ctx):
+    library = ctx.plugin("ggx")
+    rc, out = ctx.run("bench", "chi2", "--repeats", "1", "--plugin", library,
+                      "--pair", "ggx_conductor alpha=0.3 vs roughconductor distribution=ggx alpha=0.3",
+                      "--pair", "polar_cosine_hemisphere vs cosine_hemisphere")
+    expect(rc == 0, f"bench chi2 --pair: exit {rc}\n{out}")
+    for row in ("bsdf ggx_conductor alpha=0.3 theta=60", "bsdf roughconductor distribution=ggx alpha=0.3 theta=60",
+                "warp polar_cosine_hemisphere", "warp cosine_hemisphere"):
+        expect(re.search(re.escape(row) + r"\s+\d+\.\d+\s+\d+\.\d+", out), f"no timing row '{row}':\n{out}")
+    expect(len(re.findall(r"plugin / built-in: wall \d+\.\d+x, cpu \d+\.\d+x", out)) == 2, f"no ratio lines:\n{out}")
+    expect("rejected" not in out, f"a correct pair was rejected:\n{out}")
+    rc, out = ctx.run("bench", "chi2", "--plugin", library, "--pair", "ggx_conductor alpha=0.3")
+    expect(rc == 2 and "vs" in out, f"bench chi2 --pair without 'vs': exit {rc}, expected 2 naming the form\n{out}")
+
+
 # ---- Bad plugins: exit 2, the library's path and the reason --------------
 
 BAD = {

@@ -125,6 +125,11 @@ int run_bench(const BenchOptions& o) {
                "cpu = CPU seconds of all threads, about 2x the idle wall time on 2 cores)\n",
                o.repeats);
     fmt::print("  {:<62} {:>6} {:>6}   {:>6} {:>6} {:>9}\n", "test", "wall", "cpu", "sample", "integr", "pdf evals");
+    load_plugins(o.plugins);
+    if (!o.pairs.empty()) {
+        time_pairs(o);
+        return ExitOk;
+    }
     for (const checks::Chi2Case& c : {
              warp("uniform_sphere", {}),
              warp("cosine_hemisphere", {}),
@@ -142,8 +147,6 @@ int run_bench(const BenchOptions& o) {
              bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
          })
         time_case(c, o.repeats);
-    load_plugins(o.plugins);
-    if (!o.pairs.empty()) time_pairs(o);
     if (!o.skip_check) {
         const Timing quick = time_check(checks::SuiteLevel::Quick);
         fmt::print("check --quick: wall {:.1f} s, cpu {:.1f} s (target <= 15 s wall)\n", quick.wall, quick.cpu);
@@ -165,7 +168,8 @@ Subcommand add_bench_command(CLI::App& app) {
     chi2->add_option("--repeats", o->repeats, "repetitions per test (the best is printed)")->check(CLI::PositiveNumber);
     add_plugin_option(chi2, o->plugins);
     chi2->add_option("--pair", o->pairs,
-                     "'OBJECT k=v ... vs BUILTIN k=v ...': a plugin's BSDF or warp timed beside the built-in of the same math");
+                     "'OBJECT k=v ... vs BUILTIN k=v ...': a plugin's BSDF or warp timed beside the built-in of the same math "
+                     "(only the pairs are timed)");
     const Subcommand render = add_bench_render_command(*bench);
     return {bench, [o, chi2, render] { return chi2->parsed() ? run_bench(*o) : render.run(); }};
 }

@@ -44,12 +44,7 @@ CheckOutcome check_bsdf_batches(const BSDF& bsdf, const Vector3f& wi, uint64_t s
     IndependentSampler sampler(1, seed);
     sampler.start_stream(0);
     const size_t n = samples;
-    std::vector<float> u_lobe(n);
-    std::vector<Point2f> u(n);
-    for (size_t i = 0; i < n; ++i) {
-        u_lobe[i] = sampler.next_1d();
-        u[i] = sampler.next_2d();
-    }
+    const auto [u_lobe, u] = draw_variates(sampler, n);
     std::vector<BSDFQuery> batched(n, BSDFQuery(wi));
     std::vector<BSDFSample> batched_samples(n);
     bsdf.sample_n(n, batched.data(), u_lobe.data(), u.data(), batched_samples.data());

@@ -103,21 +103,25 @@ Vector3f incident_direction(float theta_deg, float phi_deg) {
     return wi.normalized();
 }
 
+BSDFVariates draw_variates(IndependentSampler& sampler, size_t n) {
+    BSDFVariates v{std::vector<float>(n), std::vector<Point2f>(n)};
+    for (size_t i = 0; i < n; ++i) {
+        v.u_lobe[i] = sampler.next_1d();
+        v.u[i] = sampler.next_2d();
+    }
+    return v;
+}
+
 Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t seed) {
     Chi2Case c;
     c.name = fmt::format("bsdf {} theta={:.4g}", setup.label(), rad_to_deg(safe_acos(wi.z())));
     std::shared_ptr<const BSDF> bsdf = setup.bsdf;
     // Batched through BSDF::sample_n / pdf_n, the variates taken as draw() takes them.
     c.sample = [bsdf, wi](IndependentSampler& s, size_t n, stats::Sample* out) {
-        std::vector<float> u_lobe(n);
-        std::vector<Point2f> u(n);
-        for (size_t i = 0; i < n; ++i) {
-            u_lobe[i] = s.next_1d();
-            u[i] = s.next_2d();
-        }
+        const BSDFVariates v = draw_variates(s, n);
         std::vector<BSDFQuery> recs(n, BSDFQuery(wi));
         std::vector<BSDFSample> r(n);
-        bsdf->sample_n(n, recs.data(), u_lobe.data(), u.data(), r.data());
+        bsdf->sample_n(n, recs.data(), v.u_lobe.data(), v.u.data(), r.data());
         for (size_t i = 0; i < n; ++i)
             out[i] = !(r[i].pdf > 0) || recs[i].measure == Measure::Discrete
                          ? stats::Sample::absorbed_sample()

@@ -46,6 +46,14 @@ Vector3f incident_direction(float theta_deg, float phi_deg = 0);
 // and refraction directions; others the (phi, cos theta) sphere.
 Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t seed);
 
+// The variates of n BSDF samples, in the order draw() takes them: u_lobe,
+// then u, sample after sample.
+struct BSDFVariates {
+    std::vector<float> u_lobe;
+    std::vector<Point2f> u;
+};
+BSDFVariates draw_variates(IndependentSampler& sampler, size_t n);
+
 struct CheckOutcome {
     bool passed = true;
     std::string reason;

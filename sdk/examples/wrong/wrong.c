@@ -58,15 +58,22 @@ static wb_vec3 cosine_direction(float u1, float u2) {
     return w;
 }
 
-/* pdf and weight agree with pdf() and eval() (weight = eval cos / pdf): only chi2 can see it. */
-static wb_bsdf_sample sample_pdf_missing_cosine(const void* b, wb_vec3 wi, float u_lobe, float u1, float u2) {
+/* A cosine-weighted direction whose pdf and weight agree with `pdf` and
+ * eval() (weight = eval cos / pdf). */
+static wb_bsdf_sample cosine_sample_with(float (*pdf)(const void*, wb_vec3, wb_vec3, wb_measure), const void* b,
+                                         wb_vec3 wi, float u1, float u2) {
     wb_bsdf_sample s = {{0, 0, 1}, {0, 0, 0}, 0, 1, WB_MEASURE_SOLID_ANGLE};
-    (void)u_lobe;
     if (wi.z <= 0) return s;
     s.wo = cosine_direction(u1, u2);
-    s.pdf = pdf_missing_cosine(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE);
+    s.pdf = pdf(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE);
     if (s.pdf > 0) s.weight = scaled(eval(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE), s.wo.z / s.pdf);
     return s;
+}
+
+/* Consistent with pdf() and eval(), but pdf() is wrong: only chi2 can see it. */
+static wb_bsdf_sample sample_pdf_missing_cosine(const void* b, wb_vec3 wi, float u_lobe, float u1, float u2) {
+    (void)u_lobe;
+    return cosine_sample_with(pdf_missing_cosine, b, wi, u1, u2);
 }
 
 /* Directions and pdf right (chi2 passes); weight = f / pdf = albedo / cos theta_o. */
@@ -82,13 +89,8 @@ static wb_bsdf_sample sample_weight_missing_cosine(const void* b, wb_vec3 wi, fl
 
 /* All right one query at a time; the batched eval answers twice eval. */
 static wb_bsdf_sample sample_right(const void* b, wb_vec3 wi, float u_lobe, float u1, float u2) {
-    wb_bsdf_sample s = {{0, 0, 1}, {0, 0, 0}, 0, 1, WB_MEASURE_SOLID_ANGLE};
     (void)u_lobe;
-    if (wi.z <= 0) return s;
-    s.wo = cosine_direction(u1, u2);
-    s.pdf = pdf_right(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE);
-    if (s.pdf > 0) s.weight = scaled(eval(b, wi, s.wo, WB_MEASURE_SOLID_ANGLE), s.wo.z / s.pdf);
-    return s;
+    return cosine_sample_with(pdf_right, b, wi, u1, u2);
 }
 static void eval_n_doubled(const void* b, size_t n, const wb_vec3* wi, const wb_vec3* wo, wb_measure measure,
                            wb_rgb* out) {

@@ -26,6 +26,15 @@ std::optional<std::string> Grammar::category_of(const std::string& tag) const {
 }
 
 void Grammar::fail_unknown_tag(const XmlDocument& doc, const pugi::xml_node& node) const {
+    // A texture stands for a parameter's value: name that parameter.
+    if (std::string(node.name()) == "texture") {
+        const std::string parameter = node.attribute("name").as_string();
+        doc.fail(node, fmt::format("<texture{}> is not supported: parameter '{}' of <{} type=\"{}\"> must be a constant "
+                                   "(<rgb> or <float>)",
+                                   node.attribute("type") ? fmt::format(" type=\"{}\"", node.attribute("type").as_string()) : "",
+                                   parameter.empty() ? "?" : parameter, node.parent().name(),
+                                   node.parent().attribute("type").as_string()));
+    }
     std::vector<std::string> objects, properties;
     for (const auto& [tag, category] : object_tags) objects.push_back("<" + tag + ">");
     for (const auto& [tag, kind] : property_tags) properties.push_back("<" + tag + ">");

@@ -180,6 +180,15 @@ TEST(LoadMitsuba, RejectsMalformedXmlWithItsLine) {
                        "malformed XML", 3, SceneStage::Parse);
 }
 
+TEST(LoadMitsuba, ATextureNamesTheParameterItStandsFor) {
+    expect_scene_error("texture.xml",
+                       mitsuba("<shape type=\"cube\">\n<bsdf type=\"diffuse\">\n"
+                               "<texture type=\"bitmap\" name=\"reflectance\"/>\n</bsdf>\n</shape>"),
+                       "<texture type=\"bitmap\"> is not supported: parameter 'reflectance' of <bsdf type=\"diffuse\"> "
+                       "must be a constant",
+                       4, SceneStage::Parse);
+}
+
 TEST(LoadMitsuba, RejectsUnknownTagsAndTypes) {
     expect_scene_error("tag.xml", mitsuba("<integrator type=\"depth\"/>\n<medium type=\"x\"/>"),
                        "unknown element <medium>", 3, SceneStage::Parse);

@@ -200,7 +200,7 @@ TEST(LoadNori, ConvertsCamelCaseNames) {
 TEST(LoadNori, RejectsBadInput) {
     expect_scene_error("n_xml.xml", nori("<mesh type=\"obj\">\n<mesh>"), "malformed XML", 0, SceneStage::Parse);
     expect_scene_error("n_tag.xml", nori("<mesh type=\"obj\">\n<texture type=\"x\"/></mesh>"),
-                       "unknown element <texture>", 3, SceneStage::Parse);
+                       "<texture type=\"x\"> is not supported", 3, SceneStage::Parse);
     expect_scene_error("n_type.xml", nori("\n<mesh type=\"ply\"/>"),
                        "unknown <mesh> type 'ply': expected obj or sphere", 3, SceneStage::Parse);
     expect_scene_error("n_itype.xml", nori("<integrator type=\"photon\"/>"),

@@ -7,7 +7,7 @@ file(GLOB_RECURSE VALIDATION_SOURCES CONFIGURE_DEPENDS
 add_library(warpbench_validation STATIC ${VALIDATION_SOURCES})
 target_include_directories(warpbench_validation PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(warpbench_validation PRIVATE -Wall -Wextra)
-target_link_libraries(warpbench_validation PUBLIC warpbench_renderer nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(warpbench_validation PUBLIC warpbench_renderer nlohmann_json::nlohmann_json TBB::tbb PRIVATE pugixml::pugixml)
 # The suite's light-choice check samples scenes/veach/veach.xml.
 target_compile_definitions(warpbench_validation PRIVATE WARPBENCH_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes")
 

@@ -1,8 +1,10 @@
 #include "validation/cli/diff_command.h"
 
 #include "validation/compare/comparison.h"
+#include "validation/compare/render_set.h"
 #include "validation/regress/results_json.h"
 #include "validation/report/html_report.h"
+#include "renderer/image/exr.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -16,9 +18,43 @@ namespace {
 enum DiffExit { DiffPass = 0, DiffWarn = 1, DiffFail = 2, DiffSizeMismatch = 3, DiffFileError = 4 };
 
 struct DiffArguments {
+    std::vector<std::string> images;  // TEST REF, or TEST1 TEST2 ... with --reference
     std::string test, reference, test_variance, reference_variance, metric, out;
+    std::vector<std::string> tests;
     std::optional<double> fail, warn;
 };
+
+// `diff TEST REF` or `diff TEST1 TEST2 ... --reference REF`.
+void resolve_images(DiffArguments& args) {
+    if (args.reference.empty()) {
+        if (args.images.size() != 2)
+            throw InputError("give TEST REF, or several independent renders TEST1 TEST2 ... with --reference REF");
+        args.tests = {args.images[0]};
+        args.reference = args.images[1];
+    } else {
+        args.tests = args.images;
+    }
+    args.test = args.tests.front();
+    if (args.tests.size() > 1 && !args.test_variance.empty())
+        throw InputError("--test-variance is for one test image; several renders estimate their variance themselves");
+}
+
+// The reference's samples per pixel from its header (0: not recorded).
+double reference_spp(const std::string& reference) {
+    const RenderAttributes a = read_exr(reference).attributes;
+    return a.spp ? double(*a.spp) : 0.0;
+}
+
+compare::ImagePair read_images(const DiffArguments& args) {
+    const Image reference = compare::read_with_variance(args.reference, args.reference_variance);
+    if (args.tests.size() == 1)
+        return compare::ImagePair(compare::read_with_variance(args.test, args.test_variance), reference, args.test, args.reference);
+    std::vector<Image> renders;
+    for (const std::string& file : args.tests) renders.push_back(read_exr(file).image);
+    compare::ImagePair pair = compare::pair_of_renders(renders, args.tests, reference, args.reference);
+    pair.reference_spp = reference_spp(args.reference);
+    return pair;
+}
 
 double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
     if (metric == "mse") return m.mse;
@@ -28,6 +64,8 @@ double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
 
 // What the z-test counts as noise, when that is less than both images' noise.
 const char* z_test_caveat(const compare::ImagePair& images) {
+    if (images.test_renders.size() > 1)
+        return images.test_renders.size() == 2 ? " (Welch's t, the test's variance from 2 renders)" : " (Welch's t, the test's variance from the renders' spread)";
     if (!images.has_test_variance && !images.has_reference_variance) return " (no variance channels: float round-off only)";
     if (!images.has_test_variance) return " (the test has no variance channels: its own noise is not counted; render it with --variance)";
     return "";
@@ -64,10 +102,12 @@ void write_outputs(const DiffArguments& args, const compare::ImagePair& images, 
     result.integrator = std::filesystem::path(args.test).filename().string();
     result.reference_label = std::filesystem::path(args.reference).filename().string();
     result.test_image = args.test;
+    if (args.tests.size() > 1) result.test_renders = args.tests;
     result.reference_image = args.reference;
     result.test_variance_image = args.test_variance;
     result.reference_variance_image = args.reference_variance;
     result.kind = "diff";
+    result.reference_spp = images.reference_spp;
     regress::judge(images, result);
     const std::string index = report::write_html_report(args.out, {"", {result}}, nullptr);
     std::printf("report: %s\n", index.c_str());
@@ -75,13 +115,16 @@ void write_outputs(const DiffArguments& args, const compare::ImagePair& images, 
 
 int run_diff(DiffArguments args) {
     try {
-        const Image test = compare::read_with_variance(args.test, args.test_variance);
-        const Image reference = compare::read_with_variance(args.reference, args.reference_variance);
-        const compare::ImagePair images(test, reference, args.test, args.reference);
+        resolve_images(args);
+        const compare::ImagePair images = read_images(args);
         const bool variance = images.has_test_variance || images.has_reference_variance;
         if (args.metric.empty()) args.metric = variance ? "z" : "relmse";
         const compare::Comparison c = compare::compare(images);
         print(c, z_test_caveat(images));
+        for (const compare::ScaleTestResult& t : c.z_test.scale_tests)
+            std::printf("%s: %zu of %zu rejected at p < %.3g (smallest p %.3g, %+.2f %% at (%d, %d))\n", t.name.c_str(),
+                        t.rejected, t.tests, t.significance, t.min_p_value, 100 * t.worst_relative_difference, t.worst_x,
+                        t.worst_y);
         if (!args.out.empty()) write_outputs(args, images, c);
         const int code = verdict(args, c);
         static const char* names[] = {"PASS", "WARNING", "FAILURE"};
@@ -100,9 +143,11 @@ int run_diff(DiffArguments args) {
 
 Subcommand add_diff_command(CLI::App& app) {
     auto args = std::make_shared<DiffArguments>();
-    CLI::App* cmd = app.add_subcommand("diff", "Compare a test EXR with a reference EXR");
-    cmd->add_option("test", args->test, "test image (EXR)")->required();
-    cmd->add_option("reference", args->reference, "reference image (EXR)")->required();
+    CLI::App* cmd = app.add_subcommand("diff", "Compare a test EXR (or several independent renders) with a reference EXR");
+    cmd->add_option("images", args->images, "TEST REF, or TEST1 TEST2 ... with --reference REF (EXR)")->required();
+    cmd->add_option("--reference", args->reference,
+                    "the reference; then every positional image is an independent render of the test (different\n"
+                    "seeds), whose spread estimates the test's variance (Welch's t with K - 1 dof)");
     cmd->add_option("--test-variance", args->test_variance,
                     "EXR with the variance of each test pixel mean (channels R, G, B or variance.R/G/B)");
     cmd->add_option("--ref-variance", args->reference_variance, "EXR with the variance of each reference pixel mean");
@@ -111,7 +156,10 @@ Subcommand add_diff_command(CLI::App& app) {
     cmd->add_option("--out", args->out, "write the images (PNG) and a one-case report here");
     cmd->add_option("--fail,--fail-relmse", args->fail, "failure threshold of relmse/mse/mae (default 1e-3)");
     cmd->add_option("--warn", args->warn, "warning threshold of relmse/mse/mae");
-    cmd->footer("Exit codes (as idiff): 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.");
+    cmd->footer("Several renders: `warpbench diff a.exr b.exr c.exr d.exr --reference ref.exr` compares their mean\n"
+                "per pixel (Welch's t, Student's tail) and also tests 8x8 block means and the image mean\n"
+                "(docs/validation.md, \"Several renders\"); any renderer's EXRs will do, no variance channels needed.\n"
+                "Exit codes (as idiff): 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.");
     return {cmd, [args] { return run_diff(*args); }};
 }
 

@@ -26,8 +26,9 @@ int publish_results(const regress::SuiteResult& results, const ResultOutputs& ou
     if (!outputs.json.empty()) regress::write_results_json(outputs.json, results);
     if (!outputs.junit.empty()) report::write_junit(outputs.junit, results, check_results);
     const size_t passed = results.count(regress::Verdict::Pass), failed = results.count(regress::Verdict::Fail),
-                 errors = results.count(regress::Verdict::Error);
-    std::printf("%zu cases: %zu passed, %zu failed, %zu could not be judged\n", results.cases.size(), passed, failed, errors);
+                 errors = results.count(regress::Verdict::Error), skipped = results.count(regress::Verdict::Skipped);
+    std::printf("%zu cases: %zu passed, %zu failed, %zu could not be judged, %zu skipped\n", results.cases.size(), passed,
+                failed, errors, skipped);
     if (checks) std::printf("checks: %zu of %zu as expected\n", checks->records.size() - checks->unexpected(), checks->records.size());
     if (!outputs.report.empty()) {
         const std::string index = report::write_html_report(outputs.report, results, check_results);

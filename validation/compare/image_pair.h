@@ -5,7 +5,9 @@
 #include "renderer/core/log.h"
 #include "renderer/image/image.h"
 
+#include <limits>
 #include <string>
+#include <vector>
 
 namespace wb::compare {
 
@@ -34,6 +36,19 @@ struct ImagePair {
     // file has none).
     Image test_samples, reference_samples;
     bool has_test_variance = false, has_reference_variance = false;
+    // Degrees of freedom of each image's variance estimate: infinite (the
+    // default) for a film's variance over many samples, K - 1 for the
+    // spread of K independent renders (render_set.h), batches - 1 for a
+    // reference made of batches. The z-test's tail follows (Welch).
+    double test_dof = std::numeric_limits<double>::infinity();
+    double reference_dof = std::numeric_limits<double>::infinity();
+    // The independent renders (R, G, B) whose mean `test` is, when it is
+    // one: block and image means get their variance from these renders'
+    // spread, which holds whatever the filter correlates (scale_tests.h).
+    std::vector<Image> test_renders;
+    // The reference's samples per pixel, when known (0: unknown): n_eff / spp
+    // is how much a filter's overlap correlates neighbouring pixels.
+    double reference_spp = 0;
 };
 
 // The image's variance channels as an image with channels R, G, B, or all

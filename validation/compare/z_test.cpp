@@ -2,6 +2,7 @@
 
 #include "validation/stats/normal.h"
 #include "validation/stats/special_functions.h"
+#include "validation/stats/welch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,12 +55,6 @@ void apply_neighbourhood_floor(double& variance, double pooled_per_sample, doubl
     if (samples > 0) variance = std::max(variance, pooled_per_sample / samples);
 }
 
-double difference_variance(double x, double reference, double variance_x, double variance_reference,
-                           const ZTestOptions& options) {
-    const double noise_floor = options.relative_noise_floor * std::max(std::abs(x), std::abs(reference));
-    return std::max(variance_x + variance_reference, options.absolute_variance_floor + noise_floor * noise_floor);
-}
-
 // The block means of both images: colour and n_eff averaged and summed over
 // the pixels of each block (clipped at the image border); the variance of a
 // mean of m independent pixel means is the sum of their variances over m^2.
@@ -105,14 +100,51 @@ std::string failure_reason(const ZTestResult& r, const ZTestOptions& options) {
                        100 * r.pass_fraction, 100 * options.required_pass_fraction, r.rejected, r.significance);
 }
 
+// With several renders, a block mean's variance is the spread of the
+// renders' block means over K: it holds whatever the filter correlates,
+// which the sum of the pixels' variances would miss.
+Image block_variance_of_renders(const std::vector<Image>& renders, int block) {
+    std::vector<Image> means;
+    for (const Image& r : renders) means.push_back(reduce_blocks(r, block, Reduce::Mean));
+    Image out(means[0].width(), means[0].height(), RgbChannels);
+    const double k = double(means.size());
+    for (int y = 0; y < out.height(); ++y)
+        for (int x = 0; x < out.width(); ++x)
+            for (int c = 0; c < 3; ++c) {
+                double mean = 0, squares = 0;
+                for (const Image& m : means) mean += m.at(x, y, c);
+                mean /= k;
+                for (const Image& m : means) squares += (m.at(x, y, c) - mean) * (m.at(x, y, c) - mean);
+                out.at(x, y, c) = float(squares / (k - 1) / k);
+            }
+    return out;
+}
+
+// The scale tests' failures join the per-pixel verdict.
+void add_scale_tests(ZTestResult& r, std::vector<ScaleTestResult> scales) {
+    for (const ScaleTestResult& s : scales)
+        if (!s.passed) {
+            r.passed = false;
+            r.reason += (r.reason.empty() ? "" : "; ") + s.reason;
+        }
+    r.scale_tests = std::move(scales);
+}
+
 }  // namespace
+
+double difference_variance(double x, double reference, double variance_x, double variance_reference,
+                           const ZTestOptions& options) {
+    const double noise_floor = options.relative_noise_floor * std::max(std::abs(x), std::abs(reference));
+    return std::max(variance_x + variance_reference, options.absolute_variance_floor + noise_floor * noise_floor);
+}
 
 ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
     const int block = std::max(options.block_size, 1);
-    const BlockImages b = block == 1 ? BlockImages{images.test, images.reference, images.test_variance,
-                                                   images.reference_variance, images.test_samples,
-                                                   images.reference_samples}
-                                     : block_images(images, block);
+    BlockImages b = block == 1 ? BlockImages{images.test, images.reference, images.test_variance,
+                                             images.reference_variance, images.test_samples, images.reference_samples}
+                               : block_images(images, block);
+    if (block > 1 && images.test_renders.size() >= 2) b.test_variance = block_variance_of_renders(images.test_renders, block);
+    size_t below_one_percent = 0;
     ZTestResult r;
     r.pixel_channels = 3 * size_t(b.test.width()) * size_t(b.test.height());
     r.significance = stats::sidak_significance(options.alpha, double(r.pixel_channels));
@@ -126,7 +158,7 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
         for (int x = 0; x < b.test.width(); ++x)
             for (int c = 0; c < 3; ++c) {
                 const double test = b.test.at(x, y, c), reference = b.reference.at(x, y, c);
-                double z = std::numeric_limits<double>::quiet_NaN();
+                double z = std::numeric_limits<double>::quiet_NaN(), dof = INFINITY;
                 if (std::isfinite(test)) {
                     double variance_test = b.test_variance.at(x, y, c);
                     double variance_reference = b.reference_variance.at(x, y, c);
@@ -135,15 +167,20 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                         apply_neighbourhood_floor(variance_reference, pooled_reference.at(x, y, c),
                                                   b.reference_samples.at(x, y, 0));
                     }
-                    share_sample_variance(variance_test, b.test_samples.at(x, y, 0), variance_reference,
-                                          b.reference_samples.at(x, y, 0));
+                    // Several renders count renders, not samples (render_set.cpp).
+                    if (images.test_renders.empty())
+                        share_sample_variance(variance_test, b.test_samples.at(x, y, 0), variance_reference,
+                                              b.reference_samples.at(x, y, 0));
                     const double variance =
                         difference_variance(test, reference, variance_test, variance_reference, options);
                     z = (test - reference) / std::sqrt(variance);
+                    dof = stats::conservative_welch_dof(variance_test, images.test_dof, variance_reference,
+                                                        images.reference_dof);
                 } else {
                     ++r.nonfinite;
                 }
-                const double p = stats::normal_two_sided(z);
+                const double p = stats::t_two_sided(z, dof);
+                if (p < 0.01) ++below_one_percent;
                 for (int py = y * block; py < std::min((y + 1) * block, images.height()); ++py)
                     for (int px = x * block; px < std::min((x + 1) * block, images.width()); ++px) {
                         r.p_values.at(px, py, c) = float(p);
@@ -153,8 +190,10 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                 if (p < r.significance) ++r.rejected;
             }
     r.pass_fraction = r.pixel_channels > 0 ? 1.0 - double(r.rejected) / double(r.pixel_channels) : 1.0;
+    r.rejected_at_one_percent = r.pixel_channels > 0 ? double(below_one_percent) / double(r.pixel_channels) : 0.0;
     r.passed = r.nonfinite == 0 && r.pass_fraction >= options.required_pass_fraction;
     if (!r.passed) r.reason = failure_reason(r, options);
+    if (r.nonfinite == 0) add_scale_tests(r, scale_tests(images, options));
     return r;
 }
 

@@ -7,7 +7,11 @@
 //   z = (x - ref) / sqrt(var_x / n_x + var_ref / n_ref)
 // is approximately standard normal; its two-sided p-value is tested at the
 // Sidak-corrected significance (Sidak 1967) that keeps the family-wise
-// error over all pixel-channels at alpha. As in Mitsuba 3's render tests
+// error over all pixel-channels at alpha. When a variance is estimated
+// from few values (K renders: K - 1 dof; a reference of 16 batches: 15),
+// z is Welch's t and its p-value Student's tail with the smaller of the
+// contributing degrees of freedom (validation/stats/welch.h): a normal tail would reject
+// far too often (at |z| = 5, p = 6e-7 for a normal, 0.015 with 3 dof). As in Mitsuba 3's render tests
 // (which use the reference variance only; we use both), the image passes
 // when at least 99.75 % of its pixel-channels pass -- a few pixels where the
 // variance estimate itself is poor (rare paths not yet sampled) must not
@@ -16,36 +20,12 @@
 
 #include "renderer/image/image.h"
 #include "validation/compare/image_pair.h"
+#include "validation/compare/scale_tests.h"
+#include "validation/compare/z_test_options.h"
 
 #include <string>
 
 namespace wb::compare {
-
-struct ZTestOptions {
-    double alpha = 0.01;
-    double required_pass_fraction = 0.9975;
-    // The variance of the difference is at least
-    //   absolute_variance_floor + (relative_noise_floor * max(|x|, |ref|))^2,
-    // so that noise-free pixels (flat regions of a deterministic
-    // integrator) compare to float round-off instead of dividing by zero.
-    double absolute_variance_floor = 1e-10;
-    double relative_noise_floor = 1e-4;
-    // Compare the means of block_size x block_size pixel blocks instead of
-    // single pixels (1: per pixel). For estimators whose pixel values rest on
-    // a handful of rare samples (BSDF sampling of a small light), neither the
-    // pixel mean is near normal nor its variance estimate usable -- a pixel
-    // whose samples all missed reports 0 +- 0. The mean of a block holds
-    // block_size^2 times as many samples, so the central limit theorem
-    // applies again; see docs/validation.md, "Heavy-tailed pixels". Blocks
-    // of at most 8 still locate a 16x16 defect.
-    int block_size = 1;
-    // Each pixel's per-sample variance is taken as at least the mean over the
-    // (2 r + 1)^2 pixels around it (of the same image, at the block level;
-    // pixels without a sample count take no part); 0 turns it off. It keeps a
-    // low-spp render whose pixels missed a rare light from being judged by
-    // its 0 +- 0 (docs/validation.md, "Low spp against another estimator").
-    int neighbourhood_radius = 2;
-};
 
 struct ZTestResult {
     size_t pixel_channels = 0;
@@ -56,6 +36,13 @@ struct ZTestResult {
     double min_p_value = 1;
     bool passed = true;
     std::string reason;  // empty when passed
+    // Fraction of pixel-channels with an uncorrected p below 0.01: about
+    // 0.01 for a calibrated test of a correct render (less where the
+    // variance floors make it conservative).
+    double rejected_at_one_percent = 0;
+    // With several test renders: the block-mean and image-mean tests
+    // (scale_tests.h); a rejection there fails the image too.
+    std::vector<ScaleTestResult> scale_tests;
     // Per pixel and channel (R, G, B): the p-value, and z itself (with
     // blocks, every pixel shows its block's).
     Image p_values, z;

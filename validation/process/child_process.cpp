@@ -76,8 +76,23 @@ std::string ChildOutcome::describe(double idle_timeout) const {
     return fmt::format("exited with status {}", exit_code);
 }
 
-ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
-                      const std::function<void(const std::string&)>& on_line, const std::atomic<bool>* cancel) {
+std::string ChildOutcome::describe_total(double total_timeout) const {
+    if (timed_out) return fmt::format("timed out after {:g} s, killed", total_timeout);
+    return describe(0);
+}
+
+namespace {
+
+std::vector<char*> pointers(std::vector<std::string>& strings) {
+    std::vector<char*> out;
+    for (std::string& s : strings) out.push_back(s.data());
+    out.push_back(nullptr);
+    return out;
+}
+
+// Starts the child with its standard output and error on the returned pipes.
+pid_t spawn(const ChildCommand& command, int& out_fd, int& err_fd) {
+    if (command.argv.empty()) throw std::runtime_error("cannot start a child process: no program given");
     int out_pipe[2], err_pipe[2];
     if (pipe(out_pipe) != 0 || pipe(err_pipe) != 0) throw std::runtime_error("pipe() failed");
     posix_spawn_file_actions_t actions;
@@ -85,46 +100,58 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
     posix_spawn_file_actions_adddup2(&actions, out_pipe[1], STDOUT_FILENO);
     posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
     for (int fd : {out_pipe[0], out_pipe[1], err_pipe[0], err_pipe[1]}) posix_spawn_file_actions_addclose(&actions, fd);
-
-    std::vector<std::string> storage{"/proc/self/exe"};
-    storage.insert(storage.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& s : storage) argv.push_back(s.data());
-    argv.push_back(nullptr);
+    if (!command.working_directory.empty())
+        posix_spawn_file_actions_addchdir_np(&actions, command.working_directory.c_str());
+    std::vector<std::string> argv = command.argv;
+    std::vector<std::string> env = child_environment();
     pid_t pid = 0;
-    std::vector<std::string> env_storage = child_environment();
-    std::vector<char*> envp;
-    for (std::string& e : env_storage) envp.push_back(e.data());
-    envp.push_back(nullptr);
-    const int spawned = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), envp.data());
+    // posix_spawnp searches PATH for a name without a slash, as a shell does.
+    const int spawned = posix_spawnp(&pid, argv[0].c_str(), &actions, nullptr, pointers(argv).data(), pointers(env).data());
     posix_spawn_file_actions_destroy(&actions);
     close(out_pipe[1]);
     close(err_pipe[1]);
     if (spawned != 0) {
         close(out_pipe[0]);
         close(err_pipe[0]);
-        throw std::runtime_error(fmt::format("cannot start a child process: {}", std::strerror(spawned)));
+        throw std::runtime_error(fmt::format("cannot start {}: {}", command.argv[0], std::strerror(spawned)));
     }
+    out_fd = out_pipe[0];
+    err_fd = err_pipe[0];
+    return pid;
+}
 
+}  // namespace
+
+ChildOutcome run_child(const ChildCommand& command, const std::function<void(const std::string&)>& on_line,
+                       const std::atomic<bool>* cancel) {
+    int out_fd = -1, err_fd = -1;
+    const pid_t pid = spawn(command, out_fd, err_fd);
     ChildOutcome outcome;
-    LineBuffer out, err;
-    std::array<pollfd, 2> fds{{{out_pipe[0], POLLIN, 0}, {err_pipe[0], POLLIN, 0}}};
+    LineBuffer out;
+    std::array<pollfd, 2> fds{{{out_fd, POLLIN, 0}, {err_fd, POLLIN, 0}}};
     using Clock = std::chrono::steady_clock;
-    auto last_progress = Clock::now();
+    const auto started = Clock::now();
+    auto last_progress = started;
+    const double never = 1e30;
+    const double idle_limit = command.idle_timeout > 0 ? command.idle_timeout : never;
+    const double total_limit = command.total_timeout > 0 ? command.total_timeout : never;
     int open_fds = 2;
     while (open_fds > 0) {
-        const double idle = std::chrono::duration<double>(Clock::now() - last_progress).count();
+        const auto now = Clock::now();
+        const double idle = std::chrono::duration<double>(now - last_progress).count();
+        const double total = std::chrono::duration<double>(now - started).count();
         if (cancel && cancel->load()) {
             kill(pid, SIGKILL);
             outcome.cancelled = true;
             break;
         }
-        if (idle >= idle_timeout) {
+        if (idle >= idle_limit || total >= total_limit) {
             kill(pid, SIGKILL);
             outcome.timed_out = true;
             break;
         }
-        const int wait_ms = int(std::min(cancel ? 100.0 : 1000.0, (idle_timeout - idle) * 1000) + 1);
+        const double left = std::min(idle_limit - idle, total_limit - total);
+        const int wait_ms = int(std::min(cancel ? 100.0 : 1000.0, left * 1000) + 1);
         if (poll(fds.data(), fds.size(), wait_ms) < 0 && errno != EINTR) break;
         for (size_t i = 0; i < fds.size(); ++i) {
             if (fds[i].fd < 0 || !(fds[i].revents & (POLLIN | POLLHUP | POLLERR))) continue;
@@ -136,9 +163,11 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
                 --open_fds;
             } else if (i == 0) {
                 last_progress = Clock::now();
-                out.feed(buffer, size_t(n), on_line);
+                out.feed(buffer, size_t(n), [&](const std::string& line) {
+                    if (on_line) on_line(line);
+                });
             } else {
-                (void)write(STDERR_FILENO, buffer, size_t(n));
+                if (command.echo_stderr) (void)write(STDERR_FILENO, buffer, size_t(n));
                 outcome.stderr_tail.append(buffer, size_t(n));
                 if (outcome.stderr_tail.size() > StderrTailBytes)
                     outcome.stderr_tail.erase(0, outcome.stderr_tail.size() - StderrTailBytes);
@@ -154,6 +183,15 @@ ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
         else if (WIFEXITED(status)) outcome.exit_code = WEXITSTATUS(status);
     }
     return outcome;
+}
+
+ChildOutcome run_self(const std::vector<std::string>& args, double idle_timeout,
+                      const std::function<void(const std::string&)>& on_line, const std::atomic<bool>* cancel) {
+    ChildCommand command;
+    command.argv = {"/proc/self/exe"};
+    command.argv.insert(command.argv.end(), args.begin(), args.end());
+    command.idle_timeout = idle_timeout;
+    return run_child(command, on_line, cancel);
 }
 
 }  // namespace wb::process

@@ -1,8 +1,9 @@
-// Running this executable again as a child process with a time limit, so
-// that code of unknown quality (a user's plugin) that crashes, aborts or
-// hangs takes down the child and not the run that asked for it. Used by
-// `warpbench chi2|check --plugin` (validation/cli) and by warpbench-gui's
-// views (app/core/isolated_job.h).
+// Running a child process with a time limit, so that code of unknown
+// quality that crashes, aborts or hangs takes down the child and not the run
+// that asked for it: this executable again on a user's plugin (`warpbench
+// chi2|check --plugin`, validation/cli; warpbench-gui's views,
+// app/core/isolated_job.h), or a user's renderer (`warpbench regress
+// --renderer`, validation/regress/external_render.h).
 #pragma once
 
 #include <atomic>
@@ -13,15 +14,33 @@
 namespace wb::process {
 
 struct ChildOutcome {
-    bool timed_out = false;  // killed after `idle_timeout` seconds without output
+    bool timed_out = false;  // killed after its idle or total time limit
     bool cancelled = false;  // killed because the caller cancelled
     int exit_code = -1;      // when it exited
     int signal = 0;          // when a signal ended it
     std::string stderr_tail;  // its last lines of standard error
     // "exited with 2", "killed by signal 11 (SIGSEGV)", "timed out after 60 s without progress"
     std::string describe(double idle_timeout) const;
+    // The same for a total time limit: "timed out after 60 s, killed".
+    std::string describe_total(double total_timeout) const;
     bool clean() const { return !timed_out && !cancelled && signal == 0 && exit_code == 0; }
 };
+
+// A program to run: argv[0] is looked up in PATH unless it has a slash.
+struct ChildCommand {
+    std::vector<std::string> argv;
+    std::string working_directory;  // empty: this process's
+    double idle_timeout = 0;   // seconds without a line on standard output (0: none)
+    double total_timeout = 0;  // seconds in all (0: none)
+    bool echo_stderr = true;   // pass the child's standard error through
+};
+
+// Runs `command`; lines of its standard output go to `on_line` (may be
+// empty), the tail of its standard error is kept. Killed (SIGKILL) when a
+// time limit passes or `*cancel` becomes true. Throws std::runtime_error
+// when the program cannot be started (not found, not executable).
+ChildOutcome run_child(const ChildCommand& command, const std::function<void(const std::string&)>& on_line,
+                       const std::atomic<bool>* cancel = nullptr);
 
 // Runs /proc/self/exe with `args` (argv[1...]). Each line the child writes to
 // standard output goes to `on_line` (without the newline); its standard error

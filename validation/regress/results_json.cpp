@@ -28,6 +28,11 @@ std::string resolved_from(const fs::path& base, const std::string& path) {
     return path.empty() ? path : (base / path).lexically_normal().string();
 }
 
+json renderer_to_json(const CaseResult& c, const fs::path& base);
+json scale_tests_to_json(const std::vector<compare::ScaleTestResult>& tests);
+void renderer_from_json(const json& r, const fs::path& base, CaseResult& c);
+std::vector<compare::ScaleTestResult> scale_tests_from_json(const json& tests);
+
 json case_to_json(const CaseResult& c, const fs::path& base) {
     const compare::ImageMetrics& m = c.metrics;
     json convergence = json::array();
@@ -66,7 +71,73 @@ json case_to_json(const CaseResult& c, const fs::path& base) {
             {"test_image", relative_to(base, c.test_image)},
             {"reference_image", relative_to(base, c.reference_image)},
             {"test_variance_image", relative_to(base, c.test_variance_image)},
-            {"reference_variance_image", relative_to(base, c.reference_variance_image)}};
+            {"reference_variance_image", relative_to(base, c.reference_variance_image)},
+            {"renderer", renderer_to_json(c, base)},
+            {"rejected_at_one_percent", c.rejected_at_one_percent},
+            {"scale_tests", scale_tests_to_json(c.scale_tests)}};
+}
+
+json optional_number(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
+
+json renderer_to_json(const CaseResult& c, const fs::path& base) {
+    json renders = json::array();
+    for (const std::string& file : c.test_renders) renders.push_back(relative_to(base, file));
+    return {{"name", c.renderer},
+            {"command", c.renderer_command},
+            {"version", c.renderer_version},
+            {"renders", renders},
+            {"seconds_per_render", c.seconds_per_render},
+            {"relmse_per_render", number(c.relmse_per_render)},
+            {"stderr", c.renderer_stderr},
+            {"ours_seconds", optional_number(c.ours_seconds)},
+            {"ours_relmse", optional_number(c.ours_relmse)},
+            {"reference_dof", number(c.reference_dof)},
+            {"reference_spp", c.reference_spp}};
+}
+
+void renderer_from_json(const json& r, const fs::path& base, CaseResult& c) {
+    c.renderer = r.value("name", "warpbench");
+    c.renderer_command = r.value("command", "");
+    c.renderer_version = r.value("version", "");
+    for (const json& file : r.value("renders", json::array())) c.test_renders.push_back(resolved_from(base, file.get<std::string>()));
+    c.seconds_per_render = r.value("seconds_per_render", 0.0);
+    c.relmse_per_render = r.contains("relmse_per_render") ? number_from(r["relmse_per_render"]) : 0.0;
+    c.renderer_stderr = r.value("stderr", "");
+    if (r.contains("ours_seconds") && r["ours_seconds"].is_number()) c.ours_seconds = r["ours_seconds"].get<double>();
+    if (r.contains("ours_relmse") && r["ours_relmse"].is_number()) c.ours_relmse = r["ours_relmse"].get<double>();
+    // null: infinite degrees of freedom (JSON has no infinity).
+    c.reference_dof = r.contains("reference_dof") && r["reference_dof"].is_number() ? r["reference_dof"].get<double>() : INFINITY;
+    c.reference_spp = r.value("reference_spp", 0.0);
+}
+
+json scale_tests_to_json(const std::vector<compare::ScaleTestResult>& tests) {
+    json out = json::array();
+    for (const compare::ScaleTestResult& t : tests)
+        out.push_back({{"name", t.name}, {"block", t.block}, {"tests", t.tests}, {"rejected", t.rejected},
+                       {"significance", t.significance}, {"min_p_value", t.min_p_value},
+                       {"worst_relative_difference", number(t.worst_relative_difference)},
+                       {"worst_pixel", {t.worst_x, t.worst_y}}, {"passed", t.passed}, {"reason", t.reason}});
+    return out;
+}
+
+std::vector<compare::ScaleTestResult> scale_tests_from_json(const json& tests) {
+    std::vector<compare::ScaleTestResult> out;
+    for (const json& t : tests) {
+        compare::ScaleTestResult r;
+        r.name = t.at("name").get<std::string>();
+        r.block = t.value("block", 0);
+        r.tests = t.value("tests", size_t(0));
+        r.rejected = t.value("rejected", size_t(0));
+        r.significance = t.value("significance", 0.0);
+        r.min_p_value = t.value("min_p_value", 1.0);
+        r.worst_relative_difference = number_from(t.value("worst_relative_difference", json(nullptr)));
+        r.worst_x = t.at("worst_pixel").at(0).get<int>();
+        r.worst_y = t.at("worst_pixel").at(1).get<int>();
+        r.passed = t.value("passed", true);
+        r.reason = t.value("reason", "");
+        out.push_back(r);
+    }
+    return out;
 }
 
 CaseResult case_from_json(const json& j, const fs::path& base) {
@@ -108,6 +179,9 @@ CaseResult case_from_json(const json& j, const fs::path& base) {
     c.reference_image = resolved_from(base, j.value("reference_image", ""));
     c.test_variance_image = resolved_from(base, j.value("test_variance_image", ""));
     c.reference_variance_image = resolved_from(base, j.value("reference_variance_image", ""));
+    if (j.contains("renderer") && j["renderer"].is_object()) renderer_from_json(j["renderer"], base, c);
+    c.rejected_at_one_percent = j.value("rejected_at_one_percent", 0.0);
+    c.scale_tests = scale_tests_from_json(j.value("scale_tests", json::array()));
     return c;
 }
 
@@ -122,7 +196,8 @@ void write_results_json(const std::string& path, const SuiteResult& results) {
                          {{"cases", results.cases.size()},
                           {"passed", results.count(Verdict::Pass)},
                           {"failed", results.count(Verdict::Fail)},
-                          {"errors", results.count(Verdict::Error)}}},
+                          {"errors", results.count(Verdict::Error)},
+                          {"skipped", results.count(Verdict::Skipped)}}},
                         {"cases", cases}};
     write_text_file(path, document.dump(2) + "\n");
 }

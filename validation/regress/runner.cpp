@@ -1,11 +1,17 @@
 #include "validation/regress/runner.h"
 
 #include "renderer/core/pcg32.h"
+#include "renderer/image/exr.h"
+#include "validation/compare/render_set.h"
 #include "validation/regress/references.h"
+#include "validation/regress/scene_copy.h"
 
 #include <fmt/ranges.h>
 
 #include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
 
 namespace wb::regress {
 
@@ -16,6 +22,7 @@ std::string verdict_name(Verdict verdict) {
         case Verdict::Pass: return "pass";
         case Verdict::Fail: return "fail";
         case Verdict::Error: return "error";
+        case Verdict::Skipped: return "skipped";
     }
     return "error";
 }
@@ -24,6 +31,7 @@ Verdict parse_verdict(const std::string& name) {
     if (name == "pass") return Verdict::Pass;
     if (name == "fail") return Verdict::Fail;
     if (name == "error") return Verdict::Error;
+    if (name == "skipped") return Verdict::Skipped;
     throw InputError(fmt::format("unknown verdict '{}'", name));
 }
 
@@ -35,6 +43,8 @@ void judge(const compare::ImagePair& images, CaseResult& r) {
     r.pass_fraction = c.z_test.pass_fraction;
     r.significance = c.z_test.significance;
     r.min_p_value = c.z_test.min_p_value;
+    r.rejected_at_one_percent = c.z_test.rejected_at_one_percent;
+    r.scale_tests = c.z_test.scale_tests;
     r.efficiency = efficiency(c.metrics.relmse, r.seconds);
     std::vector<std::string> reasons;
     if (!c.z_test.passed) reasons.push_back(c.z_test.reason);
@@ -45,7 +55,41 @@ void judge(const compare::ImagePair& images, CaseResult& r) {
     r.reason = fmt::format("{}", fmt::join(reasons, "; "));
 }
 
+compare::ImagePair load_case_images(const CaseResult& c) {
+    const Image reference = compare::read_with_variance(c.reference_image, c.reference_variance_image);
+    if (c.test_renders.size() < 2) {
+        compare::ImagePair pair(compare::read_with_variance(c.test_image, c.test_variance_image), reference, c.test_image,
+                                c.reference_image);
+        pair.reference_dof = c.reference_dof;
+        pair.reference_spp = c.reference_spp;
+        return pair;
+    }
+    std::vector<Image> renders;
+    for (const std::string& file : c.test_renders) renders.push_back(read_exr(file).image);
+    compare::ImagePair pair = compare::pair_of_renders(renders, c.test_renders, reference, c.reference_image);
+    pair.reference_dof = c.reference_dof;
+    pair.reference_spp = c.reference_spp;
+    return pair;
+}
+
 namespace {
+
+// What the reference's variance rests on, from its sidecar: a reference made
+// of B batches (scripts/make-references) has B - 1 degrees of freedom; ours
+// come from a film's Welford variance over many samples (infinite).
+void read_reference_provenance(const SuiteCase& c, CaseResult& r) {
+    r.reference_dof = std::numeric_limits<double>::infinity();
+    r.reference_spp = 0;
+    std::ifstream in(sidecar_path(*c.reference));
+    if (!in) return;
+    try {
+        const nlohmann::json sidecar = nlohmann::json::parse(in);
+        if (sidecar.contains("batches") && sidecar["batches"].get<double>() > 1) r.reference_dof = sidecar["batches"].get<double>() - 1;
+        if (sidecar.contains("spp")) r.reference_spp = sidecar["spp"].get<double>();
+    } catch (const nlohmann::json::exception&) {
+        // A sidecar is documentation; without it the defaults hold.
+    }
+}
 
 // Seed of rung k of the progressive ladder; the last rung is the case's
 // own render and keeps its seed.
@@ -80,6 +124,7 @@ public:
     }
 
     CaseResult run() {
+        if (options_.external) return run_external(*options_.external);
         try {
             const Image reference = compared_image();
             const RenderResult test = render_test(reference);
@@ -98,6 +143,80 @@ public:
     }
 
 private:
+    void skip(const std::string& why) {
+        result_.verdict = Verdict::Skipped;
+        result_.reason = why;
+    }
+
+    // Why an external renderer cannot render this case, or "".
+    std::string cannot_judge(const ExternalRenderer& renderer) const {
+        if (case_.is_cross())
+            return "could not be judged: a cross-integrator case compares two of Warpbench's own integrators";
+        if (case_.test.budget.spp == 0)
+            return "could not be judged: it has a time budget, and an external renderer is given sample counts";
+        return renderer.cannot_judge(scene_dialect(case_.scene), case_.test.integrator);
+    }
+
+    CaseResult run_external(const ExternalRenderer& renderer) {
+        result_.renderer = renderer.label();
+        result_.renderer_version = renderer.version;
+        try {
+            if (const std::string why = cannot_judge(renderer); !why.empty()) {
+                skip(why);
+                return result_;
+            }
+            if (options_.update_references)
+                throw InputError("--update-references renders references with the built-in renderer; drop --renderer");
+            const ExrFile reference = load_reference(case_);
+            result_.reference_image = *case_.reference;
+            read_reference_provenance(case_, result_);
+            ExternalRenderOptions external = options_.external_options;
+            // Absolute: each render runs in its own folder.
+            external.work_directory = fs::absolute(fs::path(options_.renders_directory) / "external").string();
+            external.cancel = options_.cancel;
+            const ExternalRenders renders = run_external_renders(renderer, case_, case_.test, reference.image.width(),
+                                                                 reference.image.height(), external);
+            result_.renderer_command = renders.command_line;
+            result_.test_renders = renders.files;
+            result_.spp = case_.test.budget.spp;
+            for (double s : renders.seconds) result_.seconds += s;
+            result_.seconds_per_render = result_.seconds / double(renders.seconds.size());
+            const compare::ImagePair images = load_case_images(result_);
+            fs::create_directories(options_.renders_directory);
+            result_.test_image = (fs::path(options_.renders_directory) / (case_.name + ".exr")).string();
+            write_exr(result_.test_image, compare::mean_of_renders(renders.images, renders.files));
+            judge(images, result_);
+            // Speed against error as for our own cases: one render's time and relMSE.
+            result_.relmse_per_render =
+                compare::compute_metrics(compare::ImagePair(renders.images[0], reference.image)).relmse;
+            result_.efficiency = efficiency(result_.relmse_per_render, result_.seconds_per_render);
+            result_.convergence = {{result_.seconds_per_render, result_.spp, result_.relmse_per_render}};
+            if (options_.render_ours_too) render_ours(reference.image);
+        } catch (const RendererFailure& e) {
+            result_.verdict = Verdict::Error;
+            result_.reason = e.what();
+            result_.renderer_command = e.command_line;
+            result_.renderer_stderr = e.stderr_tail;
+        } catch (const InputError& e) {
+            result_.verdict = Verdict::Error;
+            result_.reason = e.what();
+        }
+        return result_;
+    }
+
+    // One render of the case by the built-in renderer, for the report's
+    // comparison; a scene ours cannot load is no error of the case.
+    void render_ours(const Image& reference) {
+        try {
+            log(fmt::format("render with warpbench ({})", case_.test.budget.to_string()));
+            const RenderResult ours = render(renderer_(case_, case_.test), case_.test.budget, case_.test.seed);
+            result_.ours_seconds = ours.seconds;
+            result_.ours_relmse = compare::compute_metrics(compare::ImagePair(ours.image, reference)).relmse;
+        } catch (const InputError& e) {
+            warn("{}: the built-in renderer could not render the case for comparison: {}", case_.name, e.what());
+        }
+    }
+
     // A render of the case; cancelled ones end the case before anything is written.
     RenderResult render(const RenderFunction& function, const Budget& budget, uint64_t seed) const {
         RenderResult result = render_within(function, budget, seed, options_.cancel);

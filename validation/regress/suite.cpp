@@ -34,7 +34,7 @@ namespace {
 const std::set<std::string> CaseKeys{"name",          "scene",      "integrator", "spp",        "seconds",
                                      "seed",          "reference",  "reference_spp", "against", "alpha",
                                      "pass_fraction", "max_relmse", "progressive", "defines",
-                                     "block"};
+                                     "block",         "renderer"};
 const std::set<std::string> AgainstKeys{"integrator", "spp", "seconds", "seed"};
 
 // Reads one suite entry, reporting errors against the suite file.
@@ -54,6 +54,7 @@ public:
         c.scene = resolve(string_of(merged, "scene", name, true));
         c.test = render_spec(merged, name);
         c.progressive = boolean_of(merged, "progressive", name);
+        c.renderer = string_of(merged, "renderer", name, false);
         c.thresholds.alpha = number_of(merged, "alpha", name, c.thresholds.alpha);
         c.thresholds.required_pass_fraction = number_of(merged, "pass_fraction", name, c.thresholds.required_pass_fraction);
         const uint32_t block = count_of(merged, "block", name, 1);

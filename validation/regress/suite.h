@@ -15,7 +15,7 @@
 // are relative to the suite file. Any case key may also appear in
 // "defaults" (seed, alpha, pass_fraction, max_relmse, progressive, defines,
 // block: compare the means of block x block pixel blocks, see
-// compare::ZTestOptions::block_size).
+// compare::ZTestOptions::block_size; renderer: an external renderer).
 #pragma once
 
 #include "renderer/scene/scene.h"
@@ -54,6 +54,10 @@ struct SuiteCase {
     compare::ZTestOptions thresholds;
     std::optional<double> max_relmse;  // an extra, optional failure criterion
     bool progressive = false;
+    // "renderer": who renders the test image: "" (built in), "mitsuba",
+    // "nori" or a command template (external_renderer.h); `warpbench
+    // regress --renderer` overrides it.
+    std::string renderer;
 
     bool is_cross() const { return against.has_value(); }
     // Display name of what the test is compared against.

@@ -49,7 +49,12 @@ std::string pill(Verdict v) { return fmt::format("<span class='pill {0}'>{0}</sp
 
 std::string anchor(const std::string& name) { return "case-" + name; }
 
-int severity(Verdict v) { return v == Verdict::Error ? 0 : v == Verdict::Fail ? 1 : 2; }
+int severity(Verdict v) { return v == Verdict::Error ? 0 : v == Verdict::Fail ? 1 : v == Verdict::Skipped ? 3 : 2; }
+
+bool is_external(const CaseResult& c) { return c.renderer != "warpbench"; }
+
+// "mitsuba 3.9.1 (scalar_rgb): path" or just the integrator.
+std::string made_by(const CaseResult& c) { return is_external(c) ? c.renderer + ": " + c.integrator : c.integrator; }
 
 std::vector<const CaseResult*> failures_first(const regress::SuiteResult& results) {
     std::vector<const CaseResult*> order;
@@ -84,9 +89,7 @@ CaseFiles write_case_files(const fs::path& directory, const CaseResult& c) {
     if (c.test_image.empty() || c.reference_image.empty() || !fs::exists(c.test_image) || !fs::exists(c.reference_image))
         return files;
     try {
-        const Image test = compare::read_with_variance(c.test_image, c.test_variance_image);
-        const Image reference = compare::read_with_variance(c.reference_image, c.reference_variance_image);
-        const compare::ImagePair images(test, reference, c.test_image, c.reference_image);
+        const compare::ImagePair images = regress::load_case_images(c);
         const compare::Comparison comparison = compare::compare(images, c.thresholds);
         files.png_directory = "cases/" + c.name;
         files.pngs = compare::write_comparison_images((directory / files.png_directory).string(), images, comparison);
@@ -106,7 +109,7 @@ std::string summary_table(const regress::SuiteResult& results) {
         html += fmt::format("<tr class='row-{}'><td>{}</td><td class='name'><a href='#{}'>{}</a></td><td class='name'>{}</td>"
                             "<td>{:.3f} %</td><td>{}</td><td>{:.2f}</td><td>{}</td><td>{}</td></tr>",
                             regress::verdict_name(c->verdict), pill(c->verdict), anchor(c->name), xml_escape(c->name),
-                            xml_escape(c->integrator + " vs " + c->reference_label), 100 * c->pass_fraction,
+                            xml_escape(made_by(*c) + " vs " + c->reference_label), 100 * c->pass_fraction,
                             number(c->metrics.relmse), c->seconds, c->spp, number(c->efficiency));
         if (c->verdict != Verdict::Pass)
             html += fmt::format("<tr class='row-{}'><td></td><td colspan='7' class='reason'>{}</td></tr>",
@@ -168,7 +171,7 @@ std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
     for (size_t i = 0; i < cases.size(); ++i)
         html += fmt::format("<tr><td class='name'><span style='color:{}'>\u25a0</span> {}</td><td class='name'>{}</td>"
                             "<td>{}</td><td>{}</td><td>{}</td></tr>",
-                            series_color(i), xml_escape(cases[i]->name), xml_escape(cases[i]->integrator), number(at[i]),
+                            series_color(i), xml_escape(cases[i]->name), xml_escape(made_by(*cases[i])), number(at[i]),
                             std::isfinite(best) && at[i] > 0 ? number(at[i] / best) : "n/a", number(cases[i]->efficiency));
     return html + "</table><p class='muted'>relMSE each case reaches after the shortest render time, read off its "
                   "log (log-log interpolation; beyond it along 1/t). Efficiency 1 / (relMSE \u00b7 s) of the full "
@@ -185,7 +188,8 @@ std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
 std::string speed_section(const regress::SuiteResult& results) {
     std::map<std::string, std::vector<const CaseResult*>> groups;
     for (const CaseResult& c : results.cases)
-        if (c.verdict != Verdict::Error && c.kind != "cross" && c.seconds > 0) groups[c.reference_image].push_back(&c);
+        if ((c.verdict == Verdict::Pass || c.verdict == Verdict::Fail) && c.kind != "cross" && c.seconds > 0)
+            groups[c.reference_image].push_back(&c);
     std::string html;
     for (const auto& [reference, cases] : groups) {
         const fs::path path(reference);
@@ -224,6 +228,20 @@ std::string metrics_table(const CaseResult& c) {
     html += row("mean luminance", fmt::format("{} vs {}", number(c.metrics.mean_luminance_test), number(c.metrics.mean_luminance_reference)));
     html += row("render", fmt::format("{} spp, {:.3f} s", c.spp, c.seconds));
     html += row("efficiency", number(c.efficiency));
+    if (is_external(c)) {
+        html += row("renderer", xml_escape(c.renderer));
+        if (!c.renderer_command.empty()) html += row("command", "<code>" + xml_escape(c.renderer_command) + "</code>");
+        if (!c.test_renders.empty())
+            html += row("renders", fmt::format("{} with independent seeds; per render {:.3f} s, relMSE {}", c.test_renders.size(),
+                                               c.seconds_per_render, number(c.relmse_per_render)));
+        if (c.ours_seconds)
+            html += row("warpbench (ours)", fmt::format("{:.3f} s, relMSE {}", *c.ours_seconds, number(c.ours_relmse.value_or(NAN))));
+        for (const compare::ScaleTestResult& s : c.scale_tests)
+            html += row(xml_escape(s.name), fmt::format("{} ({} of {} rejected, smallest p {})", s.passed ? "pass" : "FAIL",
+                                                        s.rejected, s.tests, number(s.min_p_value)));
+        if (!c.renderer_stderr.empty())
+            html += row("stderr (last lines)", "<pre class='stderr'>" + xml_escape(c.renderer_stderr) + "</pre>");
+    }
     if (c.invalid_samples) html += row("NaN/Inf samples", std::to_string(c.invalid_samples));
     return html + "</table>";
 }
@@ -231,7 +249,7 @@ std::string metrics_table(const CaseResult& c) {
 std::string case_article(const CaseResult& c, const CaseFiles& files) {
     const std::string verdict = regress::verdict_name(c.verdict);
     std::string html = fmt::format("<article class='case {}' id='{}'><header>{}<h3>{}</h3><span class='muted'>{} vs {} \u2014 {}</span>",
-                                   verdict, anchor(c.name), pill(c.verdict), xml_escape(c.name), xml_escape(c.integrator),
+                                   verdict, anchor(c.name), pill(c.verdict), xml_escape(c.name), xml_escape(made_by(c)),
                                    xml_escape(c.reference_label), xml_escape(fs::path(c.scene).filename().string()));
     if (!c.reason.empty()) html += fmt::format("<div class='reason'>{}</div>", xml_escape(c.reason));
     html += "</header><div class='case-body'>";
@@ -295,11 +313,11 @@ std::string write_html_report(const std::string& directory, const regress::Suite
         "<!doctype html>\n<html lang='en'><head><meta charset='utf-8'><meta name='viewport' content='width=device-width'>"
         "<title>Warpbench report</title><script>{}</script><style>{}</style></head>\n<body data-wb-errors='0' data-wb-ready='0'>"
         "<header class='top'><h1>Warpbench <span>report</span></h1><span class='badge {}'>{}</span>"
-        "<span class='meta'>{} cases: {} passed, {} failed, {} errors{} \u00b7 {} \u00b7 {}</span>"
+        "<span class='meta'>{} cases: {} passed, {} failed, {} errors, {} skipped{} \u00b7 {} \u00b7 {}</span>"
         "<nav><a href='#summary'>Summary</a><a href='#speed'>Speed</a><a href='#cases'>Cases</a><a href='#checks'>Checks</a></nav></header>\n<main>",
         ErrorHookScript, ReportStyle, bad ? "fail" : "pass", bad ? fmt::format("{} PROBLEM{}", bad, bad == 1 ? "" : "S") : "ALL PASS",
         results.cases.size(), results.count(Verdict::Pass), results.count(Verdict::Fail), results.count(Verdict::Error),
-        checks ? fmt::format(" \u00b7 checks: {} of {} as expected", checks->records.size() - checks->unexpected(),
+        results.count(Verdict::Skipped), checks ? fmt::format(" \u00b7 checks: {} of {} as expected", checks->records.size() - checks->unexpected(),
                              checks->records.size())
                : "",
         xml_escape(fs::path(results.suite).filename().string()), timestamp());

@@ -34,19 +34,36 @@ std::string outcome(const char* element, const std::string& message) {
     return fmt::format("      <{} message=\"{}\">{}</{}>\n", element, xml_escape(message), xml_escape(message), element);
 }
 
+// An external renderer's case names the renderer, and its messages carry
+// the command, its time per render next to ours, and relMSE.
+std::string renderer_note(const regress::CaseResult& c) {
+    if (c.renderer == "warpbench") return "";
+    std::string note = fmt::format(" [renderer {}", c.renderer);
+    if (!c.renderer_command.empty()) note += fmt::format("; command: {}", c.renderer_command);
+    if (c.seconds_per_render > 0)
+        note += fmt::format("; {:.3f} s per render, relMSE {:.4g}", c.seconds_per_render, c.relmse_per_render);
+    if (c.ours_seconds) note += fmt::format("; warpbench {:.3f} s, relMSE {:.4g}", *c.ours_seconds, c.ours_relmse.value_or(NAN));
+    if (!c.renderer_stderr.empty()) note += "; stderr:\n" + c.renderer_stderr + "\n";
+    return note + "]";
+}
+
 std::string regress_suite(const regress::SuiteResult& results) {
     std::string cases;
     double seconds = 0;
     for (const regress::CaseResult& c : results.cases) {
         std::string body;
-        if (c.verdict == regress::Verdict::Fail) body = outcome("failure", c.reason);
-        if (c.verdict == regress::Verdict::Error) body = outcome("error", c.reason);
-        cases += testcase("regress." + c.integrator, c.name, c.seconds, body);
+        const std::string note = renderer_note(c);
+        if (c.verdict == regress::Verdict::Fail) body = outcome("failure", c.reason + note);
+        if (c.verdict == regress::Verdict::Error) body = outcome("error", c.reason + note);
+        if (c.verdict == regress::Verdict::Skipped) body = outcome("skipped", c.reason + note);
+        const bool external = c.renderer != "warpbench";
+        const std::string name = external ? fmt::format("{} [{}]", c.name, c.renderer) : c.name;
+        cases += testcase("regress." + c.integrator, name, c.seconds, body);
         seconds += c.seconds;
     }
-    return fmt::format("  <testsuite name=\"regress\" tests=\"{}\" failures=\"{}\" errors=\"{}\" time=\"{:.3f}\">\n{}  </testsuite>\n",
+    return fmt::format("  <testsuite name=\"regress\" tests=\"{}\" failures=\"{}\" errors=\"{}\" skipped=\"{}\" time=\"{:.3f}\">\n{}  </testsuite>\n",
                        results.cases.size(), results.count(regress::Verdict::Fail),
-                       results.count(regress::Verdict::Error), seconds, cases);
+                       results.count(regress::Verdict::Error), results.count(regress::Verdict::Skipped), seconds, cases);
 }
 
 std::string check_suite(const CheckResults& checks) {

@@ -244,10 +244,10 @@ TEST(OutputCatalogue, RegressIntoAReadOnlyPlaceKeepsReferences) {
     const fs::path dir = fresh_directory("cli-regress-readonly");
     const fs::path suite = write_reference_suite(dir);
     ASSERT_EQ(run_process("cd " + quoted(dir) + " && '" + WARPBENCH_CLI + "' regress --quiet --update-references --suite suite.json "
-                          "--renders renders").exit_code, 0);
+                          "--renders-dir renders").exit_code, 0);
     const std::string reference = read_text(dir / "refs/a.exr");
     const ProcessResult r = run_process("cd " + quoted(dir) + " && '" + WARPBENCH_CLI +
-                                        "' regress --quiet --suite suite.json --renders renders --json /proc/warpbench/r.json");
+                                        "' regress --quiet --suite suite.json --renders-dir renders --json /proc/warpbench/r.json");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("error: /proc/warpbench/r.json"), std::string::npos) << r.output;
     EXPECT_EQ(read_text(dir / "refs/a.exr"), reference);

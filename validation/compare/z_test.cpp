@@ -51,8 +51,11 @@ Image pooled_sample_variance(const Image& variance, const Image& samples, int ra
 
 // Raises a pixel's variance of the mean to its neighbourhood's per-sample
 // variance over its own sample count.
-void apply_neighbourhood_floor(double& variance, double pooled_per_sample, double samples) {
-    if (samples > 0) variance = std::max(variance, pooled_per_sample / samples);
+// Returns whether it raised it.
+bool apply_neighbourhood_floor(double& variance, double pooled_per_sample, double samples) {
+    if (!(samples > 0) || !(pooled_per_sample / samples > variance)) return false;
+    variance = pooled_per_sample / samples;
+    return true;
 }
 
 // The block means of both images: colour and n_eff averaged and summed over
@@ -162,10 +165,17 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                 if (std::isfinite(test)) {
                     double variance_test = b.test_variance.at(x, y, c);
                     double variance_reference = b.reference_variance.at(x, y, c);
+                    // A variance pooled over the neighbourhood rests on (2r + 1)^2 times
+                    // the estimates (fewer at the border; the count is a bound the
+                    // border pixels do not reach, which the min below absorbs).
+                    double test_dof = images.test_dof, reference_dof = images.reference_dof;
+                    const double neighbours = double((2 * options.neighbourhood_radius + 1) * (2 * options.neighbourhood_radius + 1));
                     if (pooled) {
-                        apply_neighbourhood_floor(variance_test, pooled_test.at(x, y, c), b.test_samples.at(x, y, 0));
-                        apply_neighbourhood_floor(variance_reference, pooled_reference.at(x, y, c),
-                                                  b.reference_samples.at(x, y, 0));
+                        if (apply_neighbourhood_floor(variance_test, pooled_test.at(x, y, c), b.test_samples.at(x, y, 0)))
+                            test_dof *= neighbours;
+                        if (apply_neighbourhood_floor(variance_reference, pooled_reference.at(x, y, c),
+                                                      b.reference_samples.at(x, y, 0)))
+                            reference_dof *= neighbours;
                     }
                     // Several renders count renders, not samples (render_set.cpp).
                     if (images.test_renders.empty())
@@ -174,8 +184,7 @@ ZTestResult z_test(const ImagePair& images, const ZTestOptions& options) {
                     const double variance =
                         difference_variance(test, reference, variance_test, variance_reference, options);
                     z = (test - reference) / std::sqrt(variance);
-                    dof = stats::conservative_welch_dof(variance_test, images.test_dof, variance_reference,
-                                                        images.reference_dof);
+                    dof = stats::conservative_welch_dof(variance_test, test_dof, variance_reference, reference_dof);
                 } else {
                     ++r.nonfinite;
                 }

@@ -45,7 +45,8 @@ public:
         fs::remove_all(dir);
         fs::create_directories(dir);
         const fs::path scene = dir / fs::path(case_.scene).filename();
-        SceneSettings settings{spec_.budget.spp, render_seed(spec_.seed, k), width_, height_, case_.defines, spec_.integrator};
+        SceneSettings settings{spec_.budget.spp, render_seed(spec_.seed, k), width_, height_, case_.defines,
+                               spec_.integrator, renderer_.float32_film};
         write_scene_copy(case_.scene, scene.string(), settings);
         const fs::path image = renderer_.writes_beside_scene ? fs::path(scene).replace_extension(".exr") : dir / "out.exr";
         const TemplateValues values{scene.string(), image.string(), spec_.budget.spp, settings.seed, threads(), width_, height_};

@@ -3,8 +3,11 @@
 #include "validation/process/child_process.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace wb::regress {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -41,8 +44,14 @@ std::string mitsuba_version(const std::string& program) {
 bool is_builtin(const std::string& renderer) { return renderer.empty() || renderer == "warpbench"; }
 
 std::string ExternalRenderer::label() const {
-    if (name == "command") return command.text();
-    return version.empty() ? name : fmt::format("{} {}", name, version);
+    if (name != "command") return version.empty() ? name : fmt::format("{} {}", name, version);
+    // The program's name (the script's, behind an interpreter); the whole
+    // template is the command (CaseResult::renderer_command).
+    const std::vector<std::string> argv = command.expand({});
+    const auto base = [](const std::string& path) { return fs::path(path).filename().string(); };
+    static const std::vector<std::string> interpreters{"python", "python3", "sh", "bash", "env", "perl", "ruby", "node"};
+    const bool interpreted = argv.size() > 1 && std::find(interpreters.begin(), interpreters.end(), base(argv[0])) != interpreters.end();
+    return interpreted ? base(argv[0]) + " " + base(argv[1]) : base(argv[0]);
 }
 
 std::string ExternalRenderer::cannot_judge(Dialect scene, const std::string& integrator) const {
@@ -66,16 +75,16 @@ ExternalRenderer make_external_renderer(const RendererChoice& choice) {
                            // when given -t (measured with -t 2: an empty out.exr, a futex wait, forever).
                            CommandTemplate(fmt::format("{} -m {} -o {{out}} {{scene}}", quoted_word(program),
                                                        quoted_word(choice.variant))),
-                           Dialect::Mitsuba, false, MitsubaIntegrators, ""};
+                           Dialect::Mitsuba, false, true, MitsubaIntegrators, ""};
         const std::string version = mitsuba_version(program);
         r.version = version.empty() ? "" : fmt::format("{} ({})", version, choice.variant);
         return r;
     }
     if (choice.renderer == "nori") {
         if (choice.path.empty()) throw InputError("--renderer nori needs --renderer-path PATH (the nori executable)");
-        return {"nori", CommandTemplate(quoted_word(choice.path) + " {scene}", false), Dialect::Nori, true, {}, ""};
+        return {"nori", CommandTemplate(quoted_word(choice.path) + " {scene}", false), Dialect::Nori, true, false, {}, ""};
     }
-    return {"command", CommandTemplate(choice.renderer), std::nullopt, false, {}, ""};
+    return {"command", CommandTemplate(choice.renderer), std::nullopt, false, false, {}, ""};
 }
 
 }  // namespace wb::regress

@@ -36,11 +36,14 @@ struct ExternalRenderer {
     std::optional<Dialect> reads;  // the only dialect it reads, when known
     // The renderer writes <scene stem>.exr beside {scene} (Nori) instead of {out}.
     bool writes_beside_scene = false;
+    // The scene copy asks a Mitsuba film for float32 (the mitsuba preset).
+    bool float32_film = false;
     // Integrators a case may select; empty: any (the renderer will say).
     std::vector<std::string> integrators;
     std::string version;  // empty when the preset cannot ask
 
-    // "mitsuba 3.9.1 (scalar_rgb)", or the template.
+    // "mitsuba 3.9.1 (scalar_rgb)", or a template's program ("myrender",
+    // "python3 fake_renderer.py").
     std::string label() const;
     // Why a case cannot be judged by this renderer, or "" when it can.
     std::string cannot_judge(Dialect scene, const std::string& integrator) const;

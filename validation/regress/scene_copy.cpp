@@ -88,6 +88,7 @@ void apply_mitsuba(pugi::xml_node root, const std::string& source, const SceneSe
     pugi::xml_node film = child_or_new(sensor, "film", "hdrfilm");
     if (s.width > 0) set_property(film, "integer", "width", std::to_string(s.width));
     if (s.height > 0) set_property(film, "integer", "height", std::to_string(s.height));
+    if (s.float32_film) set_property(film, "string", "component_format", "float32");
     set_integrator(root, s.integrator);
 }
 

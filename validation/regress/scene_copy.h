@@ -25,6 +25,9 @@ struct SceneSettings {
     int width = 0, height = 0;  // 0: as the scene says
     SceneDefines defines;       // Mitsuba <default> values
     std::string integrator;     // empty: the scene's own
+    // Mitsuba: ask the film for 32-bit floats (hdrfilm's default float16
+    // rounds each value by up to 2^-11, a bias for flat emitter pixels).
+    bool float32_film = false;
 };
 
 // Writes the copy atomically. Mitsuba: <default> values set (added when

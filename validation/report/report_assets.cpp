@@ -32,6 +32,7 @@ table.summary td.name { white-space:normal; }
 tr.row-fail td { background:rgba(248,81,73,.07); } tr.row-error td { background:rgba(210,153,34,.08); }
 .pill { display:inline-block; min-width:46px; text-align:center; padding:1px 8px; border-radius:4px; font-weight:700; font-size:12px; }
 .pill.pass { background:var(--pass); color:#0c1a0f; } .pill.fail { background:var(--fail); color:#fff; } .pill.error { background:var(--error); color:#1c1405; } .pill.skipped { background:#6e7681; color:#fff; }
+table.metrics code { word-break:break-all; white-space:pre-wrap; font-size:11px; }
 pre.stderr { white-space:pre-wrap; font-size:11px; max-height:14em; overflow:auto; background:rgba(0,0,0,.25); padding:6px; margin:4px 0; }
 .unexpected li { margin-bottom:6px; overflow-wrap:anywhere; }
 .reason { color:#f0a8a3; white-space:normal; text-align:left; font-size:12px; }

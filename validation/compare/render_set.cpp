@@ -1,5 +1,7 @@
 #include "validation/compare/render_set.h"
 
+#include "validation/stats/ttest.h"
+
 #include <algorithm>
 #include <cstring>
 
@@ -45,13 +47,10 @@ Image mean_of_renders(const std::vector<Image>& renders, const std::vector<std::
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             for (int c = 0; c < 3; ++c) {
-                // Two passes in double: the renders are few, the values may be large.
-                double mean = 0, squares = 0;
-                for (const Image& r : colours) mean += r.at(x, y, c);
-                mean /= k;
-                for (const Image& r : colours) squares += (r.at(x, y, c) - mean) * (r.at(x, y, c) - mean);
-                out.at(x, y, c) = float(mean);
-                out.at(x, y, 3 + c) = float(squares / (k - 1) / k);
+                stats::OnlineMoments moments;
+                for (const Image& r : colours) moments.add(r.at(x, y, c));
+                out.at(x, y, c) = float(moments.mean());
+                out.at(x, y, 3 + c) = float(moments.variance() / k);
             }
     return out;
 }

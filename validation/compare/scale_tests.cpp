@@ -1,6 +1,7 @@
 #include "validation/compare/scale_tests.h"
 
 #include "validation/stats/special_functions.h"
+#include "validation/stats/ttest.h"
 #include "validation/stats/welch.h"
 
 #include <algorithm>
@@ -40,14 +41,10 @@ struct RegionTest {
 };
 
 RegionTest test_region(const ImagePair& images, const Region& region, int c, const ZTestOptions& options) {
-    const double k = double(images.test_renders.size());
-    double mean = 0, squares = 0;
-    std::vector<double> means;
-    for (const Image& render : images.test_renders) means.push_back(region_mean(render, region, c));
-    for (double m : means) mean += m;
-    mean /= k;
-    for (double m : means) squares += (m - mean) * (m - mean);
-    const double variance_test = squares / (k - 1) / k;
+    stats::OnlineMoments moments;
+    for (const Image& render : images.test_renders) moments.add(region_mean(render, region, c));
+    const double mean = moments.mean();
+    const double variance_test = moments.variance() / double(moments.count());
     const double reference = region_mean(images.reference, region, c);
     const double variance_reference = reference_variance_of_mean(images, region, c);
     const double variance = difference_variance(mean, reference, variance_test, variance_reference, options);

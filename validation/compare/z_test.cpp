@@ -2,6 +2,7 @@
 
 #include "validation/stats/normal.h"
 #include "validation/stats/special_functions.h"
+#include "validation/stats/ttest.h"
 #include "validation/stats/welch.h"
 
 #include <algorithm>
@@ -114,11 +115,9 @@ Image block_variance_of_renders(const std::vector<Image>& renders, int block) {
     for (int y = 0; y < out.height(); ++y)
         for (int x = 0; x < out.width(); ++x)
             for (int c = 0; c < 3; ++c) {
-                double mean = 0, squares = 0;
-                for (const Image& m : means) mean += m.at(x, y, c);
-                mean /= k;
-                for (const Image& m : means) squares += (m.at(x, y, c) - mean) * (m.at(x, y, c) - mean);
-                out.at(x, y, c) = float(squares / (k - 1) / k);
+                stats::OnlineMoments moments;
+                for (const Image& m : means) moments.add(m.at(x, y, c));
+                out.at(x, y, c) = float(moments.variance() / k);
             }
     return out;
 }

@@ -27,15 +27,20 @@ fs::path scratch(const std::string& name) {
     return dir;
 }
 
+SceneSettings settings(uint32_t spp, uint64_t seed, int width, int height) {
+    SceneSettings s;
+    s.spp = spp;
+    s.seed = seed;
+    s.width = width;
+    s.height = height;
+    return s;
+}
+
 TEST(SceneCopy, MitsubaCopyCarriesSppSeedSizeDefinesAndAbsoluteMeshes) {
     const std::string source = std::string(WARPBENCH_SOURCE_DIR) + "/scenes/cbox/cbox_mitsuba.xml";
     EXPECT_EQ(scene_dialect(source), Dialect::Mitsuba);
     const fs::path copy = scratch("mitsuba") / "copy.xml";
-    SceneSettings s;
-    s.spp = 3;
-    s.seed = 4242;
-    s.width = 20;
-    s.height = 12;
+    SceneSettings s = settings(3, 4242, 20, 12);
     s.defines = {{"res", "20"}};
     write_scene_copy(source, copy.string(), s);
     const std::string text = read_text(copy);
@@ -57,11 +62,7 @@ TEST(SceneCopy, NoriCopySetsSampleCountAndRefusesDefines) {
     const std::string source = std::string(WARPBENCH_SOURCE_DIR) + "/scenes/cbox/cbox_nori.xml";
     EXPECT_EQ(scene_dialect(source), Dialect::Nori);
     const fs::path copy = scratch("nori") / "copy.xml";
-    SceneSettings s;
-    s.spp = 5;
-    s.seed = 9;
-    s.width = 16;
-    s.height = 16;
+    SceneSettings s = settings(5, 9, 16, 16);
     s.integrator = "path_mis";
     write_scene_copy(source, copy.string(), s);
     const std::string text = read_text(copy);

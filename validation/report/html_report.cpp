@@ -157,9 +157,11 @@ std::string check_summary(const CheckResults* checks) {
 
 // The speed of each integrator: 1 / (relMSE * seconds) and relMSE at equal time.
 std::string equal_time_table(const std::vector<const CaseResult*>& cases) {
+    // An external case's log holds one render (of its K), at its time per render.
+    const auto render_seconds = [](const CaseResult* c) { return c->seconds_per_render > 0 ? c->seconds_per_render : c->seconds; };
     double equal_time = INFINITY;
     for (const CaseResult* c : cases)
-        if (c->seconds > 0) equal_time = std::min(equal_time, c->seconds);
+        if (render_seconds(c) > 0) equal_time = std::min(equal_time, render_seconds(c));
     std::vector<double> at;
     for (const CaseResult* c : cases) at.push_back(regress::relmse_at(c->convergence, equal_time));
     double best = INFINITY;

@@ -26,8 +26,14 @@ std::vector<std::pair<std::string, std::string>> warp_params(const Selection& s)
 
 checks::Chi2Request chi2_request(const Selection& s, double significance) {
     checks::Chi2Request r;
-    (s.is_bsdf ? r.bsdf : r.warp) = s.name;
-    r.params = s.is_bsdf ? bsdf_overrides(s) : warp_params(s);
+    if (s.is_emitter()) {
+        r.emitter = s.name;
+        const auto p = s.parameters();
+        for (const char* key : {"size", "distance", "tilt"}) r.params.emplace_back(key, p.at(key));
+    } else {
+        (s.is_bsdf() ? r.bsdf : r.warp) = s.name;
+        r.params = s.is_bsdf() ? bsdf_overrides(s) : warp_params(s);
+    }
     r.theta_deg = s.theta;
     r.phi_deg = s.phi;
     r.samples = s.samples;
@@ -48,6 +54,11 @@ Chi2Run run_chi2(const Selection& s, double significance) {
 }
 
 ConsistencyRun run_consistency(const Selection& s, uint64_t samples) {
+    if (s.is_emitter()) {
+        // The light seen from the selection's point alone (checks::emitter_view).
+        const auto c = checks::check_emitter_consistency(*checks::emitter_view(chi2_request(s)).setup, samples, s.seed);
+        return {c.passed, c.reason};
+    }
     const auto setup = checks::make_bsdf_setup(s.name, bsdf_overrides(s));
     const auto c = checks::check_consistency(setup, checks::incident_direction(s.theta, s.phi), samples, s.seed);
     return {c.passed, c.reason};

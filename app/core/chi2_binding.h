@@ -23,8 +23,10 @@ struct Chi2Run {
     std::string reproduce;  // with `crash`: the `warpbench chi2` command that reruns it
 };
 
-// The consistency check of sample/eval/pdf (`checks::check_consistency`) of
-// a BSDF selection, as the sweep runs it per cell.
+// The consistency check of sample/eval/pdf of a BSDF selection
+// (`checks::check_consistency`) or an emitter's from the selection's
+// reference point (`checks::check_emitter_consistency`), as the sweep runs
+// it per cell.
 struct ConsistencyRun {
     bool passed = false;
     std::string reason;

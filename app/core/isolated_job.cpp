@@ -119,7 +119,8 @@ void emit(const char* tag, const std::string& text) {
 
 // The library that holds the selected object (for the reproduce command).
 std::string library_of(const Selection& s) {
-    if (s.is_bsdf) {
+    if (s.is_emitter()) return "";  // emitters are built-in
+    if (s.is_bsdf()) {
         if (const auto entry = find_bsdf_entry(s.name)) return entry->plugin;
     } else if (const auto warp = find_plugin_warp(s.name)) {
         return warp->lib->path();
@@ -129,11 +130,11 @@ std::string library_of(const Selection& s) {
 
 std::string reproduce_command(const Selection& s) {
     const checks::Chi2Request r = chi2_request(s);
-    std::string command = fmt::format("warpbench chi2 --plugin {} --{} {}", library_of(s), s.is_bsdf ? "bsdf" : "warp",
+    std::string command = fmt::format("warpbench chi2 --plugin {} --{} {}", library_of(s), s.is_bsdf() ? "bsdf" : "warp",
                                       s.name);
     for (const auto& [k, v] : r.params) command += fmt::format(" --param {}={}", k, v);
-    if (s.is_bsdf) command += fmt::format(" --theta {:g}", s.theta);
-    if (s.is_bsdf && s.phi != 0) command += fmt::format(" --phi {:g}", s.phi);
+    if (s.is_bsdf()) command += fmt::format(" --theta {:g}", s.theta);
+    if (s.is_bsdf() && s.phi != 0) command += fmt::format(" --phi {:g}", s.phi);
     command += fmt::format(" --samples {} --seed {}", s.samples, s.seed);
     return command;
 }
@@ -237,10 +238,10 @@ bool runs_isolated(const Selection& s) { return isolation_enabled.load() && !lib
 
 std::string configuration_name(const Selection& s) {
     const checks::Chi2Request r = chi2_request(s);
-    std::string name = fmt::format("{} {}", s.is_bsdf ? "bsdf" : "warp", s.name);
+    std::string name = fmt::format("{} {}", s.is_bsdf() ? "bsdf" : "warp", s.name);
     for (const auto& [k, v] : r.params) name += fmt::format(" {}={}", k, v);
-    if (s.is_bsdf) name += fmt::format(" theta={:g}", s.theta);
-    if (s.is_bsdf && s.phi != 0) name += fmt::format(" phi={:g}", s.phi);
+    if (s.is_bsdf()) name += fmt::format(" theta={:g}", s.theta);
+    if (s.is_bsdf() && s.phi != 0) name += fmt::format(" phi={:g}", s.phi);
     return name;
 }
 

@@ -32,7 +32,12 @@ std::optional<GuiOptions> parse_options(int argc, char** argv) {
     app.add_option("--view", o.view, "Initial view")
         ->check(CLI::IsMember({"explorer", "histogram", "sweep", "compare", "render"}));
     auto* warp = app.add_option("--warp", s.warp, "Warp to show (e.g. cosine_hemisphere)");
-    app.add_option("--bsdf", s.bsdf, "BSDF type to show (e.g. roughdielectric, zoo/...)")->excludes(warp);
+    auto* bsdf = app.add_option("--bsdf", s.bsdf, "BSDF type to show (e.g. roughdielectric, zoo/...)")->excludes(warp);
+    app.add_option("--emitter", s.emitter,
+                   "Emitter to sample from a reference point (sphere, rectangle, disk, mesh, cube, point, constant, "
+                   "zoo/...; --param size= distance= tilt=, --theta/--phi place the point)")
+        ->excludes(warp)
+        ->excludes(bsdf);
     app.add_option("--param", s.params, "Parameter key=value (repeatable)");
     app.add_option("--theta", s.theta, "Incident elevation in degrees");
     app.add_option("--phi", s.phi, "Incident azimuth in degrees");

@@ -12,6 +12,7 @@ namespace wb::gui {
 struct SelectionOptions {
     std::string warp;                  // --warp NAME
     std::string bsdf;                  // --bsdf TYPE (zoo/... variants included)
+    std::string emitter;               // --emitter KIND (zoo/... variants included)
     std::vector<std::string> params;   // --param key=value
     std::optional<double> theta, phi;  // incident direction, degrees
     std::optional<uint64_t> samples;

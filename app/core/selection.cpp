@@ -10,6 +10,12 @@ namespace wb::gui {
 
 std::map<std::string, std::string> Selection::parameters() const {
     std::map<std::string, std::string> p = extra;
+    if (is_emitter()) {
+        p.emplace("size", fmt::format("{:g}", emitter_size));
+        p.emplace("distance", fmt::format("{:g}", emitter_distance));
+        p.emplace("tilt", fmt::format("{:g}", emitter_tilt));
+        return p;
+    }
     p.emplace("alpha", fmt::format("{:g}", alpha));
     p.emplace("int_ior", fmt::format("{:g}", int_ior));
     p.emplace("ext_ior", fmt::format("{:g}", ext_ior));
@@ -32,12 +38,16 @@ static float parse_float(const std::string& key, const std::string& value) {
 
 void Selection::apply(const SelectionOptions& o) {
     if (!o.warp.empty()) {
-        is_bsdf = false;
+        kind = SubjectKind::Warp;
         name = o.warp;
     }
     if (!o.bsdf.empty()) {
-        is_bsdf = true;
+        kind = SubjectKind::BSDF;
         name = o.bsdf;
+    }
+    if (!o.emitter.empty()) {
+        kind = SubjectKind::Emitter;
+        name = o.emitter;
     }
     if (!o.params.empty()) extra.clear();
     for (const auto& kv : o.params) {
@@ -49,6 +59,9 @@ void Selection::apply(const SelectionOptions& o) {
         else if (key == "reflectance" || key == "kd" || key == "albedo") kd = parse_float(key, value);
         else if (key == "distribution") distribution = value;
         else if (key == "sample_visible") sample_visible = value == "true" || value == "1";
+        else if (is_emitter() && key == "size") emitter_size = parse_float(key, value);
+        else if (is_emitter() && key == "distance") emitter_distance = parse_float(key, value);
+        else if (is_emitter() && key == "tilt") emitter_tilt = parse_float(key, value);
         else extra[key] = value;
     }
     // A plugin's controls read `extra` alone (its declared parameters).
@@ -63,7 +76,10 @@ void Selection::apply(const SelectionOptions& o) {
 }
 
 std::string Selection::label() const {
-    if (!is_bsdf) return fmt::format("warp {}", name);
+    if (is_emitter())
+        return fmt::format("emitter {} (size {:g}, tilt {:g}°) from distance {:g}, θ {:g}° φ {:g}°", name, emitter_size,
+                           emitter_tilt, emitter_distance, theta, phi);
+    if (!is_bsdf()) return fmt::format("warp {}", name);
     return fmt::format("{} (alpha {:g}, {}, IOR {:g}/{:g}), theta {:g}°", name, alpha, distribution, int_ior, ext_ior,
                        theta);
 }
@@ -73,7 +89,7 @@ std::string Selection::label() const {
 namespace wb::gui {
 
 void Selection::load(const nlohmann::json& j) {
-    is_bsdf = setting_or(j, "is_bsdf", is_bsdf);
+    kind = static_cast<SubjectKind>(setting_or(j, "kind", setting_or(j, "is_bsdf", is_bsdf()) ? 1 : 0));
     name = setting_or(j, "name", name);
     alpha = setting_or(j, "alpha", alpha);
     int_ior = setting_or(j, "int_ior", int_ior);
@@ -87,15 +103,19 @@ void Selection::load(const nlohmann::json& j) {
     resolution = setting_or(j, "resolution", resolution);
     seed = setting_or(j, "seed", seed);
     point_set = static_cast<PointSet>(setting_or(j, "point_set", static_cast<int>(point_set)));
+    emitter_size = setting_or(j, "emitter_size", emitter_size);
+    emitter_distance = setting_or(j, "emitter_distance", emitter_distance);
+    emitter_tilt = setting_or(j, "emitter_tilt", emitter_tilt);
     touch();
 }
 
 void Selection::save(nlohmann::json& j) const {
-    j = {{"is_bsdf", is_bsdf},   {"name", name},         {"alpha", alpha},
+    j = {{"kind", static_cast<int>(kind)}, {"name", name},   {"alpha", alpha},
          {"int_ior", int_ior},   {"ext_ior", ext_ior},   {"kd", kd},
          {"distribution", distribution}, {"sample_visible", sample_visible},
          {"theta", theta},       {"phi", phi},           {"samples", samples},
-         {"resolution", resolution}, {"seed", seed},     {"point_set", static_cast<int>(point_set)}};
+         {"resolution", resolution}, {"seed", seed},     {"point_set", static_cast<int>(point_set)},
+         {"emitter_size", emitter_size}, {"emitter_distance", emitter_distance}, {"emitter_tilt", emitter_tilt}};
 }
 
 }  // namespace wb::gui

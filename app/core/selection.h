@@ -1,6 +1,7 @@
-// What the explorer, histogram and sweep views look at: a warp or a BSDF
-// (zoo variants included) with its parameters and the test settings. The
-// same information as the selection flags of `warpbench chi2`.
+// What the explorer, histogram and sweep views look at: a warp, a BSDF or
+// an emitter seen from a reference point (zoo variants included) with its
+// parameters and the test settings. The same information as the selection
+// flags of `warpbench chi2`.
 #pragma once
 
 #include "app/core/options.h"
@@ -14,10 +15,13 @@
 namespace wb::gui {
 
 enum class PointSet : int { Independent, Grid, Stratified };
+enum class SubjectKind : int { Warp, BSDF, Emitter };
 
 struct Selection {
-    bool is_bsdf = true;
-    std::string name = "roughdielectric";  // warp or BSDF type
+    SubjectKind kind = SubjectKind::BSDF;
+    bool is_bsdf() const { return kind == SubjectKind::BSDF; }
+    bool is_emitter() const { return kind == SubjectKind::Emitter; }
+    std::string name = "roughdielectric";  // warp, BSDF type or emitter (checks::emitter_names)
     // BSDF (and microfacet warp) parameters, in canonical Mitsuba names.
     float alpha = 0.1f;
     float int_ior = 1.5f, ext_ior = 1.0f;
@@ -26,7 +30,10 @@ struct Selection {
     bool sample_visible = true;
     // Any other --param key=value, passed through unchanged.
     std::map<std::string, std::string> extra;
-    // Incident direction in degrees.
+    // Emitters: the light's size and tilt, the reference point's distance
+    // from its centre (checks::EmitterPlacement, checks::reference_point).
+    float emitter_size = 1.0f, emitter_distance = 3.0f, emitter_tilt = 0.0f;
+    // Incident direction in degrees; for emitters, where the reference point is.
     float theta = 40.0f, phi = 0.0f;
     uint64_t samples = 1 << 16;
     int resolution = 0;  // 0: the engine's default for the domain

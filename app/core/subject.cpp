@@ -1,5 +1,7 @@
 #include "app/core/subject.h"
 
+#include "app/core/emitter_subject.h"
+
 #include "renderer/bsdfs/catalog.h"
 #include "renderer/bsdfs/factory.h"
 #include "renderer/core/log.h"
@@ -177,7 +179,8 @@ std::vector<std::string> warp_names() {
 }
 
 std::optional<std::vector<DeclaredParam>> declared_parameters(const Selection& s) {
-    if (s.is_bsdf) {
+    if (s.is_emitter()) return std::nullopt;
+    if (s.is_bsdf()) {
         const auto entry = find_bsdf_entry(s.name);
         if (entry && !entry->plugin.empty()) return entry->declared;
     } else if (const auto warp = find_plugin_warp(s.name)) {
@@ -234,8 +237,9 @@ std::vector<std::pair<std::string, std::string>> bsdf_overrides(const Selection&
 }
 
 std::unique_ptr<Subject> make_subject(const Selection& s) {
+    if (s.is_emitter()) return make_emitter_subject(s);
     const Vector3f wi = checks::incident_direction(s.theta, s.phi);
-    if (s.is_bsdf) {
+    if (s.is_bsdf()) {
         const SceneNode node = make_bsdf_node(s.name, bsdf_overrides(s));
         const float eta = wi.z() >= 0 ? s.int_ior / s.ext_ior : s.ext_ior / s.int_ior;
         return std::make_unique<BSDFSubject>(create_bsdf(node), wi, eta);

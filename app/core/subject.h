@@ -1,4 +1,4 @@
-// The warp or BSDF the explorer draws, bound from a Selection: a map from
+// The warp, BSDF or emitter the explorer draws, bound from a Selection: a map from
 // variates to points (so the explorer can feed grid and stratified point
 // sets and push a grid of lines through it) and the value shown in the
 // BSDF-value mode. Statistics are not computed here: the histogram and sweep
@@ -30,8 +30,12 @@ public:
     virtual ~Subject() = default;
     virtual SubjectDomain domain() const = 0;
     virtual SubjectPoint sample(float u_lobe, const Point2f& u) const = 0;
-    // pdf for warps; luminance of eval * |cos theta_o| for BSDFs (0 for delta BSDFs).
+    // pdf for warps and emitters (solid angle); luminance of eval * |cos theta_o| for BSDFs (0 for delta BSDFs).
     virtual float value(const Vector3f& point) const = 0;
+    // Emitters: the light as seen from the reference point, as segments
+    // between directions on the unit sphere, and the direction toward its centre.
+    virtual std::vector<std::pair<Vector3f, Vector3f>> outline() const { return {}; }
+    virtual std::optional<Vector3f> toward_light() const { return std::nullopt; }
     // Incident direction for BSDFs and visible-normal warps.
     virtual std::optional<Vector3f> incident() const { return std::nullopt; }
     // Relative IOR for the refracted guide (1 when nothing refracts).

@@ -1,4 +1,4 @@
-// Explorer: the samples of a warp or BSDF as a 3D point cloud, the image of
+// Explorer: the samples of a warp, BSDF or emitter as a 3D point cloud, the image of
 // a grid of lines under the warp, or the BSDF's value as a lobe, with guides.
 #include "app/core/background_job.h"
 #include "app/core/isolated_job.h"
@@ -47,6 +47,7 @@ struct ExplorerGeometry {
     float max_value = 0;  // largest weight or BSDF value shown
     bool has_incident = false;
     bool refracts = false;
+    bool emitter = false;  // guides: the light's outline and its centre, no normal
 };
 
 void add_line(std::vector<float>& out, const Vector3f& a, const Vector3f& b, const Eigen::Vector4f& color) {
@@ -62,6 +63,7 @@ const Eigen::Vector4f IncidentColor(1.0f, 0.85f, 0.2f, 1.0f);
 const Eigen::Vector4f ReflectedColor(0.3f, 0.9f, 1.0f, 1.0f);
 const Eigen::Vector4f RefractedColor(1.0f, 0.4f, 0.9f, 1.0f);
 const Eigen::Vector4f GridColor(0.55f, 0.85f, 0.55f, 0.9f);
+const Eigen::Vector4f OutlineColor(1.0f, 0.85f, 0.2f, 0.95f);
 
 void add_sphere_wireframe(std::vector<float>& out) {
     const int segments = 96;
@@ -119,6 +121,12 @@ void add_guide(std::vector<float>& out, const Vector3f& direction, const Eigen::
 }
 
 void add_direction_guides(std::vector<float>& out, const Subject& subject) {
+    if (const auto centre = subject.toward_light()) add_guide(out, *centre, ReflectedColor);
+    // An emitter: its outline as the reference point sees it, just off the
+    // sphere so that the samples inside it stay visible.
+    const auto outline = subject.outline();
+    for (const auto& [a, b] : outline) add_line(out, a * 1.004f, b * 1.004f, OutlineColor);
+    if (!outline.empty() || subject.toward_light()) return;
     add_guide(out, Vector3f(0, 0, 1), NormalColor);
     const auto wi = subject.incident();
     if (!wi) return;
@@ -227,6 +235,7 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     g.description = subject->description();
     g.has_incident = subject->incident().has_value();
     g.refracts = subject->eta() != 1.0f;
+    g.emitter = s.is_emitter();
     if (settings.mode == ExplorerMode::Samples) generate_samples(*subject, s, settings.color_by, g, control);
     if (settings.mode == ExplorerMode::WarpedGrid) generate_warped_grid(*subject, g.lines);
     if (settings.mode == ExplorerMode::BSDFValue && g.domain == SubjectDomain::Sphere) generate_value_lobe(*subject, g);
@@ -263,6 +272,7 @@ ExplorerGeometry geometry_from_child(const Selection& s, const ExplorerSettings&
     g.max_value = j.at("max_value");
     g.has_incident = j.at("has_incident");
     g.refracts = j.at("refracts");
+    g.emitter = j.value("emitter", false);
     control.set_progress(1);
     return g;
 }
@@ -286,7 +296,7 @@ ExplorerGeometry geometry_for_view(const Selection& s, const ExplorerSettings& s
         return nlohmann::json{{"points", g.points.size()}, {"lines", g.lines.size()},
                               {"domain", static_cast<int>(g.domain)}, {"description", g.description},
                               {"attempted", g.attempted}, {"valid", g.valid}, {"max_value", g.max_value},
-                              {"has_incident", g.has_incident}, {"refracts", g.refracts}};
+                              {"has_incident", g.has_incident}, {"refracts", g.refracts}, {"emitter", g.emitter}};
     });
 
 // What the canvas was last drawn with.
@@ -539,14 +549,19 @@ private:
             dl->AddText(ImVec2(origin.x + 34, y), IM_COL32(220, 220, 220, 255), text);
             y += 18;
         };
-        entry(NormalColor, "normal (+z)");
+        if (geometry_->emitter) {
+            entry(OutlineColor, "outline of the light");
+            entry(ReflectedColor, "toward the light's centre");
+        } else {
+            entry(NormalColor, "normal (+z)");
+        }
         if (geometry_->has_incident) {
             entry(IncidentColor, "wi (incident)");
             entry(ReflectedColor, "mirror reflection of wi");
             if (geometry_->refracts) entry(RefractedColor, "refraction of wi");
         }
         const Selection& sel = wb_.selection;
-        const bool sharp = sel.alpha < 0.01f && (sel.is_bsdf || sel.name.find("beckmann") != std::string::npos ||
+        const bool sharp = !sel.is_emitter() && sel.alpha < 0.01f && (sel.is_bsdf() || sel.name.find("beckmann") != std::string::npos ||
                                                  sel.name.find("ggx") != std::string::npos);
         if (sharp && settings_.mode == ExplorerMode::Samples)
             dl->AddText(ImVec2(origin.x + 10, y + 4), IM_COL32(255, 210, 120, 255),

@@ -256,6 +256,17 @@ private:
                    "hemisphere (around the mirror direction), the bottom half the lower one (around the refracted "
                    "direction), each in polar coordinates about that centre and stretched by the lobe width so that "
                    "the lobe spans many cells. Columns: azimuth about the centre; rows: distance from it.";
+        if (domain.rfind("plane of the light", 0) == 0)
+            return domain.find("polar") != std::string::npos
+                       ? "Directions binned by where they meet the plane of the light, in polar coordinates about its "
+                         "centre: columns the azimuth, rows ρ²/(ρ² + R²), so that the disk's rim (ρ = R) is the middle row "
+                         "boundary and no cell straddles it."
+                       : "Directions binned by where they meet the plane of the light: columns and rows are w·tan(π(p − "
+                         "½)) along its two sides, so that the rectangle's edges are the cell boundaries at ¼ and ¾ and no "
+                         "cell straddles them (a grazing view, where the light is a sliver of the sphere).";
+        if (domain == "warped sphere")
+            return "Sphere centred on the direction toward the light: columns the azimuth about it, rows the distance "
+                   "from it, stretched so that a small or distant light spans many cells.";
         if (domain == "sphere")
             return "Horizontal: φ from 0 to 2π.  Vertical: cosθ from −1 (bottom) to +1 (top). Equal-area cells.";
         if (domain.find("disk") != std::string::npos) return "Horizontal: φ.  Vertical: r² (equal-area cells).";

@@ -1,5 +1,6 @@
 // Sweep: for the chosen BSDF, a grid of chi2 and consistency results over
-// alpha x IOR or alpha x theta_i, coloured by p-value, computed cell by cell
+// alpha x IOR or alpha x theta_i (for an emitter: its size x the reference
+// point's distance), coloured by p-value, computed cell by cell
 // on a worker thread (cancellable); clicking a cell opens it in the explorer
 // and the histogram.
 #include "app/core/background_job.h"
@@ -25,14 +26,18 @@ namespace {
 const std::vector<float> Alphas{1e-3f, 0.01f, 0.05f, 0.1f, 0.3f, 0.6f, 1.0f};
 const std::vector<float> Iors{1.01f, 1.33f, 1.5f, 2.4f};
 const std::vector<float> Thetas{0, 30, 60, 80, 85, 89};
+// Emitters: the light's size (rows) and the reference point's distance from
+// its centre (columns), from inside a sphere light to 100 sizes away.
+const std::vector<float> EmitterSizes{0.1f, 0.3f, 1.0f, 3.0f};
+const std::vector<float> EmitterDistances{0.3f, 1.0f, 3.0f, 10.0f, 30.0f};
 // Samples of the consistency check per cell.
 constexpr uint64_t ConsistencySamples = 20000;
 
-enum class SweepAxis : int { Ior, Theta };
+enum class SweepAxis : int { Ior, Theta, SizeDistance };
 
 struct SweepCell {
     bool done = false;
-    float alpha = 0, column_value = 0;
+    float row_value = 0, column_value = 0;  // alpha or size; IOR, theta or distance
     double p_value = 0;
     bool chi2_passed = false, consistent = false;
     bool crashed = false;  // the plugin crashed or hung in this cell (reason says how)
@@ -41,19 +46,25 @@ struct SweepCell {
 
 struct SweepGrid {
     SweepAxis axis = SweepAxis::Ior;
-    std::vector<float> columns;
-    std::vector<SweepCell> cells;  // rows: alphas, columns: IOR or theta
+    std::vector<float> rows, columns;
+    std::vector<SweepCell> cells;  // rows: alphas (sizes), columns: IOR, theta (distances)
     double cell_significance = 0.01;
-    std::string bsdf;
+    std::string subject;  // the BSDF or emitter swept
     std::mutex mutex;
 };
 
-Selection cell_selection(const Selection& base, SweepAxis axis, float alpha, float column) {
+Selection cell_selection(const Selection& base, SweepAxis axis, float row, float column) {
     Selection s = base;
+    s.resolution = 0;
+    if (axis == SweepAxis::SizeDistance) {
+        s.emitter_size = row;
+        s.emitter_distance = column;
+        return s;
+    }
+    const float alpha = row;
     s.alpha = alpha;
     if (axis == SweepAxis::Ior) s.int_ior = column;
     else s.theta = column;
-    s.resolution = 0;
     // A plugin reads its declared parameters from `extra` alone.
     if (declared_parameters(s)) {
         s.extra["alpha"] = fmt::format("{:g}", alpha);
@@ -91,11 +102,11 @@ bool run_sweep(const Selection& base, std::shared_ptr<SweepGrid> grid, JobContro
     const std::size_t n = grid->cells.size();
     for (std::size_t i = 0; i < n; ++i) {
         if (control.cancelled()) return false;
-        const float alpha = Alphas[i / grid->columns.size()], column = grid->columns[i % grid->columns.size()];
+        const float row = grid->rows[i / grid->columns.size()], column = grid->columns[i % grid->columns.size()];
         SweepCell cell =
-            run_cell(cell_selection(base, grid->axis, alpha, column), grid->cell_significance, control.cancel_flag());
+            run_cell(cell_selection(base, grid->axis, row, column), grid->cell_significance, control.cancel_flag());
         if (control.cancelled()) return false;
-        cell.alpha = alpha;
+        cell.row_value = row;
         cell.column_value = column;
         {
             std::lock_guard lock(grid->mutex);
@@ -129,18 +140,23 @@ public:
 
     void draw_sidebar() override {
         Selection& s = wb_.selection;
-        ImGui::TextWrapped("Sweep of %s over roughness and %s.", s.is_bsdf ? s.name.c_str() : "(pick a BSDF)",
-                           axis_ == SweepAxis::Ior ? "interior IOR" : "incidence angle");
-        int axis = static_cast<int>(axis_);
-        ImGui::RadioButton("alpha × IOR", &axis, 0);
-        ImGui::SameLine();
-        ImGui::RadioButton("alpha × θi", &axis, 1);
-        axis_ = static_cast<SweepAxis>(axis);
+        if (s.is_emitter()) {
+            ImGui::TextWrapped("Sweep of emitter %s over its size and the reference point's distance (θ %g°, φ %g°, "
+                               "tilt %g°).", s.name.c_str(), s.theta, s.phi, s.emitter_tilt);
+        } else {
+            ImGui::TextWrapped("Sweep of %s over roughness and %s.", s.is_bsdf() ? s.name.c_str() : "(pick a BSDF or an emitter)",
+                               axis_ == SweepAxis::Ior ? "interior IOR" : "incidence angle");
+            int axis = static_cast<int>(axis_);
+            ImGui::RadioButton("alpha × IOR", &axis, 0);
+            ImGui::SameLine();
+            ImGui::RadioButton("alpha × θi", &axis, 1);
+            axis_ = static_cast<SweepAxis>(axis);
+        }
         int exponent = static_cast<int>(std::lround(std::log2(static_cast<double>(std::max<uint64_t>(s.samples, 1)))));
         ImGui::PushItemWidth(-110);
         if (ImGui::SliderInt("samples/cell", &exponent, 10, 20, "2^%d")) s.samples = uint64_t{1} << exponent;
         ImGui::PopItemWidth();
-        ImGui::BeginDisabled(!s.is_bsdf);
+        ImGui::BeginDisabled(!sweepable(s));
         if (ImGui::Button(job_.running() ? "restart sweep" : "run sweep")) start();
         ImGui::EndDisabled();
         ImGui::SameLine();
@@ -154,28 +170,33 @@ public:
     }
 
     void draw_content(const ImVec2& size) override {
-        if (!started_ && wb_.selection.is_bsdf && (wb_.screenshot_mode() || auto_start_)) start();
+        if (!started_ && sweepable(wb_.selection) && (wb_.screenshot_mode() || auto_start_)) start();
         if (!grid_) {
-            ImGui::TextWrapped("Pick a BSDF and press \"run sweep\".");
+            ImGui::TextWrapped("Pick a BSDF or an emitter and press \"run sweep\".");
             return;
         }
         if (job_.running()) ImGui::ProgressBar(static_cast<float>(job_.progress()), ImVec2(300, 0), "sweeping…");
-        else ImGui::Text("%s — %s", grid_->bsdf.c_str(), summary().c_str());
+        else ImGui::Text("%s — %s", grid_->subject.c_str(), summary().c_str());
         draw_grid(size);
     }
 
-    void load_settings(const nlohmann::json& j) override { axis_ = static_cast<SweepAxis>(setting_or(j, "axis", 0)); }
+    void load_settings(const nlohmann::json& j) override {
+        axis_ = setting_or(j, "axis", 0) == 1 ? SweepAxis::Theta : SweepAxis::Ior;  // the BSDF axes; emitters have one
+    }
     void save_settings(nlohmann::json& j) const override { j = {{"axis", static_cast<int>(axis_)}}; }
 
 private:
+    static bool sweepable(const Selection& s) { return s.is_bsdf() || s.is_emitter(); }
+
     void start() {
         started_ = true;
         auto grid = std::make_shared<SweepGrid>();
-        grid->axis = axis_;
-        grid->columns = axis_ == SweepAxis::Ior ? Iors : Thetas;
-        grid->cells.resize(Alphas.size() * grid->columns.size());
+        grid->axis = wb_.selection.is_emitter() ? SweepAxis::SizeDistance : axis_;
+        grid->rows = grid->axis == SweepAxis::SizeDistance ? EmitterSizes : Alphas;
+        grid->columns = grid->axis == SweepAxis::Ior ? Iors : grid->axis == SweepAxis::Theta ? Thetas : EmitterDistances;
+        grid->cells.resize(grid->rows.size() * grid->columns.size());
         grid->cell_significance = stats::sidak_significance(0.01, static_cast<double>(grid->cells.size()));
-        grid->bsdf = wb_.selection.name;
+        grid->subject = wb_.selection.name;
         grid_ = grid;
         const Selection base = wb_.selection;
         job_.start([base, grid](JobControl& c) { return run_sweep(base, grid, c); });
@@ -198,14 +219,16 @@ private:
 
     void draw_grid(const ImVec2& avail) {
         std::lock_guard lock(grid_->mutex);
-        const std::size_t cols = grid_->columns.size(), rows = Alphas.size();
+        const std::size_t cols = grid_->columns.size(), rows = grid_->rows.size();
         const float label_w = 70, header_h = 24;
         const ImVec2 origin = ImGui::GetCursorScreenPos();
         const float cell_w = std::min(150.0f, (avail.x - label_w - 10) / cols);
         const float cell_h = std::min(72.0f, (avail.y - header_h - 60) / rows);
         ImDrawList* dl = ImGui::GetWindowDrawList();
-        const char* column_name = grid_->axis == SweepAxis::Ior ? "int IOR" : "θi";
-        dl->AddText(ImVec2(origin.x, origin.y + 4), IM_COL32(180, 180, 180, 255), "alpha ↓");
+        const bool emitter = grid_->axis == SweepAxis::SizeDistance;
+        const char* column_name = grid_->axis == SweepAxis::Ior ? "int IOR" : emitter ? "distance" : "θi";
+        const char* row_name = emitter ? "size" : "alpha";
+        dl->AddText(ImVec2(origin.x, origin.y + 4), IM_COL32(180, 180, 180, 255), fmt::format("{} ↓", row_name).c_str());
         for (std::size_t c = 0; c < cols; ++c) {
             const std::string h = fmt::format("{} {:g}", column_name, grid_->columns[c]);
             dl->AddText(ImVec2(origin.x + label_w + c * cell_w + 6, origin.y + 4), IM_COL32(220, 220, 220, 255), h.c_str());
@@ -214,7 +237,7 @@ private:
         for (std::size_t r = 0; r < rows; ++r) {
             const float y = origin.y + header_h + r * cell_h;
             dl->AddText(ImVec2(origin.x, y + cell_h / 2 - 8), IM_COL32(220, 220, 220, 255),
-                        fmt::format("{:g}", Alphas[r]).c_str());
+                        fmt::format("{:g}", grid_->rows[r]).c_str());
             for (std::size_t c = 0; c < cols; ++c) {
                 const SweepCell& cell = grid_->cells[r * cols + c];
                 const ImVec2 a(origin.x + label_w + c * cell_w, y), b(a.x + cell_w - 3, y + cell_h - 3);
@@ -250,7 +273,7 @@ private:
         ImGui::PopStyleColor();
         if (hovered && hovered->done) {
             ImGui::BeginTooltip();
-            ImGui::Text("alpha %g, %s %g", hovered->alpha, column_name, hovered->column_value);
+            ImGui::Text("%s %g, %s %g", row_name, hovered->row_value, column_name, hovered->column_value);
             if (!hovered->crashed) {
                 ImGui::Text("chi2: %s (p = %.4g)", hovered->chi2_passed ? "accepted" : "rejected", hovered->p_value);
                 ImGui::Text("consistency: %s", hovered->consistent ? "ok" : "FAILED");
@@ -263,9 +286,9 @@ private:
 
     void open(const SweepCell& cell) {
         if (!cell.done) return;
-        wb_.selection = cell_selection(wb_.selection, grid_->axis, cell.alpha, cell.column_value);
-        wb_.selection.name = grid_->bsdf;
-        wb_.selection.is_bsdf = true;
+        wb_.selection = cell_selection(wb_.selection, grid_->axis, cell.row_value, cell.column_value);
+        wb_.selection.name = grid_->subject;
+        wb_.selection.kind = grid_->axis == SweepAxis::SizeDistance ? SubjectKind::Emitter : SubjectKind::BSDF;
         wb_.selection.touch();
         wb_.show_view("histogram");
     }

@@ -2,6 +2,7 @@
 
 #include "app/core/subject.h"
 #include "renderer/bsdfs/catalog.h"
+#include "validation/checks/emitter_checks.h"
 
 #include <fmt/format.h>
 #include <imgui.h>
@@ -18,17 +19,43 @@ bool uses(const std::vector<std::string>& params, std::initializer_list<const ch
                        [&](const char* n) { return std::find(params.begin(), params.end(), n) != params.end(); });
 }
 
+// The emitter combo; zoo variants in orange, like the BSDFs'.
+bool draw_emitter_picker(Selection& s, std::vector<std::string>& params) {
+    bool changed = false;
+    if (ImGui::BeginCombo("Emitter", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
+        for (const auto& n : checks::emitter_names()) {
+            const bool zoo = n.rfind("zoo/", 0) == 0;
+            if (zoo) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.62f, 0.45f, 1.0f));
+            if (ImGui::Selectable(n.c_str(), n == s.name)) {
+                s.name = n;
+                changed = true;
+            }
+            if (zoo) ImGui::PopStyleColor();
+        }
+        ImGui::EndCombo();
+    }
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+    ImGui::TextWrapped("Sampled from the reference point: size and tilt place the light at the origin, distance and "
+                       "θ/φ the point (θ from the untilted light's normal).");
+    ImGui::PopStyleColor();
+    params = {"size", "distance", "tilt", "reference"};
+    return changed;
+}
+
 bool draw_picker(Selection& s, std::vector<std::string>& params) {
     bool changed = false;
-    int kind = s.is_bsdf ? 1 : 0;
+    int kind = static_cast<int>(s.kind);
     changed |= ImGui::RadioButton("Warp", &kind, 0);
     ImGui::SameLine();
     changed |= ImGui::RadioButton("BSDF", &kind, 1);
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("Emitter", &kind, 2);
     if (changed) {
-        s.is_bsdf = kind == 1;
-        s.name = s.is_bsdf ? "roughdielectric" : "cosine_hemisphere";
+        s.kind = static_cast<SubjectKind>(kind);
+        s.name = s.is_bsdf() ? "roughdielectric" : s.is_emitter() ? "rectangle" : "cosine_hemisphere";
     }
-    if (s.is_bsdf) {
+    if (s.is_emitter()) return draw_emitter_picker(s, params) || changed;
+    if (s.is_bsdf()) {
         const auto names = bsdf_names();
         if (ImGui::BeginCombo("BSDF", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
             for (const auto& n : names) {
@@ -91,6 +118,14 @@ bool draw_parameters(Selection& s, const std::vector<std::string>& params) {
             s.extra["cos_theta_max"] = std::to_string(c);
             changed = true;
         }
+    }
+    if (uses(params, {"size"})) changed |= log_slider("size", &s.emitter_size, 0.01f, 10.0f);
+    if (uses(params, {"distance"})) changed |= log_slider("distance", &s.emitter_distance, 0.01f, 100.0f);
+    if (uses(params, {"tilt"})) changed |= ImGui::SliderFloat("tilt (deg)", &s.emitter_tilt, -180.0f, 180.0f, "%.1f");
+    if (uses(params, {"reference"})) {
+        changed |= ImGui::SliderFloat("ref θ (deg)", &s.theta, 0.0f, 180.0f, "%.1f");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("Elevation of the reference point from +z; above 90° it is behind a flat light.");
+        changed |= ImGui::SliderFloat("ref φ (deg)", &s.phi, 0.0f, 360.0f, "%.1f");
     }
     if (uses(params, {"incident"})) {
         changed |= ImGui::SliderFloat("θi (deg)", &s.theta, 0.0f, 180.0f, "%.1f");
@@ -165,7 +200,7 @@ bool draw_selection_panel(Selection& s, const SelectionPanelOptions& options) {
     if (const auto declared = declared_parameters(s)) {
         changed |= draw_declared_parameters(*declared, s.extra);
         // A plugin BSDF still takes the incident direction.
-        if (s.is_bsdf) changed |= draw_parameters(s, {"incident"});
+        if (s.is_bsdf()) changed |= draw_parameters(s, {"incident"});
     } else {
         changed |= draw_parameters(s, params);
     }

@@ -2,14 +2,32 @@
 
 #include "renderer/core/log.h"
 #include "validation/checks/bsdf_checks.h"
+#include "validation/checks/emitter_checks.h"
 #include "validation/checks/warp_checks.h"
 
 #include <map>
 
 namespace wb::checks {
 
+EmitterView emitter_view(const Chi2Request& r) {
+    ParamList params(std::map<std::string, std::string>(r.params.begin(), r.params.end()));
+    EmitterPlacement placement;
+    placement.size = params.take_float("size", placement.size);
+    placement.tilt_deg = params.take_float("tilt", placement.tilt_deg);
+    const float distance = params.take_float("distance", 3.0f);
+    params.require_all_used("emitter " + r.emitter);
+    return make_emitter_view(r.emitter, placement, distance, r.theta_deg, r.phi_deg);
+}
+
 Chi2Case make_chi2_case(const Chi2Request& r) {
-    if (r.warp.empty() == r.bsdf.empty()) throw InputError("give exactly one of --warp NAME or --bsdf TYPE");
+    if (int(!r.warp.empty()) + int(!r.bsdf.empty()) + int(!r.emitter.empty()) != 1)
+        throw InputError("give exactly one of --warp NAME, --bsdf TYPE or --emitter KIND");
+    if (!r.emitter.empty()) {
+        const EmitterView view = emitter_view(r);
+        Chi2Case c = make_emitter_case(view.setup, view.ref, r.seed);
+        if (r.resolution > 0) set_resolution(c, r.resolution);
+        return c;
+    }
     Chi2Case c = !r.warp.empty()
                      ? make_warp_case(r.warp, ParamList(std::map<std::string, std::string>(r.params.begin(), r.params.end())),
                                       r.theta_deg, r.phi_deg, r.seed)

@@ -4,12 +4,16 @@
 #include "renderer/emitters/constant.h"
 #include "renderer/emitters/point.h"
 #include "renderer/emitters/zoo/zoo.h"
+#include "renderer/shapes/disk.h"
 #include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
 #include "renderer/warps/warps.h"
 #include "validation/checks/lobe_domain.h"
+#include "validation/stats/plane_domain.h"
 
 #include <fmt/format.h>
+
+#include <map>
 
 namespace wb::checks {
 namespace {
@@ -33,19 +37,41 @@ MeshData make_pyramid() {
     return m;
 }
 
-// The shape's own (possibly buggy) mesh, scaled to [-0.5, 0.5] in x and y.
-std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_zoo::Entry* bug) {
+// The edges of a mesh that are not a diagonal between two coplanar
+// triangles (a rectangle's or a cube face's), in world space.
+std::vector<std::pair<Point3f, Point3f>> outline_edges(const MeshData& m, const Transform& to_world) {
+    std::map<std::pair<uint32_t, uint32_t>, std::vector<Vector3f>> faces_of_edge;
+    for (const auto& t : m.triangles) {
+        const Vector3f n = (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).normalized();
+        for (int i = 0; i < 3; ++i) {
+            const uint32_t a = t[i], b = t[(i + 1) % 3];
+            faces_of_edge[{std::min(a, b), std::max(a, b)}].push_back(n);
+        }
+    }
+    std::vector<std::pair<Point3f, Point3f>> out;
+    for (const auto& [edge, normals] : faces_of_edge) {
+        if (normals.size() == 2 && normals[0].dot(normals[1]) > 0.9999f) continue;
+        out.emplace_back(to_world.apply_point(m.positions[edge.first]), to_world.apply_point(m.positions[edge.second]));
+    }
+    return out;
+}
+
+// The shape's own (possibly buggy) mesh, in [-0.5, 0.5] in x and y, then placed.
+std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_zoo::Entry* bug, const Transform& place,
+                                        std::vector<std::pair<Point3f, Point3f>>& edges) {
     MeshOptions options;
     MeshData data;
     if (kind == "rectangle") {
         data = make_rectangle();
-        options.to_world = Transform::scale(Vector3f(0.5f, 0.5f, 1.0f));
+        options.to_world = place * Transform::scale(Vector3f(0.5f, 0.5f, 1.0f));
     } else if (kind == "cube") {
         data = make_cube();
-        options.to_world = Transform::scale(Vector3f::Constant(0.5f));
+        options.to_world = place * Transform::scale(Vector3f::Constant(0.5f));
     } else {
         data = make_pyramid();
+        options.to_world = place;
     }
+    edges = outline_edges(data, options.to_world);
     return bug ? bug->make_shape(std::move(data), options) : emitter_zoo::correct_mesh(std::move(data), options);
 }
 
@@ -66,11 +92,6 @@ std::optional<EmitterQuery> found_query(const EmitterSetup& setup, const Point3f
     return EmitterQuery(ref, wi, its);
 }
 
-double solid_angle_pdf(const EmitterSetup& setup, const Point3f& ref, const Vector3f& wi) {
-    const auto q = found_query(setup, ref, wi);
-    return q ? double(setup.emitter->pdf(*q)) : 0.0;
-}
-
 double light_relative_difference(double a, double b) {
     const double scale = std::max({std::abs(a), std::abs(b), 1e-30});
     return std::abs(a - b) / scale;
@@ -78,43 +99,104 @@ double light_relative_difference(double a, double b) {
 
 std::string light_color(const Color3f& c) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", c.x(), c.y(), c.z()); }
 
+// The width of the plane chart (stats/plane_domain.h) that puts the
+// light's outline a hair inside the cells along it rather than exactly on
+// their boundary: a sample on the edge, its direction rounded to float
+// (~6e-8), may cross the boundary on the plane by that error times
+// 1 / sin(elevation) (x38 at 1.5 degrees, ~1.5e-6 in the parameter) and
+// would fall in a cell that expects nothing, a hard failure (seen at
+// Inside = 0 for every seed). Inside the cell, the edge lies beyond the
+// cubature's outermost points, which integrate that cell as if the light
+// filled it: at Inside = 1e-4 the rectangle's pdf integrated to 1.00126 and
+// the disk's to 1.0004 (the tolerance is 1.5e-4); at 5e-6, 1.000063 and
+// 1.000020, and 10^6-sample tests from 1.5 and 0.1 degrees above the
+// rectangle passed for seeds 1-6 (p 0.15-0.87).
+double plane_chart_width(const LightPlane& plane) {
+    constexpr double Inside = 5e-6, Pi_ = 3.14159265358979323846;  // in the parameter (a cell is 0.025 or 0.05)
+    const double extent = plane.half_extent;
+    // Polar: the rim rho = extent at y = 1/2 - Inside, y = rho^2 / (rho^2 + w^2).
+    if (plane.polar) return extent * std::sqrt((0.5 + Inside) / (0.5 - Inside));
+    // Cartesian: the sides a = +-extent at 1/2 +- (1/4 - Inside), a = w tan(pi (p - 1/2)).
+    return extent / std::tan(Pi_ * (0.25 - Inside));
+}
+
 }  // namespace
 
 const std::vector<std::string>& emitter_kinds() {
-    static const std::vector<std::string> kinds = {"sphere", "rectangle", "mesh", "cube", "point", "constant"};
+    static const std::vector<std::string> kinds = {"sphere", "rectangle", "disk", "mesh", "cube", "point", "constant"};
     return kinds;
 }
 
-std::shared_ptr<const EmitterSetup> make_emitter_setup(const std::string& kind, const std::string& zoo) {
+namespace {
+
+// Grazing: 1.5 degrees above the plane of a flat light, two sizes from its
+// centre (outside it), off both axes.
+Point3f grazing_point() {
+    const float elevation = deg_to_rad(1.5f), azimuth = deg_to_rad(200.0f), d = 2.0f;
+    return {d * std::cos(azimuth), d * std::sin(azimuth), d * std::tan(elevation)};
+}
+
+const emitter_zoo::Entry* find_zoo_entry(const std::vector<emitter_zoo::Entry>& entries, const std::string& zoo,
+                                         const std::string& kind) {
+    if (zoo.empty()) return nullptr;
+    for (const auto& e : entries)
+        if (e.name == zoo) {
+            if (e.shape != kind) throw InputError(fmt::format("emitter zoo entry '{}' is a {} light, not a {}", zoo, e.shape, kind));
+            return &e;
+        }
+    throw InputError(fmt::format("no emitter zoo entry '{}'", zoo));
+}
+
+// The disk's rim as a polygon, for the outline.
+std::vector<std::pair<Point3f, Point3f>> circle_edges(const LightPlane& plane) {
+    std::vector<std::pair<Point3f, Point3f>> out;
+    const int segments = 96;
+    auto at = [&](int i) {
+        const float a = 2 * Pi * float(i) / segments;
+        return Point3f(plane.origin + plane.half_extent * (std::cos(a) * plane.e1 + std::sin(a) * plane.e2));
+    };
+    for (int i = 0; i < segments; ++i) out.emplace_back(at(i), at(i + 1));
+    return out;
+}
+
+}  // namespace
+
+std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const std::string& zoo,
+                                                 const EmitterPlacement& placement) {
     auto s = std::make_shared<EmitterSetup>();
     s->kind = kind;
     s->zoo = zoo;
-    const emitter_zoo::Entry* bug = nullptr;
-    std::vector<emitter_zoo::Entry> entries;
-    if (!zoo.empty()) {
-        entries = emitter_zoo::catalog();
-        for (const auto& e : entries)
-            if (e.name == zoo) bug = &e;
-        if (!bug) throw InputError(fmt::format("no emitter zoo entry '{}'", zoo));
-        if (bug->shape != kind) throw InputError(fmt::format("emitter zoo entry '{}' is a {} light, not a {}", zoo, bug->shape, kind));
-    }
+    const std::vector<emitter_zoo::Entry> entries = zoo.empty() ? std::vector<emitter_zoo::Entry>{} : emitter_zoo::catalog();
+    const emitter_zoo::Entry* bug = find_zoo_entry(entries, zoo, kind);
+    const Transform place = Transform::rotate(Vector3f(1, 0, 0), placement.tilt_deg) * Transform::scale(Vector3f::Constant(placement.size));
     const Vector3f out = toward(0.3f, 0.5f, 0.8f);
+    const LightPlane base_plane{Point3f(0, 0, 0), Vector3f(1, 0, 0), Vector3f(0, 1, 0), 0.5f, kind == "disk"};
     if (kind == "sphere") {
-        s->shape = std::make_unique<Sphere>(Point3f(0, 0, 0), 0.5f, false);
+        s->shape = std::make_unique<Sphere>(place.apply_point(Point3f(0, 0, 0)), 0.5f * placement.size, false);
+        s->radius = 0.5f * placement.size;
         // Far: the light is 1.4 degrees wide; close: one radius off the
         // surface; inside: area sampling of the whole sphere.
         s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}}};
-    } else if (kind == "rectangle" || kind == "mesh") {
-        s->shape = make_mesh(kind, bug);
-        // No grazing point yet: seen edge-on the light is a sliver whose
-        // outline the cubature does not resolve within its budget (at 2.4
-        // degrees above the plane the pdf integrated to 0.9976, at 5.7
-        // degrees chi2 still rejects 1 seed in 3 by integration error).
-        s->references = {{"far", 20.0f * out},
-                         {"close", 0.7f * toward(0.2f, -0.3f, 0.9f)},
-                         {"back", {0.2f, -0.3f, -0.8f}}};
+    } else if (kind == "rectangle" || kind == "mesh" || kind == "disk") {
+        if (kind == "disk") s->shape = std::make_unique<Disk>(place * Transform::scale(Vector3f::Constant(0.5f)), false);
+        else s->shape = make_mesh(kind, bug, place, s->edges);
+        s->plane = base_plane;
+        // Grazing: 1.5 degrees above the plane. In a chart centred on the
+        // light it is a sliver whose outline the cubature does not resolve
+        // within its budget (at 2.4 degrees the pdf integrated to 0.9976, at
+        // 5.7 degrees chi2 rejected 1 seed in 3 by integration error), so
+        // flat lights are binned there in the chart of their own plane,
+        // whose cell boundaries are the rectangle's sides or the disk's rim
+        // (stats/plane_domain.h). The mesh's faces are not in one plane:
+        // seen from its base plane the pyramid is no sliver (0.2 high), and
+        // the centred chart is kept.
+        const bool flat = kind != "mesh";
+        s->references = {{"far", 20.0f * out, false, kind == "disk"},
+                         {"close", 0.7f * toward(0.2f, -0.3f, 0.9f), false, kind == "disk"},
+                         {"grazing", grazing_point(), false, flat},
+                         {"back", {0.2f, -0.3f, -0.8f}, true, kind == "disk"}};
     } else if (kind == "cube") {
-        s->shape = make_mesh(kind, bug);
+        s->shape = make_mesh(kind, bug, place, s->edges);
         s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}}};
     } else if (kind == "point") {
         s->centre = Point3f(0.1f, 0.2f, 0.3f);
@@ -124,9 +206,21 @@ std::shared_ptr<const EmitterSetup> make_emitter_setup(const std::string& kind, 
         s->emitter = std::make_unique<ConstantEmitter>(Radiance, 1.0f);
         s->references = {{"origin", {0, 0, 0}}};
     } else {
-        throw InputError(fmt::format("unknown emitter kind '{}': expected sphere, rectangle, mesh, cube, point or constant", kind));
+        throw InputError(fmt::format(
+            "unknown emitter kind '{}': expected sphere, rectangle, disk, mesh, cube, point or constant", kind));
     }
     if (s->shape) {
+        // The reference points were given for the light of size 1, untilted.
+        for (ReferencePoint& r : s->references) r.p = place.apply_point(r.p);
+        if (s->plane) {
+            LightPlane& pl = *s->plane;
+            pl.origin = place.apply_point(pl.origin);
+            pl.e1 = place.apply_vector(pl.e1).normalized();
+            pl.e2 = place.apply_vector(pl.e2).normalized();
+            pl.half_extent *= placement.size;
+            if (kind == "disk") s->edges = circle_edges(pl);
+        }
+        s->centre = place.apply_point(Point3f(0, 0, 0));
         if (bug && kind != "sphere") {
             s->emitter = bug->make_emitter(*s->shape, Radiance);
         } else {
@@ -138,19 +232,75 @@ std::shared_ptr<const EmitterSetup> make_emitter_setup(const std::string& kind, 
     return s;
 }
 
+ReferencePoint reference_point(const EmitterSetup& setup, float distance, float theta_deg, float phi_deg) {
+    ReferencePoint r;
+    r.name = "view";
+    r.p = setup.centre + distance * spherical_direction(deg_to_rad(theta_deg), deg_to_rad(phi_deg));
+    if (setup.plane) {
+        const Vector3f n = setup.plane->e1.cross(setup.plane->e2);
+        const Vector3f d = (r.p - setup.plane->origin).normalized();
+        const float height = n.dot(d);
+        r.behind = height < 0;
+        // Flat lights within 10 degrees of their plane: its chart.
+        r.plane_chart = setup.kind != "mesh" && (setup.kind == "disk" || std::abs(height) < std::sin(deg_to_rad(10.0f)));
+    }
+    return r;
+}
+
+EmitterView make_emitter_view(const std::string& name, const EmitterPlacement& placement, float distance, float theta_deg,
+                              float phi_deg) {
+    std::string kind = name, zoo;
+    if (name.rfind("zoo/", 0) == 0) {
+        zoo = name.substr(4);
+        kind.clear();
+        for (const auto& e : emitter_zoo::catalog())
+            if (e.name == zoo) kind = e.shape;
+        if (kind.empty()) throw InputError(fmt::format("no emitter zoo entry '{}'", zoo));
+    }
+    if (!(placement.size > 0) || !(distance > 0))
+        throw InputError(fmt::format("emitter {}: size and distance must be positive, got {} and {}", name, placement.size, distance));
+    auto setup = make_emitter_setup(kind, zoo, placement);
+    EmitterView view;
+    view.ref = reference_point(*setup, distance, theta_deg, phi_deg);
+    setup->references = {view.ref};
+    view.setup = std::move(setup);
+    return view;
+}
+
+std::vector<std::string> emitter_names() {
+    std::vector<std::string> names = emitter_kinds();
+    for (const auto& e : emitter_zoo::catalog()) names.push_back("zoo/" + e.name);
+    return names;
+}
+
+std::optional<EmitterDirection> sample_emitter_direction(const EmitterSetup& setup, const Point3f& ref, const Point2f& u) {
+    EmitterQuery q(ref);
+    const EmitterSample s = setup.emitter->sample(q, u);
+    if (!(s.pdf > 0) || hidden(setup, q)) return std::nullopt;
+    return EmitterDirection{q.wi, s.weight};
+}
+
+double emitter_solid_angle_pdf(const EmitterSetup& setup, const Point3f& ref, const Vector3f& wi) {
+    const auto q = found_query(setup, ref, wi);
+    return q ? double(setup.emitter->pdf(*q)) : 0.0;
+}
+
 Chi2Case make_emitter_case(std::shared_ptr<const EmitterSetup> setup, const ReferencePoint& ref, uint64_t seed) {
     Chi2Case c;
     c.name = fmt::format("emitter {} ref={}", setup->label(), ref.name);
     const Point3f o = ref.p;
     c.sample = [setup, o](IndependentSampler& sampler) {
-        EmitterQuery q(o);
-        const EmitterSample s = setup->emitter->sample(q, sampler.next_2d());
-        if (!(s.pdf > 0) || hidden(*setup, q)) return stats::Sample::absorbed_sample();
-        return stats::Sample{q.wi.cast<double>(), 1, false, 0};
+        const auto d = sample_emitter_direction(*setup, o, sampler.next_2d());
+        if (!d) return stats::Sample::absorbed_sample();
+        return stats::Sample{d->wi.cast<double>(), 1, false, 0};
     };
-    c.pdf = [setup, o](const Vec3& d) { return solid_angle_pdf(*setup, o, d.cast<float>().normalized()); };
+    c.pdf = [setup, o](const Vec3& d) { return emitter_solid_angle_pdf(*setup, o, d.cast<float>().normalized()); };
     if (setup->emitter->is_environment()) {
         c.domain = stats::make_sphere_domain();
+    } else if (ref.plane_chart && setup->plane) {
+        const LightPlane& pl = *setup->plane;
+        c.domain = stats::make_plane_domain(o.cast<double>(), pl.origin.cast<double>(), pl.e1.cast<double>(), pl.e2.cast<double>(),
+                                            plane_chart_width(pl), pl.polar ? stats::PlaneChart::Polar : stats::PlaneChart::Cartesian);
     } else {
         const Vec3 centre = (setup->centre - o).cast<double>().normalized();
         double k = 1;
@@ -237,6 +387,12 @@ CheckOutcome check_emitter_consistency(const EmitterSetup& setup, uint64_t sampl
                 continue;
             }
             if (hidden(setup, q)) continue;  // never shaded: the shadow ray stops it
+            // Behind a one-sided light nothing is emitted toward ref: a
+            // sample there that carries light is light from the back.
+            if (ref.behind && !(s.weight == 0).all()) {
+                fail(ref, fmt::format("sample {}: weight {} from behind a one-sided light", i, light_color(s.weight)));
+                break;
+            }
             const float pdf = emitter.pdf(q);
             if (differ(pdf, s.pdf, SameQuery)) {
                 fail(ref, fmt::format("sample {}: sample() says pdf {:.7g}, pdf() says {:.7g}", i, s.pdf, pdf));

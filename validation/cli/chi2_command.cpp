@@ -1,4 +1,4 @@
-// warpbench chi2 (--warp NAME | --bsdf TYPE) [--param key=value]... [--theta DEG]
+// warpbench chi2 (--warp NAME | --bsdf TYPE | --emitter KIND) [--param key=value]... [--theta DEG]
 //   [--phi DEG] [--samples N] [--res N] [--seed K] [--json FILE] [--dump DIR]
 #include "renderer/core/log.h"
 #include "renderer/image/atomic_file.h"
@@ -19,7 +19,7 @@ using process::run_self;
 namespace {
 
 struct Chi2Options {
-    std::string warp, bsdf, json, dump;
+    std::string warp, bsdf, emitter, json, dump;
     std::vector<std::string> params;
     float theta = 30, phi = 0;
     uint64_t samples = 1'000'000, seed = 0;
@@ -121,6 +121,7 @@ int run_chi2(const Chi2Options& o) {
     checks::Chi2Request request;
     request.warp = o.warp;
     request.bsdf = o.bsdf;
+    request.emitter = o.emitter;
     request.params = parse_params(o.params);
     request.theta_deg = o.theta;
     request.phi_deg = o.phi;
@@ -148,6 +149,8 @@ Subcommand add_chi2_command(CLI::App& app) {
     CLI::App* sub = app.add_subcommand("chi2", "chi-square test of one warp or BSDF against its pdf");
     sub->add_option("--warp", o->warp, "warp name (square, tent, ..., ggx_visible, or a plugin's)");
     sub->add_option("--bsdf", o->bsdf, "BSDF type from the catalogue (zoo/... and plugins' included)");
+    sub->add_option("--emitter", o->emitter, "light sampled from a reference point: sphere, rectangle, disk, mesh, cube, "
+                    "constant or zoo/ENTRY (params size, distance, tilt; --theta/--phi place the point)");
     sub->add_option("--param", o->params, "parameter key=value (repeatable)");
     sub->add_option("--theta", o->theta, "incidence angle in degrees (> 90: from inside)");
     sub->add_option("--phi", o->phi, "incidence azimuth in degrees");

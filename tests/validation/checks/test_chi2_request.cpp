@@ -49,3 +49,21 @@ TEST(Chi2Request, WarpsTakeTheirParametersAndReportUnknownOnes) {
     request.bsdf = "diffuse";
     EXPECT_THROW(make_chi2_case(request), InputError);  // both a warp and a BSDF
 }
+
+TEST(Chi2Request, EmittersAreTestedFromTheirReferencePoint) {
+    Chi2Request request;
+    request.emitter = "rectangle";
+    request.params = {{"size", "1"}, {"distance", "2"}, {"tilt", "0"}};
+    request.theta_deg = 88.5f;  // grazing: the chart of the light's plane
+    request.samples = 100000;
+    request.seed = 3;
+    const Chi2Case grazing = make_chi2_case(request);
+    EXPECT_EQ(grazing.domain->name(), "plane of the light");
+    EXPECT_TRUE(run_chi2(grazing, request).accepted);
+    request.emitter = "zoo/area_pdf_area_measure";
+    EXPECT_FALSE(run_chi2(make_chi2_case(request), request).accepted);
+    request.params.emplace_back("alpha", "0.1");
+    EXPECT_THROW(make_chi2_case(request), InputError);
+    request.bsdf = "diffuse";
+    EXPECT_THROW(make_chi2_case(request), InputError);
+}

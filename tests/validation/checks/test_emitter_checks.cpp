@@ -38,10 +38,52 @@ TEST(EmitterChecks, ReferencePointsCoverTheIssuesCases) {
         return n;
     };
     EXPECT_EQ(names("sphere"), (std::vector<std::string>{"far", "close", "inside"}));
-    EXPECT_EQ(names("rectangle"), (std::vector<std::string>{"far", "close", "back"}));
-    EXPECT_EQ(names("mesh"), (std::vector<std::string>{"far", "close", "back"}));
+    EXPECT_EQ(names("rectangle"), (std::vector<std::string>{"far", "close", "grazing", "back"}));
+    EXPECT_EQ(names("disk"), (std::vector<std::string>{"far", "close", "grazing", "back"}));
+    EXPECT_EQ(names("mesh"), (std::vector<std::string>{"far", "close", "grazing", "back"}));
+    EXPECT_EQ(names("cube"), (std::vector<std::string>{"far", "close", "inside"}));
+    // Grazing is 1.5 degrees above the plane of the light, outside it, and
+    // the flat lights are binned there in their plane's chart.
+    const auto rectangle = make_emitter_setup("rectangle");
+    const ReferencePoint& grazing = rectangle->references[2];
+    EXPECT_NEAR(std::asin(grazing.p.z() / grazing.p.norm()), deg_to_rad(1.5f), 1e-4);
+    EXPECT_GT(std::max(std::abs(grazing.p.x()), std::abs(grazing.p.y())), 0.5f);
+    EXPECT_TRUE(grazing.plane_chart);
+    EXPECT_EQ(make_emitter_case(rectangle, grazing, 1).domain->name(), "plane of the light");
+    EXPECT_FALSE(rectangle->references[0].plane_chart);
+    EXPECT_TRUE(rectangle->references[3].behind);
+    EXPECT_FALSE(rectangle->references[0].behind);
     EXPECT_THROW(make_emitter_setup("spotlight"), InputError);
     EXPECT_THROW(make_emitter_setup("sphere", "area_pdf_area_measure"), InputError);
+}
+
+// The workbench's light: placed by size and tilt, seen from one point,
+// which is the setup's only reference; behind and the plane chart follow
+// where the point is.
+TEST(EmitterChecks, EmitterViewPlacesTheLightAndItsPoint) {
+    EmitterPlacement placement;
+    placement.size = 2;
+    placement.tilt_deg = 90;  // the rectangle's normal turns from +z to -y
+    const EmitterView view = make_emitter_view("rectangle", placement, 4, 90, 90);  // the point on +y
+    ASSERT_EQ(view.setup->references.size(), 1u);
+    EXPECT_NEAR(view.ref.p.y(), 4, 1e-5);
+    EXPECT_TRUE(view.ref.behind);
+    EXPECT_FALSE(view.ref.plane_chart);
+    ASSERT_TRUE(view.setup->plane);
+    EXPECT_NEAR(view.setup->plane->half_extent, 1, 1e-6);
+    EXPECT_EQ(view.setup->edges.size(), 4u);
+    // From behind every sample carries zero weight; consistency holds.
+    EXPECT_TRUE(check_emitter_consistency(*view.setup, 2000, 1).passed);
+    const auto d = sample_emitter_direction(*view.setup, view.ref.p, Point2f(0.3f, 0.6f));
+    ASSERT_TRUE(d);
+    EXPECT_TRUE((d->weight == 0).all());
+    const EmitterView front = make_emitter_view("rectangle", placement, 4, 90, 270);
+    EXPECT_FALSE(front.ref.behind);
+    EXPECT_GT(luminance(sample_emitter_direction(*front.setup, front.ref.p, Point2f(0.3f, 0.6f))->weight), 0);
+    EXPECT_TRUE(make_emitter_view("rectangle", {}, 4, 85, 0).ref.plane_chart);
+    EXPECT_EQ(make_emitter_view("zoo/area_pdf_area_measure", {}, 4, 30, 0).setup->label(), "zoo/area_pdf_area_measure");
+    EXPECT_THROW(make_emitter_view("zoo/nothing", {}, 4, 30, 0), InputError);
+    EXPECT_THROW(make_emitter_view("sphere", {}, 0, 30, 0), InputError);
 }
 
 // A sample hidden behind the near faces of a cube is absorbed, not counted

@@ -1,4 +1,5 @@
 #include "validation/stats/domain.h"
+#include "validation/stats/plane_domain.h"
 
 #include "renderer/core/pcg32.h"
 #include "validation/stats/integrate.h"
@@ -30,6 +31,12 @@ std::vector<NamedDomain> all_domains() {
         {"warped at -z", [] { return make_warped_sphere_domain(Vec3(0, 0, -1), 1e-3); }},
         {"upper hemisphere", [=] { return make_hemisphere_domain(oblique, 1e-3, true); }},
         {"grazing hemisphere", [] { return make_hemisphere_domain(Vec3(1, 0, 1e-5), 1e-2, true); }},
+        {"plane", [] {
+             return make_plane_domain(Vec3(2, -1, 0.05), Vec3(0.1, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Cartesian);
+         }},
+        {"plane from below, polar", [] {
+             return make_plane_domain(Vec3(0.2, 0.3, -0.8), Vec3(0, 0, 0), Vec3(0, 0.6, 0.8), Vec3(1, 0, 0), 0.5, PlaneChart::Polar);
+         }},
         {"split", [=] {
              return make_split_sphere_domain(make_hemisphere_domain(oblique, 1e-5, true), make_hemisphere_domain(below, 1e-2, false));
          }},
@@ -82,6 +89,10 @@ TEST(Domain, AnalyticJacobianMatchesNumericalDeterminant) {
 
 TEST(Domain, JacobianIntegratesToTheMeasure) {
     for (const auto& nd : all_domains()) {
+        // The plane charts reach infinity at the square's edges, where their
+        // Jacobian has integrable singularities that the cubature does not
+        // bound to 1e-6: see PlaneChartIntegratesToTheSolidAngleOfTheLight.
+        if (nd.label.rfind("plane", 0) == 0) continue;
         const auto d = nd.make();
         auto jacobian = [&](const Vec2& p) {
             const Chart c = d->chart(p);
@@ -155,4 +166,51 @@ TEST(Domain, HemisphereChartPutsTheCentreAtTheOriginAndTheHorizonOnTheLastRow) {
     EXPECT_NEAR(d->to_param(c)->y(), 0.0, 1e-12);
     EXPECT_NEAR(d->to_param(Vec3(0.6, 0.8, 0))->y(), 1.0, 1e-12);
     for (double x : {0.1, 0.5, 0.9}) EXPECT_NEAR(d->chart(Vec2(x, 1.0)).point.z(), 0.0, 1e-9);
+}
+
+// The chart of a light's plane puts the rectangle's sides (a, b = +-w) and
+// the disk's rim (rho = w) on parameter lines 1/4, 3/4 and 1/2, and leaves
+// out the directions away from the plane.
+TEST(Domain, PlaneChartPutsTheLightsOutlineOnCellBoundaries) {
+    const Vec3 eye(2, -1, 0.05);
+    const auto d = make_plane_domain(eye, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Cartesian);
+    const auto corner = d->to_param((Vec3(0.5, -0.5, 0) - eye).normalized());
+    ASSERT_TRUE(corner);
+    EXPECT_NEAR(corner->x(), 0.75, 1e-12);
+    EXPECT_NEAR(corner->y(), 0.25, 1e-12);
+    EXPECT_FALSE(d->to_param(Vec3(0, 0, 1)));
+    const auto polar = make_plane_domain(eye, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Polar);
+    const auto rim = polar->to_param((Vec3(0.3, 0.4, 0) - eye).normalized());
+    ASSERT_TRUE(rim);
+    EXPECT_NEAR(rim->y(), 0.5, 1e-12);
+    EXPECT_THROW(make_plane_domain(Vec3(1, 1, 0), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Polar),
+                 std::invalid_argument);
+}
+
+// Over the part of the parameter square that is the light (a rectangle,
+// a disk), the plane chart's Jacobian integrates to the light's solid angle:
+// a rectangle's from the point over one of its corners' sum of
+// atan(x y / (h sqrt(h^2 + x^2 + y^2))) terms, a disk's seen on its axis
+// 2 pi (1 - h / sqrt(h^2 + R^2)).
+TEST(Domain, PlaneChartIntegratesToTheSolidAngleOfTheLight) {
+    auto integral = [](const Domain& d, const Vec2& lo, const Vec2& hi) {
+        IntegrationOptions options;
+        options.max_evaluations = 1 << 20;
+        auto jacobian = [&](const Vec2& p) {
+            const Chart c = d.chart(p);
+            return c.valid ? c.jacobian : 0.0;
+        };
+        return integrate_adaptive(jacobian, lo, hi, [](double) { return 1e-9; }, options).value;
+    };
+    const Vec3 eye(0.7, -0.4, 0.3);
+    const double h = eye.z();
+    const auto rect = make_plane_domain(eye, Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Cartesian);
+    auto corner = [&](double x, double y) { return std::atan(x * y / (h * std::sqrt(h * h + x * x + y * y))); };
+    // The square [-0.5, 0.5]^2 relative to the eye's foot (0.7, -0.4).
+    const double x0 = -0.5 - 0.7, x1 = 0.5 - 0.7, y0 = -0.5 + 0.4, y1 = 0.5 + 0.4;
+    const double rectangle = corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0);
+    EXPECT_NEAR(integral(*rect, Vec2(0.25, 0.25), Vec2(0.75, 0.75)), rectangle, 1e-7 * rectangle);
+    const auto disk = make_plane_domain(Vec3(0, 0, -0.8), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), 0.5, PlaneChart::Polar);
+    const double cap = 2 * std::numbers::pi * (1 - 0.8 / std::sqrt(0.64 + 0.25));
+    EXPECT_NEAR(integral(*disk, Vec2(0, 0), Vec2(1, 0.5)), cap, 1e-7 * cap);
 }

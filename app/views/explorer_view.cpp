@@ -41,6 +41,7 @@ struct ExplorerSettings {
 struct ExplorerGeometry {
     std::vector<float> points;  // x y z value
     std::vector<float> lines;   // x y z r g b a, pairs
+    std::vector<float> outline; // an emitter's outline, like lines, drawn over the points
     SubjectDomain domain = SubjectDomain::Sphere;
     std::string description;
     uint64_t attempted = 0, valid = 0;
@@ -63,7 +64,7 @@ const Eigen::Vector4f IncidentColor(1.0f, 0.85f, 0.2f, 1.0f);
 const Eigen::Vector4f ReflectedColor(0.3f, 0.9f, 1.0f, 1.0f);
 const Eigen::Vector4f RefractedColor(1.0f, 0.4f, 0.9f, 1.0f);
 const Eigen::Vector4f GridColor(0.55f, 0.85f, 0.55f, 0.9f);
-const Eigen::Vector4f OutlineColor(1.0f, 0.85f, 0.2f, 0.95f);
+const Eigen::Vector4f OutlineColor(1.0f, 1.0f, 1.0f, 1.0f);  // white: not in the turbo colormap of the samples
 
 void add_sphere_wireframe(std::vector<float>& out) {
     const int segments = 96;
@@ -120,13 +121,18 @@ void add_guide(std::vector<float>& out, const Vector3f& direction, const Eigen::
     add_line(out, direction * 1.07f, direction * 1.3f, color);
 }
 
+// An emitter's outline as the reference point sees it: drawn without the
+// depth test, since it runs along the edge of the samples, which would
+// cover it (and it stays visible when the light is behind the sphere).
+void add_light_outline(std::vector<float>& out, const Subject& subject) {
+    for (const auto& [a, b] : subject.outline()) add_line(out, a, b, OutlineColor);
+}
+
 void add_direction_guides(std::vector<float>& out, const Subject& subject) {
-    if (const auto centre = subject.toward_light()) add_guide(out, *centre, ReflectedColor);
-    // An emitter: its outline as the reference point sees it, just off the
-    // sphere so that the samples inside it stay visible.
-    const auto outline = subject.outline();
-    for (const auto& [a, b] : outline) add_line(out, a * 1.004f, b * 1.004f, OutlineColor);
-    if (!outline.empty() || subject.toward_light()) return;
+    if (const auto centre = subject.toward_light()) {
+        add_guide(out, *centre, ReflectedColor);
+        return;
+    }
     add_guide(out, Vector3f(0, 0, 1), NormalColor);
     const auto wi = subject.incident();
     if (!wi) return;
@@ -242,6 +248,7 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     if (g.domain == SubjectDomain::Sphere) {
         if (settings.sphere_wireframe) add_sphere_wireframe(g.lines);
         if (settings.guides) add_direction_guides(g.lines, *subject);
+        if (settings.guides) add_light_outline(g.outline, *subject);
     } else {
         add_planar_outline(g.lines, g.domain);
     }
@@ -396,12 +403,14 @@ private:
             error_.clear();
             points_.upload(g->points, {3, 1});
             lines_.upload(g->lines, {3, 4});
+            outline_.upload(g->outline, {3, 4});
             ++upload_revision_;
             wb_.explorer_points = static_cast<std::size_t>(points_.vertex_count());
             if (!geometry_ || geometry_->domain != g->domain) reset_camera_ = true;
             geometry_ = std::move(*g);
             geometry_->points.clear();
             geometry_->lines.clear();
+            geometry_->outline.clear();
         } else if (!job_.running() && pending_) {
             pending_ = false;
             error_ = job_.last_error();
@@ -506,6 +515,7 @@ private:
         lines_.draw(GL_LINES);
         glDepthMask(GL_TRUE);
         glDisable(GL_DEPTH_TEST);
+        outline_.draw(GL_LINES);
         glDisable(GL_BLEND);
     }
 
@@ -576,7 +586,7 @@ private:
     bool pending_ = false, reset_camera_ = false;
     std::string error_;
     std::optional<ExplorerGeometry> geometry_;
-    VertexBuffer points_, lines_;
+    VertexBuffer points_, lines_, outline_;
     uint64_t upload_revision_ = 0;
     CanvasState drawn_;
     GLsizei points_drawn_ = 0;

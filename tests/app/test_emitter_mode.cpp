@@ -53,7 +53,7 @@ TEST(GuiEmitterMode, SweepFillsTheSizeByDistanceGrid) {
     EXPECT_GT(s.variance(grid), 200.0);
 }
 
-TEST(GuiEmitterMode, UnknownEmitterIsABadOption) {
+TEST(GuiEmitterMode, AnEmitterAndABSDFAtOnceIsABadOption) {
     const Screenshot s = take_screenshot("emitter_bad", "--view explorer --emitter sphere --bsdf diffuse");
     EXPECT_EQ(s.exit_code, 2) << s.output;
 }

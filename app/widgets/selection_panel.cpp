@@ -19,21 +19,27 @@ bool uses(const std::vector<std::string>& params, std::initializer_list<const ch
                        [&](const char* n) { return std::find(params.begin(), params.end(), n) != params.end(); });
 }
 
-// The emitter combo; zoo variants in orange, like the BSDFs'.
-bool draw_emitter_picker(Selection& s, std::vector<std::string>& params) {
+// A combo of names; "zoo/..." entries in orange, like the zoo BSDFs.
+bool draw_name_combo(const char* label, const std::vector<std::string>& names, std::string& name) {
     bool changed = false;
-    if (ImGui::BeginCombo("Emitter", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
-        for (const auto& n : checks::emitter_names()) {
+    if (ImGui::BeginCombo(label, name.c_str(), ImGuiComboFlags_HeightLarge)) {
+        for (const auto& n : names) {
             const bool zoo = n.rfind("zoo/", 0) == 0;
             if (zoo) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.62f, 0.45f, 1.0f));
-            if (ImGui::Selectable(n.c_str(), n == s.name)) {
-                s.name = n;
+            if (ImGui::Selectable(n.c_str(), n == name)) {
+                name = n;
                 changed = true;
             }
             if (zoo) ImGui::PopStyleColor();
         }
         ImGui::EndCombo();
     }
+    return changed;
+}
+
+// The emitter picker and what its sliders mean.
+bool draw_emitter_picker(Selection& s, std::vector<std::string>& params) {
+    const bool changed = draw_name_combo("Emitter", checks::emitter_names(), s.name);
     ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
     ImGui::TextWrapped("Sampled from the reference point: size and tilt place the light at the origin, distance and "
                        "θ/φ the point (θ from the untilted light's normal).");
@@ -80,18 +86,7 @@ bool draw_picker(Selection& s, std::vector<std::string>& params) {
                 ImGui::PopStyleColor();
             }
     } else {
-        if (ImGui::BeginCombo("Warp", s.name.c_str(), ImGuiComboFlags_HeightLarge)) {
-            for (const auto& n : warp_names()) {
-                const bool zoo = n.rfind("zoo/", 0) == 0;
-                if (zoo) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.62f, 0.45f, 1.0f));
-                if (ImGui::Selectable(n.c_str(), n == s.name)) {
-                    s.name = n;
-                    changed = true;
-                }
-                if (zoo) ImGui::PopStyleColor();
-            }
-            ImGui::EndCombo();
-        }
+        changed |= draw_name_combo("Warp", warp_names(), s.name);
         params = warp_parameters(s.name);
     }
     return changed;

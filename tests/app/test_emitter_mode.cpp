@@ -1,7 +1,7 @@
 // The emitter mode of the workbench: the explorer draws the directions an
 // emitter samples from the reference point, the histogram shows the engine's
-// chi2 test of them (green for a correct light, red for a zoo entry), and the
-// sweep fills its size x distance grid.
+// chi2 test of them (green for a correct light, red for a zoo entry); the
+// sweep's size x distance grid is in test_sweep_view.cpp.
 #include "gui_runner.h"
 
 #include <gtest/gtest.h>
@@ -41,16 +41,6 @@ TEST(GuiEmitterMode, HistogramOfACorrectSphereLightIsGreenAndOfTheAreaMeasureBug
     ASSERT_EQ(bad.exit_code, 0) << bad.output;
     EXPECT_FALSE(emitter_verdict(bad));
     EXPECT_TRUE(bad.regions.contains("histogram.banner")) << bad.regions.dump();
-}
-
-TEST(GuiEmitterMode, SweepFillsTheSizeByDistanceGrid) {
-    const Screenshot s = take_screenshot("emitter_sweep", "--view sweep --emitter sphere --theta 40 --samples 4096");
-    ASSERT_EQ(s.exit_code, 0) << s.output;
-    const Rect grid = s.region("sweep.grid");
-    ASSERT_GT(grid.width, 200) << s.regions.dump();
-    const auto c = s.mean_color(grid);
-    EXPECT_GT(std::max({c[0], c[1]}), c[2] + 40) << "cells look unfilled";
-    EXPECT_GT(s.variance(grid), 200.0);
 }
 
 TEST(GuiEmitterMode, AnEmitterAndABSDFAtOnceIsABadOption) {

@@ -176,7 +176,8 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
         s->radius = 0.5f * placement.size;
         // Far: the light is 1.4 degrees wide; close: one radius off the
         // surface; inside: area sampling of the whole sphere.
-        s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}}};
+        // Inside, every point of the light is seen from its back.
+        s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}, true}};
     } else if (kind == "rectangle" || kind == "mesh" || kind == "disk") {
         if (kind == "disk") s->shape = std::make_unique<Disk>(place * Transform::scale(Vector3f::Constant(0.5f)), false);
         else s->shape = make_mesh(kind, bug, place, s->edges);
@@ -197,7 +198,7 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
                          {"back", {0.2f, -0.3f, -0.8f}, true, kind == "disk"}};
     } else if (kind == "cube") {
         s->shape = make_mesh(kind, bug, place, s->edges);
-        s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}}};
+        s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}, true}};
     } else if (kind == "point") {
         s->centre = Point3f(0.1f, 0.2f, 0.3f);
         s->emitter = std::make_unique<PointEmitter>(s->centre, Radiance);
@@ -243,6 +244,13 @@ ReferencePoint reference_point(const EmitterSetup& setup, float distance, float 
         r.behind = height < 0;
         // Flat lights within 10 degrees of their plane: its chart.
         r.plane_chart = setup.kind != "mesh" && (setup.kind == "disk" || std::abs(height) < std::sin(deg_to_rad(10.0f)));
+    } else if (setup.accel && (setup.kind == "sphere" || setup.kind == "cube")) {
+        // Inside a closed light: a ray toward the centre meets the far wall
+        // from behind, and so does every direction.
+        const Vector3f to_centre = setup.centre - r.p;
+        const Vector3f d = to_centre.norm() > 0 ? Vector3f(to_centre.normalized()) : Vector3f(0, 0, 1);
+        const auto hit = found_query(setup, r.p, d);
+        r.behind = hit && hit->n.dot(d) > 0;
     }
     return r;
 }

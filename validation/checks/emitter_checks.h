@@ -22,8 +22,8 @@ namespace wb::checks {
 struct ReferencePoint {
     std::string name;  // "far", "close", "grazing", "inside", "back" (and "origin" for the environment)
     Point3f p{0, 0, 0};
-    // Behind a one-sided flat light (or every face of an open mesh): every
-    // sample must carry zero weight.
+    // Behind a one-sided flat light (or every face of an open mesh), or
+    // inside a closed one: every sample must carry zero weight.
     bool behind = false;
     // chi2 in the chart of the light's plane (EmitterSetup::plane) rather
     // than on the sphere centred on the light: a grazing view of a flat
@@ -81,7 +81,8 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
 
 // The point at `distance` from the light's centre in the direction of
 // elevation theta_deg (from +z, the untilted light's normal) and azimuth
-// phi_deg, named "view": behind when it is on the back of a flat light, and
+// phi_deg, named "view": behind when it is on the back of a flat light or
+// inside a sphere or cube light, and
 // binned in the light's plane chart when it sees a flat light within 10
 // degrees of its plane (where the centred chart does not resolve it).
 ReferencePoint reference_point(const EmitterSetup& setup, float distance, float theta_deg, float phi_deg);

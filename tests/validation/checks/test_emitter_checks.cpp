@@ -82,6 +82,11 @@ TEST(EmitterChecks, EmitterViewPlacesTheLightAndItsPoint) {
     EXPECT_GT(luminance(sample_emitter_direction(*front.setup, front.ref.p, Point2f(0.3f, 0.6f))->weight), 0);
     EXPECT_TRUE(make_emitter_view("rectangle", {}, 4, 85, 0).ref.plane_chart);
     EXPECT_EQ(make_emitter_view("zoo/area_pdf_area_measure", {}, 4, 30, 0).setup->label(), "zoo/area_pdf_area_measure");
+    // Inside a sphere or cube light its inner side is its back.
+    EXPECT_TRUE(make_emitter_view("sphere", {}, 0.3f, 30, 0).ref.behind);
+    EXPECT_FALSE(make_emitter_view("sphere", {}, 0.6f, 30, 0).ref.behind);
+    EXPECT_TRUE(make_emitter_view("cube", placement, 0.9f, 60, 20).ref.behind);
+    EXPECT_FALSE(make_emitter_view("cube", placement, 2.0f, 60, 20).ref.behind);
     EXPECT_THROW(make_emitter_view("zoo/nothing", {}, 4, 30, 0), InputError);
     EXPECT_THROW(make_emitter_view("sphere", {}, 0, 30, 0), InputError);
 }

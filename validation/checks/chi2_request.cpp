@@ -5,6 +5,8 @@
 #include "validation/checks/emitter_checks.h"
 #include "validation/checks/warp_checks.h"
 
+#include <fmt/format.h>
+
 #include <map>
 
 namespace wb::checks {
@@ -24,6 +26,9 @@ Chi2Case make_chi2_case(const Chi2Request& r) {
         throw InputError("give exactly one of --warp NAME, --bsdf TYPE or --emitter KIND");
     if (!r.emitter.empty()) {
         const EmitterView view = emitter_view(r);
+        if (view.setup->emitter->is_delta())
+            throw InputError(fmt::format("emitter {}: a delta light has no density to test by chi2 (its consistency "
+                                         "check tests it: weight x d^2 is its intensity from every point)", r.emitter));
         Chi2Case c = make_emitter_case(view.setup, view.ref, r.seed);
         if (r.resolution > 0) set_resolution(c, r.resolution);
         return c;

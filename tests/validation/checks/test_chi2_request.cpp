@@ -66,4 +66,8 @@ TEST(Chi2Request, EmittersAreTestedFromTheirReferencePoint) {
     EXPECT_THROW(make_chi2_case(request), InputError);
     request.bsdf = "diffuse";
     EXPECT_THROW(make_chi2_case(request), InputError);
+    request.bsdf.clear();
+    request.emitter = "point";
+    request.params = {};
+    EXPECT_THROW(make_chi2_case(request), InputError);
 }

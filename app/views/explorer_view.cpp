@@ -1,4 +1,4 @@
-// Explorer: the samples of a warp or BSDF as a 3D point cloud, the image of
+// Explorer: the samples of a warp, BSDF or emitter as a 3D point cloud, the image of
 // a grid of lines under the warp, or the BSDF's value as a lobe, with guides.
 #include "app/core/background_job.h"
 #include "app/core/isolated_job.h"
@@ -41,12 +41,14 @@ struct ExplorerSettings {
 struct ExplorerGeometry {
     std::vector<float> points;  // x y z value
     std::vector<float> lines;   // x y z r g b a, pairs
+    std::vector<float> outline; // an emitter's outline, like lines, drawn over the points
     SubjectDomain domain = SubjectDomain::Sphere;
     std::string description;
     uint64_t attempted = 0, valid = 0;
     float max_value = 0;  // largest weight or BSDF value shown
     bool has_incident = false;
     bool refracts = false;
+    bool emitter = false;  // guides: the light's outline and its centre, no normal
 };
 
 void add_line(std::vector<float>& out, const Vector3f& a, const Vector3f& b, const Eigen::Vector4f& color) {
@@ -62,6 +64,7 @@ const Eigen::Vector4f IncidentColor(1.0f, 0.85f, 0.2f, 1.0f);
 const Eigen::Vector4f ReflectedColor(0.3f, 0.9f, 1.0f, 1.0f);
 const Eigen::Vector4f RefractedColor(1.0f, 0.4f, 0.9f, 1.0f);
 const Eigen::Vector4f GridColor(0.55f, 0.85f, 0.55f, 0.9f);
+const Eigen::Vector4f OutlineColor(1.0f, 1.0f, 1.0f, 1.0f);  // white: not in the turbo colormap of the samples
 
 void add_sphere_wireframe(std::vector<float>& out) {
     const int segments = 96;
@@ -118,7 +121,18 @@ void add_guide(std::vector<float>& out, const Vector3f& direction, const Eigen::
     add_line(out, direction * 1.07f, direction * 1.3f, color);
 }
 
+// An emitter's outline as the reference point sees it: drawn without the
+// depth test, since it runs along the edge of the samples, which would
+// cover it (and it stays visible when the light is behind the sphere).
+void add_light_outline(std::vector<float>& out, const Subject& subject) {
+    for (const auto& [a, b] : subject.outline()) add_line(out, a, b, OutlineColor);
+}
+
 void add_direction_guides(std::vector<float>& out, const Subject& subject) {
+    if (const auto centre = subject.toward_light()) {
+        add_guide(out, *centre, ReflectedColor);
+        return;
+    }
     add_guide(out, Vector3f(0, 0, 1), NormalColor);
     const auto wi = subject.incident();
     if (!wi) return;
@@ -227,12 +241,14 @@ ExplorerGeometry build_geometry(const Selection& s, const ExplorerSettings& sett
     g.description = subject->description();
     g.has_incident = subject->incident().has_value();
     g.refracts = subject->eta() != 1.0f;
+    g.emitter = s.is_emitter();
     if (settings.mode == ExplorerMode::Samples) generate_samples(*subject, s, settings.color_by, g, control);
     if (settings.mode == ExplorerMode::WarpedGrid) generate_warped_grid(*subject, g.lines);
     if (settings.mode == ExplorerMode::BSDFValue && g.domain == SubjectDomain::Sphere) generate_value_lobe(*subject, g);
     if (g.domain == SubjectDomain::Sphere) {
         if (settings.sphere_wireframe) add_sphere_wireframe(g.lines);
         if (settings.guides) add_direction_guides(g.lines, *subject);
+        if (settings.guides) add_light_outline(g.outline, *subject);
     } else {
         add_planar_outline(g.lines, g.domain);
     }
@@ -263,6 +279,7 @@ ExplorerGeometry geometry_from_child(const Selection& s, const ExplorerSettings&
     g.max_value = j.at("max_value");
     g.has_incident = j.at("has_incident");
     g.refracts = j.at("refracts");
+    g.emitter = j.value("emitter", false);
     control.set_progress(1);
     return g;
 }
@@ -286,7 +303,7 @@ ExplorerGeometry geometry_for_view(const Selection& s, const ExplorerSettings& s
         return nlohmann::json{{"points", g.points.size()}, {"lines", g.lines.size()},
                               {"domain", static_cast<int>(g.domain)}, {"description", g.description},
                               {"attempted", g.attempted}, {"valid", g.valid}, {"max_value", g.max_value},
-                              {"has_incident", g.has_incident}, {"refracts", g.refracts}};
+                              {"has_incident", g.has_incident}, {"refracts", g.refracts}, {"emitter", g.emitter}};
     });
 
 // What the canvas was last drawn with.
@@ -386,12 +403,14 @@ private:
             error_.clear();
             points_.upload(g->points, {3, 1});
             lines_.upload(g->lines, {3, 4});
+            outline_.upload(g->outline, {3, 4});
             ++upload_revision_;
             wb_.explorer_points = static_cast<std::size_t>(points_.vertex_count());
             if (!geometry_ || geometry_->domain != g->domain) reset_camera_ = true;
             geometry_ = std::move(*g);
             geometry_->points.clear();
             geometry_->lines.clear();
+            geometry_->outline.clear();
         } else if (!job_.running() && pending_) {
             pending_ = false;
             error_ = job_.last_error();
@@ -496,6 +515,7 @@ private:
         lines_.draw(GL_LINES);
         glDepthMask(GL_TRUE);
         glDisable(GL_DEPTH_TEST);
+        outline_.draw(GL_LINES);
         glDisable(GL_BLEND);
     }
 
@@ -539,14 +559,19 @@ private:
             dl->AddText(ImVec2(origin.x + 34, y), IM_COL32(220, 220, 220, 255), text);
             y += 18;
         };
-        entry(NormalColor, "normal (+z)");
+        if (geometry_->emitter) {
+            entry(OutlineColor, "outline of the light");
+            entry(ReflectedColor, "toward the light's centre");
+        } else {
+            entry(NormalColor, "normal (+z)");
+        }
         if (geometry_->has_incident) {
             entry(IncidentColor, "wi (incident)");
             entry(ReflectedColor, "mirror reflection of wi");
             if (geometry_->refracts) entry(RefractedColor, "refraction of wi");
         }
         const Selection& sel = wb_.selection;
-        const bool sharp = sel.alpha < 0.01f && (sel.is_bsdf || sel.name.find("beckmann") != std::string::npos ||
+        const bool sharp = !sel.is_emitter() && sel.alpha < 0.01f && (sel.is_bsdf() || sel.name.find("beckmann") != std::string::npos ||
                                                  sel.name.find("ggx") != std::string::npos);
         if (sharp && settings_.mode == ExplorerMode::Samples)
             dl->AddText(ImVec2(origin.x + 10, y + 4), IM_COL32(255, 210, 120, 255),
@@ -561,7 +586,7 @@ private:
     bool pending_ = false, reset_camera_ = false;
     std::string error_;
     std::optional<ExplorerGeometry> geometry_;
-    VertexBuffer points_, lines_;
+    VertexBuffer points_, lines_, outline_;
     uint64_t upload_revision_ = 0;
     CanvasState drawn_;
     GLsizei points_drawn_ = 0;

@@ -11,6 +11,7 @@ endif()
 option(WARPBENCH_GUI "Build warpbench-gui (needs GLFW, OpenGL and Dear ImGui)" ON)
 option(WARPBENCH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(WARPBENCH_FUZZ "Build the libFuzzer targets in tests/fuzz (clang only; implies the sanitizers)" OFF)
+option(WARPBENCH_PYTHON "Build the Python module warpbench (python/; needs pybind11-dev and python3-dev)" ON)
 
 if(WARPBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -49,8 +50,19 @@ if(NOT DEFINED CMAKE_UNITY_BUILD)
   set(CMAKE_UNITY_BUILD ON)
 endif()
 
+if(WARPBENCH_PYTHON)
+  # The static libraries are linked into the extension module, a shared
+  # object. Without semantic interposition -fPIC code inlines and optimises
+  # calls within a library as -fPIE code does (no run-time cost).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_subdirectory(renderer)
 add_subdirectory(validation)
+if(WARPBENCH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(WARPBENCH_GUI)
   add_subdirectory(app)
 endif()

@@ -54,6 +54,11 @@ endif()
 # The plugin SDK: example plugins built out of tree, installed package, CLI on plugins.
 add_subdirectory(sdk)
 
+# The Python module's pytest files (they live beside the module, in python/tests).
+if(TARGET _warpbench)
+  add_subdirectory(${PROJECT_SOURCE_DIR}/python/tests ${CMAKE_CURRENT_BINARY_DIR}/python)
+endif()
+
 # The whole validation suite at its quick level (warps, BSDFs, bug zoo).
 add_test(NAME check_quick COMMAND warpbench check --quick --seed 1)
 

@@ -87,6 +87,18 @@ public:
     // Samples rec.wo given rec.wi; fills wo, eta, measure and lobe.
     virtual BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const = 0;
 
+    // Batched forms (default: loops over the single-query calls); a BSDF
+    // whose queries cost a call into another language overrides them.
+    virtual void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const {
+        for (size_t i = 0; i < n; ++i) out[i] = eval(recs[i]);
+    }
+    virtual void pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
+        for (size_t i = 0; i < n; ++i) out[i] = pdf(recs[i]);
+    }
+    virtual void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
+        for (size_t i = 0; i < n; ++i) out[i] = sample(recs[i], u_lobe[i], u[i]);
+    }
+
     // True when every lobe is a Dirac delta (mirror, smooth dielectric).
     virtual bool is_delta() const { return false; }
     // True when some lobe transmits (wo may be on the other side of wi).

@@ -41,6 +41,61 @@ BSDFSample draw(const BSDF& bsdf, BSDFQuery& rec, IndependentSampler& sampler) {
     return bsdf.sample(rec, u_lobe, u);
 }
 
+// Consistency and stability query in batches of this many samples: one
+// sample_n, pdf_n and eval_n call per batch (a BSDF written in Python gets
+// arrays, not one call per sample).
+constexpr uint64_t CheckBatchSize = 4096;
+
+// n samples at wi with the variates in draw()'s order, and pdf() and eval()
+// of every sampled query that `evaluate` selects (zero for the others);
+// with `swapped`, eval() of (wo, wi) too for the selected solid-angle ones.
+struct DrawnBatch {
+    std::vector<BSDFQuery> recs;
+    std::vector<BSDFSample> samples;
+    std::vector<float> pdfs;
+    std::vector<Color3f> evals, swapped_evals;
+};
+
+template <typename Select>
+DrawnBatch draw_batch(const BSDF& bsdf, const Vector3f& wi, size_t n, IndependentSampler& sampler, Select evaluate,
+                      bool swapped) {
+    DrawnBatch b;
+    std::vector<float> u_lobe(n);
+    std::vector<Point2f> u(n);
+    for (size_t i = 0; i < n; ++i) {
+        u_lobe[i] = sampler.next_1d();
+        u[i] = sampler.next_2d();
+    }
+    b.recs.assign(n, BSDFQuery(wi));
+    b.samples.resize(n);
+    bsdf.sample_n(n, b.recs.data(), u_lobe.data(), u.data(), b.samples.data());
+    std::vector<size_t> selected, solid;
+    std::vector<BSDFQuery> queries, reversed;
+    for (size_t i = 0; i < n; ++i) {
+        if (!evaluate(b.recs[i], b.samples[i])) continue;
+        selected.push_back(i);
+        queries.push_back(b.recs[i]);
+        if (swapped && b.recs[i].measure == Measure::SolidAngle) {
+            solid.push_back(i);
+            reversed.emplace_back(b.recs[i].wo, wi);
+        }
+    }
+    std::vector<float> pdfs(selected.size());
+    std::vector<Color3f> evals(selected.size()), reversed_evals(solid.size());
+    bsdf.pdf_n(queries.size(), queries.data(), pdfs.data());
+    bsdf.eval_n(queries.size(), queries.data(), evals.data());
+    bsdf.eval_n(reversed.size(), reversed.data(), reversed_evals.data());
+    b.pdfs.assign(n, 0.0f);
+    b.evals.assign(n, Color3f::Zero());
+    b.swapped_evals.assign(n, Color3f::Zero());
+    for (size_t k = 0; k < selected.size(); ++k) {
+        b.pdfs[selected[k]] = pdfs[k];
+        b.evals[selected[k]] = evals[k];
+    }
+    for (size_t k = 0; k < solid.size(); ++k) b.swapped_evals[solid[k]] = reversed_evals[k];
+    return b;
+}
+
 // Mirror direction of wi about the normal, and the refracted one (Snell's
 // law, local frame), if any.
 Vector3f reflected(const Vector3f& wi) { return {-wi.x(), -wi.y(), wi.z()}; }
@@ -144,69 +199,78 @@ CheckOutcome check_consistency(const BsdfSetup& setup, const Vector3f& wi, uint6
     sampler.start_stream(0);
     std::array<stats::OnlineMoments, 3> albedo;
     double worst = 0;
-    for (uint64_t i = 0; i < samples && out.passed; ++i) {
-        BSDFQuery rec(wi);
-        const BSDFSample s = draw(bsdf, rec, sampler);
-        if (!(s.pdf > 0)) {
-            if (!(s.weight == 0).all()) fail(fmt::format("sample {}: weight {} with pdf {}", i, s.weight.maxCoeff(), s.pdf));
-            for (auto& a : albedo) a.add(0);
-            continue;
-        }
-        if (!s.weight.allFinite() || (s.weight < 0).any()) {
-            fail(fmt::format("sample {}: weight ({}, {}, {})", i, s.weight.x(), s.weight.y(), s.weight.z()));
-            break;
-        }
-        // Undo the radiance scaling 1 / eta^2 of refraction for the furnace.
-        const float unscale = is_transmission(wi, rec.wo) ? sqr(rec.eta) : 1.0f;
-        for (int ch = 0; ch < 3; ++ch) albedo[ch].add(double(s.weight[ch]) * unscale);
-        const float pdf = bsdf.pdf(rec);
-        const double pdf_error = relative_difference(pdf, s.pdf);
-        worst = std::max(worst, pdf_error);
-        const double tolerance = consistency_tolerance(wi, rec.wo);
-        if (pdf_error > tolerance) {
-            fail(fmt::format("sample {}: sample() says pdf {:.7g}, pdf() says {:.7g}", i, s.pdf, pdf));
-            break;
-        }
-        const Color3f f = bsdf.eval(rec);
-        if (!f.allFinite() || (f < 0).any()) {
-            fail(fmt::format("sample {}: eval ({}, {}, {})", i, f.x(), f.y(), f.z()));
-            break;
-        }
-        // Delta lobes follow pbrt's convention f = F / |cos theta_o| (times
-        // the Dirac delta), so the same identity holds for them.
-        const float cosine = std::abs(rec.wo.z());
-        for (int ch = 0; ch < 3; ++ch) {
-            const double expected = double(f[ch]) * cosine / s.pdf;
-            const double e = relative_difference(s.weight[ch], expected);
-            worst = std::max(worst, e);
-            if (e > tolerance) {
-                fail(fmt::format("sample {}: weight {:.7g} but eval*|cos|/pdf = {:.7g}", i, s.weight[ch], expected));
+    // What sample() says is checked against pdf() and eval() where it produced something valid.
+    auto evaluate = [](const BSDFQuery&, const BSDFSample& s) {
+        return s.pdf > 0 && s.weight.allFinite() && !(s.weight < 0).any();
+    };
+    for (uint64_t first = 0; first < samples && out.passed; first += CheckBatchSize) {
+        const size_t count = size_t(std::min(CheckBatchSize, samples - first));
+        const DrawnBatch batch = draw_batch(bsdf, wi, count, sampler, evaluate, true);
+        for (size_t j = 0; j < count && out.passed; ++j) {
+            const uint64_t i = first + j;
+            const BSDFQuery& rec = batch.recs[j];
+            const BSDFSample& s = batch.samples[j];
+            if (!(s.pdf > 0)) {
+                if (!(s.weight == 0).all()) fail(fmt::format("sample {}: weight {} with pdf {}", i, s.weight.maxCoeff(), s.pdf));
+                for (auto& a : albedo) a.add(0);
+                continue;
+            }
+            if (!s.weight.allFinite() || (s.weight < 0).any()) {
+                fail(fmt::format("sample {}: weight ({}, {}, {})", i, s.weight.x(), s.weight.y(), s.weight.z()));
                 break;
             }
-        }
-        // Reciprocity at the sampled pair: f(wi, wo) = f(wo, wi) for
-        // reflection; f(wi, wo) / eta_i^2 = f(wo, wi) / eta_o^2 for
-        // refraction with radiance scaling.
-        if (rec.measure == Measure::SolidAngle) {
-            const BSDFQuery swapped(rec.wo, wi);
-            const Color3f g = bsdf.eval(swapped);
-            const double scale = is_transmission(wi, rec.wo) ? sqr(ior_of_side(setup, rec.wo) / ior_of_side(setup, wi)) : 1.0;
-            const double lhs = f.maxCoeff(), rhs = g.maxCoeff() / scale;
-            // Looser than the weight identity: the two evaluations compute h
-            // and F from different float inputs. Since the half vector and
-            // 1 - F are computed without cancellation (renderer/bsdfs/
-            // half_vector.h, fresnel.h) the worst measured difference is 3.3e-4
-            // (rough dielectrics, 50 000 samples per alpha x theta, 89 deg
-            // included); the grazing allowance and the absolute comparison in
-            // weight units (f |cos theta_o| / pdf, floor 1e-3) are margins
-            // kept from before that fix (when 1 - F was 20 % off at the
-            // critical angle), not needed by any correct BSDF.
-            auto grazing = [](float c) { return 2e-4 / std::max(std::abs(double(c)), 1e-6); };
-            const double reciprocity_tolerance = 1e-3 + grazing(wi.z()) + grazing(rec.wo.z());
-            const double to_weight = std::abs(rec.wo.z()) / s.pdf;
-            if (relative_difference(lhs, rhs) > reciprocity_tolerance && std::abs(lhs - rhs) * to_weight > 1e-3) {
-                fail(fmt::format("reciprocity: f(wi, wo) = {:.7g} but f(wo, wi) scaled = {:.7g}", lhs, rhs));
+            // Undo the radiance scaling 1 / eta^2 of refraction for the furnace.
+            const float unscale = is_transmission(wi, rec.wo) ? sqr(rec.eta) : 1.0f;
+            for (int ch = 0; ch < 3; ++ch) albedo[ch].add(double(s.weight[ch]) * unscale);
+            const float pdf = batch.pdfs[j];
+            const double pdf_error = relative_difference(pdf, s.pdf);
+            worst = std::max(worst, pdf_error);
+            const double tolerance = consistency_tolerance(wi, rec.wo);
+            if (pdf_error > tolerance) {
+                fail(fmt::format("sample {}: sample() says pdf {:.7g}, pdf() says {:.7g}", i, s.pdf, pdf));
                 break;
+            }
+            const Color3f f = batch.evals[j];
+            if (!f.allFinite() || (f < 0).any()) {
+                fail(fmt::format("sample {}: eval ({}, {}, {})", i, f.x(), f.y(), f.z()));
+                break;
+            }
+            // Delta lobes follow pbrt's convention f = F / |cos theta_o| (times
+            // the Dirac delta), so the same identity holds for them.
+            const float cosine = std::abs(rec.wo.z());
+            for (int ch = 0; ch < 3; ++ch) {
+                const double expected = double(f[ch]) * cosine / s.pdf;
+                const double e = relative_difference(s.weight[ch], expected);
+                worst = std::max(worst, e);
+                if (e > tolerance) {
+                    fail(fmt::format("sample {}: weight {:.7g} but eval*|cos|/pdf = {:.7g}", i, s.weight[ch], expected));
+                    break;
+                }
+            }
+            if (!out.passed) break;
+            // Reciprocity at the sampled pair: f(wi, wo) = f(wo, wi) for
+            // reflection; f(wi, wo) / eta_i^2 = f(wo, wi) / eta_o^2 for
+            // refraction with radiance scaling.
+            if (rec.measure == Measure::SolidAngle) {
+                const Color3f g = batch.swapped_evals[j];
+                const double scale = is_transmission(wi, rec.wo) ? sqr(ior_of_side(setup, rec.wo) / ior_of_side(setup, wi)) : 1.0;
+                const double lhs = f.maxCoeff(), rhs = g.maxCoeff() / scale;
+                // Looser than the weight identity: the two evaluations compute h
+                // and F from different float inputs. Since the half vector and
+                // 1 - F are computed without cancellation (renderer/bsdfs/
+                // half_vector.h, fresnel.h) the worst measured difference is 3.3e-4
+                // (rough dielectrics, 50 000 samples per alpha x theta, 89 deg
+                // included); the grazing allowance and the absolute comparison in
+                // weight units (f |cos theta_o| / pdf, floor 1e-3) are margins
+                // kept from before that fix (when 1 - F was 20 % off at the
+                // critical angle), not needed by any correct BSDF.
+                auto grazing = [](float c) { return 2e-4 / std::max(std::abs(double(c)), 1e-6); };
+                const double reciprocity_tolerance = 1e-3 + grazing(wi.z()) + grazing(rec.wo.z());
+                const double to_weight = std::abs(rec.wo.z()) / s.pdf;
+                if (relative_difference(lhs, rhs) > reciprocity_tolerance && std::abs(lhs - rhs) * to_weight > 1e-3) {
+                    fail(fmt::format("reciprocity: f(wi, wo) = {:.7g} but f(wo, wi) scaled = {:.7g}", lhs, rhs));
+                    break;
+                }
             }
         }
     }
@@ -233,25 +297,33 @@ CheckOutcome check_stability(const BsdfSetup& setup, const Vector3f& wi, uint64_
     const double absurd_pdf = AbsurdWeight * std::max(1.0, 1.0 / (width * width));
     uint64_t bad = 0;
     auto bad_value = [](float v, double limit) { return !std::isfinite(v) || v < 0 || v > limit; };
-    for (uint64_t i = 0; i < samples; ++i) {
-        BSDFQuery rec(wi);
-        const BSDFSample s = draw(bsdf, rec, sampler);
-        std::string what;
-        if (bad_value(s.pdf, absurd_pdf)) what = fmt::format("pdf {}", s.pdf);
-        else if (bad_value(s.weight.maxCoeff(), AbsurdWeight) || bad_value(s.weight.minCoeff(), AbsurdWeight))
-            what = fmt::format("weight ({}, {}, {})", s.weight.x(), s.weight.y(), s.weight.z());
-        else if (s.pdf > 0 && !rec.wo.allFinite()) what = "wo is not finite";
-        else if (s.pdf > 0 && !(std::abs(rec.wo.norm() - 1.0f) <= 1e-3f))
-            what = fmt::format("wo is not a unit vector (length {})", rec.wo.norm());
-        else if (s.pdf > 0 && rec.measure == Measure::SolidAngle) {
-            const float p = bsdf.pdf(rec);
-            const Color3f f = bsdf.eval(rec);
-            if (bad_value(p, absurd_pdf)) what = fmt::format("pdf() {}", p);
-            else if (!f.allFinite() || (f < 0).any()) what = fmt::format("eval ({}, {}, {})", f.x(), f.y(), f.z());
-        }
-        if (!what.empty()) {
-            if (bad == 0) out.reason = fmt::format("sample {}: {}", i, what);
-            ++bad;
+    auto evaluate = [](const BSDFQuery& rec, const BSDFSample& s) {
+        return s.pdf > 0 && rec.measure == Measure::SolidAngle && rec.wo.allFinite();
+    };
+    for (uint64_t first = 0; first < samples; first += CheckBatchSize) {
+        const size_t count = size_t(std::min(CheckBatchSize, samples - first));
+        const DrawnBatch batch = draw_batch(bsdf, wi, count, sampler, evaluate, false);
+        for (size_t j = 0; j < count; ++j) {
+            const uint64_t i = first + j;
+            const BSDFQuery& rec = batch.recs[j];
+            const BSDFSample& s = batch.samples[j];
+            std::string what;
+            if (bad_value(s.pdf, absurd_pdf)) what = fmt::format("pdf {}", s.pdf);
+            else if (bad_value(s.weight.maxCoeff(), AbsurdWeight) || bad_value(s.weight.minCoeff(), AbsurdWeight))
+                what = fmt::format("weight ({}, {}, {})", s.weight.x(), s.weight.y(), s.weight.z());
+            else if (s.pdf > 0 && !rec.wo.allFinite()) what = "wo is not finite";
+            else if (s.pdf > 0 && !(std::abs(rec.wo.norm() - 1.0f) <= 1e-3f))
+                what = fmt::format("wo is not a unit vector (length {})", rec.wo.norm());
+            else if (s.pdf > 0 && rec.measure == Measure::SolidAngle) {
+                const float p = batch.pdfs[j];
+                const Color3f f = batch.evals[j];
+                if (bad_value(p, absurd_pdf)) what = fmt::format("pdf() {}", p);
+                else if (!f.allFinite() || (f < 0).any()) what = fmt::format("eval ({}, {}, {})", f.x(), f.y(), f.z());
+            }
+            if (!what.empty()) {
+                if (bad == 0) out.reason = fmt::format("sample {}: {}", i, what);
+                ++bad;
+            }
         }
     }
     out.statistic = double(bad);

@@ -3,6 +3,7 @@
 #include "renderer/bsdfs/catalog.h"
 #include "renderer/plugins/plugin_registry.h"
 #include "validation/checks/bsdf_checks.h"
+#include "validation/checks/bsdf_tasks.h"
 #include "validation/checks/warp_checks.h"
 #include "validation/stats/special_functions.h"
 
@@ -51,56 +52,21 @@ CheckRecord plugin_failed_record(const std::string& name, const std::string& kin
     return r;
 }
 
-CheckRecord plugin_outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o) {
-    CheckRecord r = plugin_failed_record(name, kind, o.reason);
-    r.passed = o.passed;
-    r.statistic = o.statistic;
-    r.samples = o.samples;
-    return r;
-}
-
 CheckRecord run_chi2_case(const std::string& name, const Chi2Case& c, const SuiteOptions& options, uint64_t seed,
                           double significance) {
-    stats::Chi2Config config;
-    config.samples = suite_budget(options.level).chi2_samples;
-    config.res_x = c.res_x;
-    config.res_y = c.res_y;
-    config.seed = seed;
-    config.significance = significance;
-    return chi2_record(name, stats::chi2_test(c.sample, c.pdf, *c.domain, config));
+    return run_chi2_record(name, c, suite_budget(options.level).chi2_samples, seed, significance);
 }
 
 void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, int index, const SuiteOptions& options) {
     const wb_bsdf_type& type = lib.table().bsdfs[index];
     const std::string name = type.name;
     const bool transmissive = (type.flags & WB_BSDF_TRANSMISSIVE) != 0, dirac = (type.flags & WB_BSDF_DIRAC) != 0;
-    const SuiteBudget budget = suite_budget(options.level);
-    for (const Setting& s : declared_sweep(lib.bsdf_params(index), options.level)) {
-        for (float theta : chi2_thetas(transmissive)) {
-            const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
-            if (!dirac)
-                tasks.push_back({name, "bsdf " + config, true, [=](uint64_t seed, double significance) {
-                                     const Chi2Case c = make_bsdf_case(make_bsdf_setup(name, as_params(s)),
-                                                                       incident_direction(theta), seed);
-                                     return run_chi2_case("bsdf " + config, c, options, seed, significance);
-                                 }});
-            tasks.push_back({name, "consistency " + config, false, [=](uint64_t seed, double) {
-                                 return plugin_outcome_record("consistency " + config, "consistency",
-                                                       check_consistency(make_bsdf_setup(name, as_params(s)),
-                                                                         incident_direction(theta),
-                                                                         budget.consistency_samples, seed));
-                             }});
-        }
-        for (float theta : stability_thetas(transmissive)) {
-            const std::string config = fmt::format("{}{} theta={:g}", name, setting_label(s), theta);
-            tasks.push_back({name, "stability " + config, false, [=](uint64_t seed, double) {
-                                 return plugin_outcome_record("stability " + config, "stability",
-                                                       check_stability(make_bsdf_setup(name, as_params(s)),
-                                                                       incident_direction(theta),
-                                                                       budget.stability_samples, seed));
-                             }});
-        }
-    }
+    BsdfTaskOptions task_options;
+    task_options.budget = suite_budget(options.level);
+    for (const Setting& s : declared_sweep(lib.bsdf_params(index), options.level))
+        for (BsdfTask& t : bsdf_tasks(name + setting_label(s), [=] { return make_bsdf_setup(name, as_params(s)); },
+                                      transmissive, dirac, task_options))
+            tasks.push_back({name, std::move(t.name), t.statistical, std::move(t.run)});
 }
 
 void add_warp_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, int index, const SuiteOptions& options) {

@@ -20,7 +20,6 @@ struct WarpArgs {
     float alpha = 0.3f;
     float cos_theta_max = 0.5f;
     Vector3f wi{0, 0, 1};
-    uint64_t seed = 0;
 };
 
 using PlanarWarp = std::function<Point2f(const Point2f&)>;
@@ -28,43 +27,38 @@ using PlanarPdf = std::function<float(const Point2f&)>;
 using SphericalWarp = std::function<Vector3f(const Point2f&)>;
 using SphericalPdf = std::function<float(const Vector3f&)>;
 
-Chi2Case planar_case(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats::Domain> domain) {
-    Chi2Case c;
-    c.sample = [warp](IndependentSampler& s) {
-        const Point2f p = warp(s.next_2d());
-        return Sample{Vec3(p.x(), p.y(), 0.0)};
+WarpFunctions planar_warp(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats::Domain> domain) {
+    WarpFunctions w;
+    w.sample = [warp](const Point2f& u) {
+        const Point2f p = warp(u);
+        return Vec3(p.x(), p.y(), 0.0);
     };
-    c.pdf = [pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); };
-    c.domain = std::move(domain);
-    set_resolution(c, 20);
-    return c;
+    w.pdf = [pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); };
+    w.domain = std::move(domain);
+    return w;
 }
 
-Chi2Case spherical_case(SphericalWarp warp, SphericalPdf pdf) {
-    Chi2Case c;
-    c.sample = [warp](IndependentSampler& s) { return Sample{warp(s.next_2d()).cast<double>()}; };
-    c.pdf = [pdf](const Vec3& d) { return double(pdf(d.cast<float>())); };
-    c.domain = stats::make_sphere_domain();
-    set_resolution(c, 20);
-    return c;
+WarpFunctions spherical_warp(SphericalWarp warp, SphericalPdf pdf) {
+    WarpFunctions w;
+    w.sample = [warp](const Point2f& u) { return Vec3(warp(u).cast<double>()); };
+    w.pdf = [pdf](const Vec3& d) { return double(pdf(d.cast<float>())); };
+    w.domain = stats::make_sphere_domain();
+    return w;
 }
 
 // Microfacet normals concentrate around +z: sharp ones are binned in the
 // lobe domain centred there. So are visible normals of any roughness: their
 // support is cut by the great circle wi.m = 0, which for grazing wi passes
 // next to the pole, where (phi, cos theta) cells degenerate into slivers.
-Chi2Case microfacet_case(SphericalWarp warp, SphericalPdf pdf, const WarpArgs& a, bool visible = false) {
-    Chi2Case c = spherical_case(std::move(warp), std::move(pdf));
-    if (a.alpha < SharpLobeAlpha || visible) {
-        c.domain = make_lobe_domain(c.sample, Vec3(0, 0, 1), Vec3(0, 0, -1), a.seed);
-        set_resolution(c, 40);
-    }
-    return c;
+WarpFunctions microfacet_case(SphericalWarp warp, SphericalPdf pdf, const WarpArgs& a, bool visible = false) {
+    WarpFunctions w = spherical_warp(std::move(warp), std::move(pdf));
+    w.lobe_at_pole = a.alpha < SharpLobeAlpha || visible;
+    return w;
 }
 
 struct WarpDefinition {
     std::string name;
-    std::function<Chi2Case(const WarpArgs&)> make;
+    std::function<WarpFunctions(const WarpArgs&)> make;
     bool uses_alpha = false, uses_cap = false, uses_wi = false;
 };
 
@@ -95,33 +89,33 @@ const std::vector<WarpDefinition>& definitions() {
     using namespace wb::warp;
     static const std::vector<WarpDefinition> defs = {
         {"square", [](const WarpArgs&) {
-             return planar_case(square_to_uniform_square, square_to_uniform_square_pdf, stats::make_square_domain());
+             return planar_warp(square_to_uniform_square, square_to_uniform_square_pdf, stats::make_square_domain());
          }},
         {"tent", [](const WarpArgs&) {
-             return planar_case(square_to_tent, square_to_tent_pdf, stats::make_symmetric_square_domain());
+             return planar_warp(square_to_tent, square_to_tent_pdf, stats::make_symmetric_square_domain());
          }},
         {"uniform_disk", [](const WarpArgs&) {
-             return planar_case(square_to_uniform_disk, square_to_uniform_disk_pdf, stats::make_disk_domain());
+             return planar_warp(square_to_uniform_disk, square_to_uniform_disk_pdf, stats::make_disk_domain());
          }},
         {"concentric_disk", [](const WarpArgs&) {
-             return planar_case(square_to_concentric_disk, square_to_concentric_disk_pdf, stats::make_disk_domain());
+             return planar_warp(square_to_concentric_disk, square_to_concentric_disk_pdf, stats::make_disk_domain());
          }},
         {"uniform_triangle", [](const WarpArgs&) {
-             return planar_case(square_to_uniform_triangle, square_to_uniform_triangle_pdf, stats::make_square_domain());
+             return planar_warp(square_to_uniform_triangle, square_to_uniform_triangle_pdf, stats::make_square_domain());
          }},
         {"uniform_sphere", [](const WarpArgs&) {
-             return spherical_case(square_to_uniform_sphere, square_to_uniform_sphere_pdf);
+             return spherical_warp(square_to_uniform_sphere, square_to_uniform_sphere_pdf);
          }},
         {"uniform_hemisphere", [](const WarpArgs&) {
-             return spherical_case(square_to_uniform_hemisphere, square_to_uniform_hemisphere_pdf);
+             return spherical_warp(square_to_uniform_hemisphere, square_to_uniform_hemisphere_pdf);
          }},
         {"cosine_hemisphere", [](const WarpArgs&) {
-             return spherical_case(square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf);
+             return spherical_warp(square_to_cosine_hemisphere, square_to_cosine_hemisphere_pdf);
          }},
         {"uniform_spherical_cap",
          [](const WarpArgs& a) {
              const float m = a.cos_theta_max;
-             return spherical_case([m](const Point2f& u) { return square_to_uniform_spherical_cap(u, m); },
+             return spherical_warp([m](const Point2f& u) { return square_to_uniform_spherical_cap(u, m); },
                                    [m](const Vector3f& v) { return square_to_uniform_spherical_cap_pdf(v, m); });
          },
          false, true},
@@ -131,16 +125,16 @@ const std::vector<WarpDefinition>& definitions() {
         visible_warp("ggx_visible", square_to_ggx_visible, square_to_ggx_visible_pdf),
         // The zoo (renderer/warps/zoo): each must be rejected.
         {"zoo/cosine_hemisphere_uniform_pdf", [](const WarpArgs&) {
-             return spherical_case(zoo::cosine_hemisphere_uniform_pdf, zoo::cosine_hemisphere_uniform_pdf_pdf);
+             return spherical_warp(zoo::cosine_hemisphere_uniform_pdf, zoo::cosine_hemisphere_uniform_pdf_pdf);
          }},
         microfacet_warp("zoo/beckmann_pdf_missing_cos", zoo::beckmann_pdf_missing_cos, zoo::beckmann_pdf_missing_cos_pdf),
         {"zoo/uniform_disk_linear_radius", [](const WarpArgs&) {
-             return planar_case(zoo::uniform_disk_linear_radius, zoo::uniform_disk_linear_radius_pdf, stats::make_disk_domain());
+             return planar_warp(zoo::uniform_disk_linear_radius, zoo::uniform_disk_linear_radius_pdf, stats::make_disk_domain());
          }},
         {"zoo/spherical_cap_disk_normalisation",
          [](const WarpArgs& a) {
              const float m = a.cos_theta_max;
-             return spherical_case([m](const Point2f& u) { return zoo::spherical_cap_disk_normalisation(u, m); },
+             return spherical_warp([m](const Point2f& u) { return zoo::spherical_cap_disk_normalisation(u, m); },
                                    [m](const Vector3f& v) { return zoo::spherical_cap_disk_normalisation_pdf(v, m); });
          },
          false, true},
@@ -153,7 +147,7 @@ std::string format_param(float v) { return fmt::format("{:g}", v); }
 // A plugin's warp (renderer/warps/plugin_warp.h), binned on the domain it
 // declares; hemispheres on the whole sphere, so that a sample below the
 // horizon lands in a cell that expects nothing and fails the test.
-Chi2Case plugin_warp_case(const PluginWarpRef& ref, ParamList& params) {
+WarpFunctions plugin_warp(const PluginWarpRef& ref, ParamList& params) {
     Properties props({"<parameters>", 0});
     for (const auto& [key, text] : params.values()) props.set(key, parse_param_value(text));
     auto warp = std::make_shared<const PluginWarp>(ref.lib, ref.index, props);
@@ -162,7 +156,7 @@ Chi2Case plugin_warp_case(const PluginWarpRef& ref, ParamList& params) {
                                      warp->name(), ref.lib->path()));
     params.values().clear();
     auto planar = [&](std::unique_ptr<stats::Domain> domain) {
-        return planar_case([warp](const Point2f& u) { return Point2f(warp->sample(u).head<2>()); },
+        return planar_warp([warp](const Point2f& u) { return Point2f(warp->sample(u).head<2>()); },
                            [warp](const Point2f& p) { return warp->pdf(Vector3f(p.x(), p.y(), 0)); }, std::move(domain));
     };
     switch (warp->domain()) {
@@ -170,7 +164,7 @@ Chi2Case plugin_warp_case(const PluginWarpRef& ref, ParamList& params) {
         case WB_DOMAIN_SYMMETRIC_SQUARE: return planar(stats::make_symmetric_square_domain());
         case WB_DOMAIN_DISK: return planar(stats::make_disk_domain());
         default:
-            return spherical_case([warp](const Point2f& u) { return warp->sample(u); },
+            return spherical_warp([warp](const Point2f& u) { return warp->sample(u); },
                                   [warp](const Vector3f& d) { return warp->pdf(d); });
     }
 }
@@ -183,7 +177,7 @@ std::vector<std::string> warp_names() {
     return names;
 }
 
-Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_deg, float phi_deg, uint64_t seed) {
+WarpFunctions make_warp(const std::string& name, ParamList params, float theta_deg, float phi_deg) {
     const WarpDefinition* def = nullptr;
     for (const auto& d : definitions())
         if (d.name == name) def = &d;
@@ -191,9 +185,9 @@ Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_d
         if (const auto plugin = find_plugin_warp(name)) {
             std::string label = "warp " + name;
             for (const auto& [key, text] : params.values()) label += fmt::format(" {}={}", key, text);
-            Chi2Case c = plugin_warp_case(*plugin, params);
-            c.name = label;
-            return c;
+            WarpFunctions w = plugin_warp(*plugin, params);
+            w.label = label;
+            return w;
         }
         std::string known;
         for (const auto& n : warp_names()) known += (known.empty() ? "" : ", ") + n;
@@ -202,7 +196,6 @@ Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_d
         throw InputError(fmt::format("unknown warp '{}': expected one of {}", name, known));
     }
     WarpArgs a;
-    a.seed = seed;
     std::string label = name;
     if (def->uses_alpha) {
         a.alpha = params.take_float("alpha", a.alpha);
@@ -219,9 +212,27 @@ Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_d
         label += fmt::format(" theta={:g}", theta_deg);
     }
     params.require_all_used("warp " + name);
-    Chi2Case c = def->make(a);
-    c.name = "warp " + label;
+    WarpFunctions w = def->make(a);
+    w.label = "warp " + label;
+    return w;
+}
+
+Chi2Case make_warp_case(const WarpFunctions& w, uint64_t seed) {
+    Chi2Case c;
+    c.name = w.label;
+    c.sample = [warp = w.sample](IndependentSampler& s) { return Sample{warp(s.next_2d())}; };
+    c.pdf = w.pdf;
+    c.domain = w.domain;
+    set_resolution(c, 20);
+    if (w.lobe_at_pole) {
+        c.domain = make_lobe_domain(c.sample, Vec3(0, 0, 1), Vec3(0, 0, -1), seed);
+        set_resolution(c, 40);
+    }
     return c;
+}
+
+Chi2Case make_warp_case(const std::string& name, ParamList params, float theta_deg, float phi_deg, uint64_t seed) {
+    return make_warp_case(make_warp(name, std::move(params), theta_deg, phi_deg), seed);
 }
 
 std::vector<WarpConfiguration> warp_suite() {

@@ -3,6 +3,8 @@
 
 #include "validation/checks/chi2_case.h"
 
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,25 @@ namespace wb::checks {
 
 // Every warp name `make_warp_case` knows.
 std::vector<std::string> warp_names();
+
+// A warp on its own: the point it maps a variate u to, its density there
+// (area or solid angle), and the domain its chi2 test bins on. What the
+// chi2 case is built from, and what the Python module's warp() calls.
+struct WarpFunctions {
+    std::string label;  // "warp NAME alpha=..."
+    std::function<stats::Vec3(const Point2f& u)> sample;
+    stats::PdfFunction pdf;
+    std::shared_ptr<const stats::Domain> domain;  // a planar domain, or the sphere
+    // Sharp or visible microfacet normals: binned in the lobe domain centred on +z.
+    bool lobe_at_pole = false;
+};
+
+// Warp `name` (built-in, zoo or plugin) with the parameters described at
+// make_warp_case. Unknown names or parameters are input errors.
+WarpFunctions make_warp(const std::string& name, ParamList params, float theta_deg, float phi_deg);
+
+// Its chi2 case; `seed` seeds the pilot run of the lobe domain.
+Chi2Case make_warp_case(const WarpFunctions& warp, uint64_t seed);
 
 // The chi2 case for warp `name`. Parameters: alpha (microfacet warps),
 // cos_theta_max (spherical cap); theta/phi in degrees give wi for the

@@ -1,6 +1,7 @@
 #include "validation/cli/diff_command.h"
 
 #include "validation/compare/comparison.h"
+#include "validation/compare/verdict.h"
 #include "validation/regress/results_json.h"
 #include "validation/report/html_report.h"
 
@@ -12,19 +13,13 @@
 namespace wb::cli {
 namespace {
 
-// OpenImageIO idiff's exit codes.
-enum DiffExit { DiffPass = 0, DiffWarn = 1, DiffFail = 2, DiffSizeMismatch = 3, DiffFileError = 4 };
+// OpenImageIO idiff's exit codes: 0, 1, 2 are the verdict (compare::Verdict), then these.
+enum DiffExit { DiffSizeMismatch = 3, DiffFileError = 4 };
 
 struct DiffArguments {
-    std::string test, reference, test_variance, reference_variance, metric, out;
-    std::optional<double> fail, warn;
+    std::string test, reference, test_variance, reference_variance, out;
+    compare::VerdictOptions verdict;
 };
-
-double metric_value(const std::string& metric, const compare::ImageMetrics& m) {
-    if (metric == "mse") return m.mse;
-    if (metric == "mae") return m.mae;
-    return m.relmse;
-}
 
 // What the z-test counts as noise, when that is less than both images' noise.
 const char* z_test_caveat(const compare::ImagePair& images) {
@@ -44,16 +39,6 @@ void print(const compare::Comparison& c, const char* z_caveat) {
     std::printf("z-test%s: %.3f %% of %zu pixel-channels pass at p >= %.3g (smallest p %.3g), %zu NaN/Inf\n",
                 z_caveat, 100 * c.z_test.pass_fraction,
                 c.z_test.pixel_channels, c.z_test.significance, c.z_test.min_p_value, c.z_test.nonfinite);
-}
-
-int verdict(const DiffArguments& args, const compare::Comparison& c) {
-    if (args.metric == "z") {
-        if (!c.z_test.passed) return DiffFail;
-        return c.z_test.rejected > 0 ? DiffWarn : DiffPass;
-    }
-    const double value = metric_value(args.metric, c.metrics);
-    if (c.metrics.nonfinite > 0 || value > args.fail.value_or(1e-3)) return DiffFail;
-    return args.warn && value > *args.warn ? DiffWarn : DiffPass;
 }
 
 // The same images and page as a regress case, for one pair of files.
@@ -78,15 +63,13 @@ int run_diff(DiffArguments args) {
         const Image test = compare::read_with_variance(args.test, args.test_variance);
         const Image reference = compare::read_with_variance(args.reference, args.reference_variance);
         const compare::ImagePair images(test, reference, args.test, args.reference);
-        const bool variance = images.has_test_variance || images.has_reference_variance;
-        if (args.metric.empty()) args.metric = variance ? "z" : "relmse";
+        const std::string metric = compare::deciding_metric(images, args.verdict);
         const compare::Comparison c = compare::compare(images);
         print(c, z_test_caveat(images));
         if (!args.out.empty()) write_outputs(args, images, c);
-        const int code = verdict(args, c);
-        static const char* names[] = {"PASS", "WARNING", "FAILURE"};
-        std::printf("%s (%s)\n", names[code], args.metric.c_str());
-        return code;
+        const compare::Verdict verdict = compare::judge(c, metric, args.verdict);
+        std::printf("%s (%s)\n", compare::to_string(verdict), metric.c_str());
+        return static_cast<int>(verdict);
     } catch (const compare::SizeMismatch& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return DiffSizeMismatch;
@@ -106,11 +89,11 @@ Subcommand add_diff_command(CLI::App& app) {
     cmd->add_option("--test-variance", args->test_variance,
                     "EXR with the variance of each test pixel mean (channels R, G, B or variance.R/G/B)");
     cmd->add_option("--ref-variance", args->reference_variance, "EXR with the variance of each reference pixel mean");
-    cmd->add_option("--metric", args->metric, "what decides: z (default with variance), relmse (default otherwise), mse, mae")
+    cmd->add_option("--metric", args->verdict.metric, "what decides: z (default with variance), relmse (default otherwise), mse, mae")
         ->check(CLI::IsMember({"relmse", "mse", "mae", "z"}));
     cmd->add_option("--out", args->out, "write the images (PNG) and a one-case report here");
-    cmd->add_option("--fail,--fail-relmse", args->fail, "failure threshold of relmse/mse/mae (default 1e-3)");
-    cmd->add_option("--warn", args->warn, "warning threshold of relmse/mse/mae");
+    cmd->add_option("--fail,--fail-relmse", args->verdict.fail, "failure threshold of relmse/mse/mae (default 1e-3)");
+    cmd->add_option("--warn", args->verdict.warn, "warning threshold of relmse/mse/mae");
     cmd->footer("Exit codes (as idiff): 0 pass, 1 warn, 2 fail, 3 size mismatch, 4 file error.");
     return {cmd, [args] { return run_diff(*args); }};
 }

@@ -17,12 +17,19 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
                       "or configure with -DWARPBENCH_PYTHON=OFF")
 endif()
 
+# No link-time optimisation (pybind11's default in Release): the libraries
+# it links are not LTO objects, and an LTO link costs a minute on 2 cores.
+set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
 set(package_dir ${CMAKE_CURRENT_BINARY_DIR}/warpbench)
 file(GLOB binding_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_warpbench ${binding_sources})
 target_link_libraries(_warpbench PRIVATE warpbench_validation)
 target_compile_options(_warpbench PRIVATE -Wall -Wextra)
 set_target_properties(_warpbench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
+
+# `warpbench bench chi2` runs python/bench_chi2.py with this interpreter and module.
+target_compile_definitions(warpbench PRIVATE WARPBENCH_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"
+  WARPBENCH_PYTHON_PATH="${CMAKE_CURRENT_BINARY_DIR}" WARPBENCH_PYTHON_BENCH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench_chi2.py")
 
 # The pure-Python part of the package beside the extension, so that
 # PYTHONPATH=build/<preset>/python imports it from the build tree.

@@ -11,5 +11,7 @@ void bind_errors(pybind11::module_& m);
 void bind_images(pybind11::module_& m);
 // warp(), bsdf(): the built-ins with vectorised methods.
 void bind_builtins(pybind11::module_& m);
+// chi2(), check_bsdf() and their results.
+void bind_chi2(pybind11::module_& m);
 
 }  // namespace wb::python

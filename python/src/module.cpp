@@ -7,4 +7,5 @@ PYBIND11_MODULE(_warpbench, m) {
     wb::python::bind_errors(m);
     wb::python::bind_images(m);
     wb::python::bind_builtins(m);
+    wb::python::bind_chi2(m);
 }

@@ -4,6 +4,7 @@
 #include "renderer/bsdfs/factory.h"
 #include "renderer/bsdfs/ior.h"
 #include "validation/checks/lobe_domain.h"
+#include "validation/checks/variates.h"
 #include "validation/stats/ttest.h"
 
 #include <fmt/format.h>
@@ -46,7 +47,7 @@ BSDFSample draw(const BSDF& bsdf, BSDFQuery& rec, IndependentSampler& sampler) {
 // arrays, not one call per sample).
 constexpr uint64_t CheckBatchSize = 4096;
 
-// n samples at wi with the variates in draw()'s order, and pdf() and eval()
+// n samples at wi with the variates in draw()'s order (variates.h), and pdf() and eval()
 // of every sampled query that `evaluate` selects (zero for the others);
 // with `swapped`, eval() of (wo, wi) too for the selected solid-angle ones.
 struct DrawnBatch {
@@ -62,10 +63,7 @@ DrawnBatch draw_batch(const BSDF& bsdf, const Vector3f& wi, size_t n, Independen
     DrawnBatch b;
     std::vector<float> u_lobe(n);
     std::vector<Point2f> u(n);
-    for (size_t i = 0; i < n; ++i) {
-        u_lobe[i] = sampler.next_1d();
-        u[i] = sampler.next_2d();
-    }
+    draw_variates(sampler, n, u_lobe.data(), u.data());
     b.recs.assign(n, BSDFQuery(wi));
     b.samples.resize(n);
     bsdf.sample_n(n, b.recs.data(), u_lobe.data(), u.data(), b.samples.data());

@@ -1,6 +1,7 @@
 #include "validation/cli/bench_command.h"
 
 #include "validation/cli/bench_render_command.h"
+#include "validation/cli/bench_python.h"
 
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/suite.h"
@@ -100,6 +101,7 @@ int run_bench(const BenchOptions& o) {
              bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
          })
         time_case(c, o.repeats);
+    print_python_bench_row(o.repeats);
     if (!o.skip_check) {
         const Timing quick = time_check(checks::SuiteLevel::Quick);
         fmt::print("check --quick: wall {:.1f} s, cpu {:.1f} s (target <= 15 s wall)\n", quick.wall, quick.cpu);

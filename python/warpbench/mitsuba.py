@@ -1,0 +1,169 @@
+"""Mitsuba 3's BSDFs under Warpbench's checks.
+
+    import warpbench.mitsuba
+    records = warpbench.mitsuba.check({"type": "roughconductor", "alpha": 0.01}, thetas=[0, 60, 85])
+    print([(r.name, r.passed, r.p_value) for r in records])
+
+Any Mitsuba BSDF (a plugin dict for mi.load_dict, or a loaded mi.BSDF, a
+Python-defined mi.BSDF subclass included) is queried through Mitsuba's own
+vectorised sample / eval / pdf and adapted to Warpbench's conventions
+(docs/plugins.md, "Mitsuba 3"): Mitsuba's eval includes the cosine
+foreshortening, so it is divided by |cos theta_o| here; its sample weight
+is already f |cos theta_o| / pdf and its bs.eta is eta_t / eta_i, as
+Warpbench's; si.wi is wi and bs.wo is wo (both local, normal +z); a sample
+whose weight is zero is one Mitsuba did not produce (as mitsuba.chi2's own
+BSDFAdapter treats it). Vectorised variants (llvm_ad_rgb, the default, or
+cuda_*) get whole arrays per call; scalar variants loop in Python (slow).
+
+Importing this module needs Mitsuba 3 (pip install mitsuba); the llvm
+variants need DRJIT_LIBLLVM_PATH, set here to Debian's libllvm19 when unset.
+"""
+import os
+
+import numpy as np
+
+from . import _warpbench
+
+_DEBIAN_LIBLLVM = "/usr/lib/x86_64-linux-gnu/libLLVM-19.so"
+if not os.environ.get("DRJIT_LIBLLVM_PATH") and os.path.exists(_DEBIAN_LIBLLVM):
+    os.environ["DRJIT_LIBLLVM_PATH"] = _DEBIAN_LIBLLVM
+
+try:
+    import drjit as dr
+    import mitsuba as mi
+except ImportError as error:  # pragma: no cover - depends on the machine
+    raise ImportError(
+        "warpbench.mitsuba needs Mitsuba 3, which is not importable here "
+        f"({error}); install it with `pip install mitsuba` (tooling only: warpbench itself does not need it)"
+    ) from error
+
+DEFAULT_VARIANT = "llvm_ad_rgb"
+
+
+def _use_variant(variant):
+    if mi.variant() != variant:
+        mi.set_variant(variant)
+
+
+def _load(bsdf):
+    return mi.load_dict(bsdf) if isinstance(bsdf, dict) else bsdf
+
+
+def _vectorised():
+    return not mi.variant().startswith("scalar")
+
+
+def _numpy_rows(value, n, columns):
+    """A Mitsuba array (Float, Vector3f or Color3f) as numpy (n,) or (n, columns)."""
+    a = np.array(value, dtype=np.float64)
+    if columns == 0:
+        return np.broadcast_to(a.reshape(-1), (n,)).copy()
+    return np.broadcast_to(a.reshape(columns, -1).T, (n, columns)).copy()
+
+
+def _interaction(wi):
+    """A SurfaceInteraction3f with the identity shading frame and wi (n, 3)."""
+    si = dr.zeros(mi.SurfaceInteraction3f, len(wi))
+    si.sh_frame = mi.Frame3f(mi.Normal3f(0, 0, 1))
+    si.wi = mi.Vector3f(wi[:, 0], wi[:, 1], wi[:, 2])
+    si.uv = mi.Point2f(0.5, 0.5)
+    return si
+
+
+def _scalar_loop(function, n, *arrays):
+    """Calls function on each row of arrays (scalar variants); stacks the results."""
+    return [function(*(a[i] for a in arrays)) for i in range(n)]
+
+
+def callbacks(bsdf, variant=DEFAULT_VARIANT):
+    """(sample, eval, pdf): the vectorised callables of warpbench.check_bsdf for a Mitsuba BSDF."""
+    _use_variant(variant)
+    plugin = _load(bsdf)
+    ctx = mi.BSDFContext()
+
+    def sample(wi, u_lobe, u):
+        n = len(wi)
+        if not _vectorised():
+            rows = _scalar_loop(lambda w, l, uu: _sample_scalar(plugin, ctx, w, l, uu), n, wi, u_lobe, u)
+            return tuple(np.array([r[k] for r in rows]) for k in range(5))
+        bs, weight = plugin.sample(ctx, _interaction(wi), mi.Float(u_lobe), mi.Point2f(u[:, 0], u[:, 1]))
+        weight = _numpy_rows(weight, n, 3)
+        pdf = _numpy_rows(bs.pdf, n, 0)
+        # Mitsuba marks a sample it could not produce (wo below the horizon,
+        # say) by a zero weight only; its pdf may still be positive.
+        pdf[np.all(weight == 0, axis=1)] = 0
+        return (_numpy_rows(bs.wo, n, 3), weight, pdf, _numpy_rows(bs.eta, n, 0),
+                _numpy_rows(bs.sampled_component, n, 0))
+
+    def evaluate(wi, wo):
+        n = len(wi)
+        if not _vectorised():
+            f = np.array(_scalar_loop(lambda a, b: np.array(plugin.eval(ctx, _scalar_si(a), mi.Vector3f(b))), n, wi, wo))
+        else:
+            f = _numpy_rows(plugin.eval(ctx, _interaction(wi), mi.Vector3f(wo[:, 0], wo[:, 1], wo[:, 2])), n, 3)
+        # Mitsuba's eval is f |cos theta_o|; Warpbench's is f.
+        cosine = np.abs(wo[:, 2])
+        return np.divide(f, cosine[:, None], out=np.zeros_like(f), where=cosine[:, None] > 0)
+
+    def pdf(wi, wo):
+        n = len(wi)
+        if not _vectorised():
+            return np.array(_scalar_loop(lambda a, b: float(plugin.pdf(ctx, _scalar_si(a), mi.Vector3f(b))), n, wi, wo))
+        return _numpy_rows(plugin.pdf(ctx, _interaction(wi), mi.Vector3f(wo[:, 0], wo[:, 1], wo[:, 2])), n, 0)
+
+    return sample, evaluate, pdf
+
+
+def _scalar_si(wi):
+    si = mi.SurfaceInteraction3f()
+    si.sh_frame = mi.Frame3f(mi.Normal3f(0, 0, 1))
+    si.wi = mi.Vector3f(wi)
+    si.uv = mi.Point2f(0.5, 0.5)
+    return si
+
+
+def _sample_scalar(plugin, ctx, wi, u_lobe, u):
+    bs, weight = plugin.sample(ctx, _scalar_si(wi), float(u_lobe), mi.Point2f(u))
+    weight = np.array(weight, dtype=np.float64).reshape(3)
+    pdf = 0.0 if np.all(weight == 0) else float(bs.pdf)
+    return np.array(bs.wo, dtype=np.float64).reshape(3), weight, pdf, float(bs.eta), int(bs.sampled_component)
+
+
+def _properties(bsdf):
+    """Roughness and IORs of a Mitsuba BSDF, for the checks' lobe domain and eta."""
+    params = mi.traverse(bsdf)
+    keys = set(params.keys())
+    alpha = 1.0
+    for key in ("alpha", "alpha_u"):
+        if key in keys:
+            alpha = float(np.array(params[key]).reshape(-1)[0])
+            break
+    eta = float(np.array(params["eta"]).reshape(-1)[0]) if "eta" in keys else 1.5
+    return alpha, eta
+
+
+def check(bsdf, thetas=(0, 60, 85), seed=0, variant=DEFAULT_VARIANT, samples=1_000_000, kinds=None,
+          significance=0.01, **options):
+    """Runs the checks of `warpbench check` on a Mitsuba BSDF; returns the CheckRecords.
+
+    bsdf: a dict for mi.load_dict ({"type": "roughconductor", "alpha": 0.01})
+    or a loaded mi.BSDF (a Python-defined subclass included). thetas:
+    incidence angles in degrees. kinds: any of "chi2", "consistency",
+    "stability" (default all). The roughness (alpha) and the relative IOR
+    (eta) are read from the plugin's parameters (mi.traverse). Other keyword
+    arguments go to warpbench.check_bsdf (consistency_samples, ...).
+    Raises ValueError for Dirac BSDFs (mirror, smooth dielectric), which
+    have no density to test.
+    """
+    _use_variant(variant)
+    plugin = _load(bsdf)
+    flags = plugin.flags()
+    if flags & int(mi.BSDFFlags.Delta):
+        raise ValueError("warpbench.mitsuba.check: Dirac BSDFs have no density to test")
+    alpha, eta = _properties(plugin)
+    transmissive = bool(flags & int(mi.BSDFFlags.Transmission))
+    sample, evaluate, pdf = callbacks(plugin, variant)
+    name = "mitsuba " + (bsdf.get("type", "bsdf") if isinstance(bsdf, dict) else type(plugin).__name__)
+    return _warpbench.check_bsdf(sample, evaluate, pdf, thetas=list(thetas), transmissive=transmissive, alpha=alpha,
+                                 int_ior=eta, ext_ior=1.0, name=name, samples=samples, kinds=kinds, seed=seed,
+                                 significance=significance, **options)

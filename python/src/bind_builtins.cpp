@@ -33,24 +33,24 @@ struct PyWarp {
     py::array_t<double> sample(const py::handle& u_arg) const {
         const DoubleArray u = as_rows(u_arg, "u", 2);
         const py::ssize_t n = u.shape(0), d = dims();
+        std::vector<Point2f> variates(n);
+        for (py::ssize_t i = 0; i < n; ++i) variates[i] = Point2f(float(u.data()[2 * i]), float(u.data()[2 * i + 1]));
+        std::vector<stats::Vec3> points(n);
+        warp.sample(size_t(n), variates.data(), points.data());
         py::array_t<double> out = empty_rows(n, d);
-        double* dst = out.mutable_data();
-        for (py::ssize_t i = 0; i < n; ++i) {
-            const stats::Vec3 x = warp.sample(Point2f(float(u.data()[2 * i]), float(u.data()[2 * i + 1])));
-            for (py::ssize_t k = 0; k < d; ++k) dst[d * i + k] = x[k];
-        }
+        for (py::ssize_t i = 0; i < n; ++i)
+            for (py::ssize_t k = 0; k < d; ++k) out.mutable_data()[d * i + k] = points[i][k];
         return out;
     }
 
     py::array_t<double> pdf(const py::handle& x_arg) const {
         const DoubleArray x = as_rows(x_arg, "x", dims());
         const py::ssize_t n = x.shape(0), d = dims();
-        py::array_t<double> out(n);
-        for (py::ssize_t i = 0; i < n; ++i) {
-            stats::Vec3 p = stats::Vec3::Zero();
-            for (py::ssize_t k = 0; k < d; ++k) p[k] = x.data()[d * i + k];
-            out.mutable_data()[i] = warp.pdf(p);
-        }
+        std::vector<stats::Vec3> points(n, stats::Vec3::Zero());
+        for (py::ssize_t i = 0; i < n; ++i)
+            for (py::ssize_t k = 0; k < d; ++k) points[i][k] = x.data()[d * i + k];
+        py::array_t<double> out{n};
+        warp.pdf(size_t(n), points.data(), out.mutable_data());
         return out;
     }
 };
@@ -65,38 +65,54 @@ struct PyBSDF {
         const DoubleArray u_lobe = as_rows(u_lobe_arg, "u_lobe", 0);
         const py::ssize_t n = u_lobe.shape(0);
         const DoubleArray u = as_rows(u_arg, "u", 2, n), wi = directions(wi_arg, n);
-        py::array_t<double> wo = empty_rows(n, 3), weight = empty_rows(n, 3), pdf(n);
+        std::vector<BSDFQuery> recs(n);
+        std::vector<float> lobe_variates(n);
+        std::vector<Point2f> variates(n);
         for (py::ssize_t i = 0; i < n; ++i) {
-            BSDFQuery rec(row3f(wi, i));
-            const BSDFSample s = setup.bsdf->sample(rec, float(u_lobe.data()[i]),
-                                                    Point2f(float(u.data()[2 * i]), float(u.data()[2 * i + 1])));
+            recs[i] = BSDFQuery(row3f(wi, i));
+            lobe_variates[i] = float(u_lobe.data()[i]);
+            variates[i] = Point2f(float(u.data()[2 * i]), float(u.data()[2 * i + 1]));
+        }
+        std::vector<BSDFSample> samples(n);
+        setup.bsdf->sample_n(size_t(n), recs.data(), lobe_variates.data(), variates.data(), samples.data());
+        py::array_t<double> wo = empty_rows(n, 3), weight = empty_rows(n, 3), pdf{n};
+        for (py::ssize_t i = 0; i < n; ++i) {
             for (int k = 0; k < 3; ++k) {
-                wo.mutable_data()[3 * i + k] = rec.wo[k];
-                weight.mutable_data()[3 * i + k] = s.weight[k];
+                wo.mutable_data()[3 * i + k] = recs[i].wo[k];
+                weight.mutable_data()[3 * i + k] = samples[i].weight[k];
             }
-            pdf.mutable_data()[i] = s.pdf;
+            pdf.mutable_data()[i] = samples[i].pdf;
         }
         return py::make_tuple(wo, weight, pdf);
     }
 
-    py::array_t<double> eval(const py::handle& wi_arg, const py::handle& wo_arg) const {
+    // (wi, wo) rows as solid-angle queries.
+    static std::vector<BSDFQuery> queries(const py::handle& wi_arg, const py::handle& wo_arg) {
         const DoubleArray wo = as_rows(wo_arg, "wo", 3);
         const py::ssize_t n = wo.shape(0);
         const DoubleArray wi = directions(wi_arg, n);
-        py::array_t<double> out = empty_rows(n, 3);
-        for (py::ssize_t i = 0; i < n; ++i) {
-            const Color3f f = setup.bsdf->eval(BSDFQuery(row3f(wi, i), row3f(wo, i)));
-            for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + k] = f[k];
-        }
+        std::vector<BSDFQuery> recs;
+        recs.reserve(n);
+        for (py::ssize_t i = 0; i < n; ++i) recs.emplace_back(row3f(wi, i), row3f(wo, i));
+        return recs;
+    }
+
+    py::array_t<double> eval(const py::handle& wi_arg, const py::handle& wo_arg) const {
+        const std::vector<BSDFQuery> recs = queries(wi_arg, wo_arg);
+        std::vector<Color3f> f(recs.size());
+        setup.bsdf->eval_n(recs.size(), recs.data(), f.data());
+        py::array_t<double> out = empty_rows(py::ssize_t(recs.size()), 3);
+        for (size_t i = 0; i < recs.size(); ++i)
+            for (int k = 0; k < 3; ++k) out.mutable_data()[3 * i + k] = f[i][k];
         return out;
     }
 
     py::array_t<double> pdf(const py::handle& wi_arg, const py::handle& wo_arg) const {
-        const DoubleArray wo = as_rows(wo_arg, "wo", 3);
-        const py::ssize_t n = wo.shape(0);
-        const DoubleArray wi = directions(wi_arg, n);
-        py::array_t<double> out(n);
-        for (py::ssize_t i = 0; i < n; ++i) out.mutable_data()[i] = setup.bsdf->pdf(BSDFQuery(row3f(wi, i), row3f(wo, i)));
+        const std::vector<BSDFQuery> recs = queries(wi_arg, wo_arg);
+        std::vector<float> p(recs.size());
+        setup.bsdf->pdf_n(recs.size(), recs.data(), p.data());
+        py::array_t<double> out{py::ssize_t(recs.size())};
+        std::copy(p.begin(), p.end(), out.mutable_data());
         return out;
     }
 };

@@ -15,9 +15,6 @@ namespace {
 
 using namespace pybind11::literals;
 
-// Pilot runs draw this many samples per call of a Python sampler.
-constexpr size_t PilotChunk = 4096;
-
 py::array_t<double> grid(const std::vector<double>& counts, int res_x, int res_y) {
     if (counts.size() != size_t(res_x) * size_t(res_y)) return py::array_t<double>(0);
     py::array_t<double> a({py::ssize_t(res_y), py::ssize_t(res_x)});
@@ -35,20 +32,19 @@ stats::Chi2Result run_chi2(const py::object& sample, const py::object& pdf, cons
                            uint64_t samples, uint64_t seed, std::optional<int> res, double significance,
                            const py::object& center) {
     const std::optional<stats::Vec3> centre = centre_of(center);
-    if (res && *res <= 0) throw InputError(fmt::format("res: expected a positive number of rows, got {}", *res));
     // Both forms before the GIL is released (they inspect the callables):
     // points (n, 2) on planar domains, directions (n, 3) on the sphere.
     const stats::SampleBatchFunction planar_sample = sample_batch(sample, 2), spherical_sample = sample_batch(sample, 3);
     const stats::PdfBatchFunction planar_pdf = pdf_batch(pdf, 2), spherical_pdf = pdf_batch(pdf, 3);
     py::gil_scoped_release release;
     // Centred domains are spherical: the pilot sampler returns directions.
-    const checks::NamedDomain d = checks::make_named_domain(domain_name, centre, checks::buffered(spherical_sample, PilotChunk), seed);
+    const checks::NamedDomain d = checks::make_named_domain(domain_name, centre, spherical_sample, seed, res);
     const bool spherical = d.domain->spherical();
     stats::Chi2Config config;
     config.samples = samples;
     config.seed = seed;
     config.significance = significance;
-    config.res_y = res.value_or(d.default_resolution);
+    config.res_y = d.rows;
     config.res_x = spherical ? 2 * config.res_y : config.res_y;
     return stats::chi2_test(spherical ? spherical_sample : planar_sample, spherical ? spherical_pdf : planar_pdf,
                             *d.domain, config);

@@ -30,6 +30,7 @@
 #include "renderer/core/color.h"
 #include "renderer/core/frame.h"
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -87,17 +88,12 @@ public:
     // Samples rec.wo given rec.wi; fills wo, eta, measure and lobe.
     virtual BSDFSample sample(BSDFQuery& rec, float u_lobe, const Point2f& u) const = 0;
 
-    // Batched forms (default: loops over the single-query calls); a BSDF
-    // whose queries cost a call into another language overrides them.
-    virtual void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const {
-        for (size_t i = 0; i < n; ++i) out[i] = eval(recs[i]);
-    }
-    virtual void pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
-        for (size_t i = 0; i < n; ++i) out[i] = pdf(recs[i]);
-    }
-    virtual void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
-        for (size_t i = 0; i < n; ++i) out[i] = sample(recs[i], u_lobe[i], u[i]);
-    }
+    // The same for n independent queries. The defaults call the forms above;
+    // a BSDF whose code is faster on arrays (a plugin's batched entry points,
+    // a numpy callback) overrides them, and the chi2 tests call these.
+    virtual void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const;
+    virtual void pdf_n(size_t n, const BSDFQuery* recs, float* out) const;
+    virtual void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const;
 
     // True when every lobe is a Dirac delta (mirror, smooth dielectric).
     virtual bool is_delta() const { return false; }

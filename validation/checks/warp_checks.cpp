@@ -7,6 +7,7 @@
 #include "renderer/warps/warps.h"
 #include "renderer/warps/zoo/warp_zoo.h"
 #include "validation/checks/lobe_domain.h"
+#include "validation/checks/variates.h"
 
 #include <functional>
 
@@ -27,21 +28,26 @@ using PlanarPdf = std::function<float(const Point2f&)>;
 using SphericalWarp = std::function<Vector3f(const Point2f&)>;
 using SphericalPdf = std::function<float(const Vector3f&)>;
 
+// One-at-a-time warps and pdfs in the batched form of WarpFunctions.
 WarpFunctions planar_warp(PlanarWarp warp, PlanarPdf pdf, std::shared_ptr<const stats::Domain> domain) {
     WarpFunctions w;
-    w.sample = [warp](const Point2f& u) {
-        const Point2f p = warp(u);
-        return Vec3(p.x(), p.y(), 0.0);
+    w.sample = [warp](size_t n, const Point2f* u, Vec3* out) {
+        for (size_t i = 0; i < n; ++i) {
+            const Point2f p = warp(u[i]);
+            out[i] = Vec3(p.x(), p.y(), 0.0);
+        }
     };
-    w.pdf = [pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); };
+    w.pdf = stats::batched([pdf](const Vec3& x) { return double(pdf(Point2f(float(x.x()), float(x.y())))); });
     w.domain = std::move(domain);
     return w;
 }
 
 WarpFunctions spherical_warp(SphericalWarp warp, SphericalPdf pdf) {
     WarpFunctions w;
-    w.sample = [warp](const Point2f& u) { return Vec3(warp(u).cast<double>()); };
-    w.pdf = [pdf](const Vec3& d) { return double(pdf(d.cast<float>())); };
+    w.sample = [warp](size_t n, const Point2f* u, Vec3* out) {
+        for (size_t i = 0; i < n; ++i) out[i] = warp(u[i]).cast<double>();
+    };
+    w.pdf = stats::batched([pdf](const Vec3& d) { return double(pdf(d.cast<float>())); });
     w.domain = stats::make_sphere_domain();
     return w;
 }
@@ -155,18 +161,32 @@ WarpFunctions plugin_warp(const PluginWarpRef& ref, ParamList& params) {
         throw InputError(fmt::format("parameter {}: warp '{}' ({}) declares no such parameter", unused.front(),
                                      warp->name(), ref.lib->path()));
     params.values().clear();
-    auto planar = [&](std::unique_ptr<stats::Domain> domain) {
-        return planar_warp([warp](const Point2f& u) { return Point2f(warp->sample(u).head<2>()); },
-                           [warp](const Point2f& p) { return warp->pdf(Vector3f(p.x(), p.y(), 0)); }, std::move(domain));
+    const wb_domain domain = warp->domain();
+    const bool planar = domain == WB_DOMAIN_SQUARE || domain == WB_DOMAIN_SYMMETRIC_SQUARE || domain == WB_DOMAIN_DISK;
+    // Batched through the plugin's array entry points; planar points lie in z = 0.
+    WarpFunctions w;
+    w.sample = [warp, planar](size_t n, const Point2f* u, Vec3* out) {
+        std::vector<Vector3f> points(n);
+        warp->sample_n(n, u, points.data());
+        for (size_t i = 0; i < n; ++i) {
+            if (planar) points[i].z() = 0;
+            out[i] = points[i].cast<double>();
+        }
     };
-    switch (warp->domain()) {
-        case WB_DOMAIN_SQUARE: return planar(stats::make_square_domain());
-        case WB_DOMAIN_SYMMETRIC_SQUARE: return planar(stats::make_symmetric_square_domain());
-        case WB_DOMAIN_DISK: return planar(stats::make_disk_domain());
-        default:
-            return spherical_warp([warp](const Point2f& u) { return warp->sample(u); },
-                                  [warp](const Vector3f& d) { return warp->pdf(d); });
+    w.pdf = [warp, planar](size_t n, const Vec3* x, double* out) {
+        std::vector<Vector3f> points(n);
+        for (size_t i = 0; i < n; ++i) points[i] = planar ? Vector3f(float(x[i].x()), float(x[i].y()), 0) : x[i].cast<float>();
+        std::vector<float> values(n);
+        warp->pdf_n(n, points.data(), values.data());
+        std::copy(values.begin(), values.end(), out);
+    };
+    switch (domain) {
+        case WB_DOMAIN_SQUARE: w.domain = stats::make_square_domain(); break;
+        case WB_DOMAIN_SYMMETRIC_SQUARE: w.domain = stats::make_symmetric_square_domain(); break;
+        case WB_DOMAIN_DISK: w.domain = stats::make_disk_domain(); break;
+        default: w.domain = stats::make_sphere_domain();
     }
+    return w;
 }
 
 }  // namespace
@@ -220,7 +240,13 @@ WarpFunctions make_warp(const std::string& name, ParamList params, float theta_d
 Chi2Case make_warp_case(const WarpFunctions& w, uint64_t seed) {
     Chi2Case c;
     c.name = w.label;
-    c.sample = [warp = w.sample](IndependentSampler& s) { return Sample{warp(s.next_2d())}; };
+    c.sample = [warp = w.sample](IndependentSampler& s, size_t n, Sample* out) {
+        std::vector<Point2f> u(n);
+        draw_variates(s, n, nullptr, u.data());
+        std::vector<Vec3> points(n);
+        warp(n, u.data(), points.data());
+        for (size_t i = 0; i < n; ++i) out[i] = Sample{points[i]};
+    };
     c.pdf = w.pdf;
     c.domain = w.domain;
     set_resolution(c, 20);

@@ -18,8 +18,9 @@ std::vector<std::string> warp_names();
 // chi2 case is built from, and what the Python module's warp() calls.
 struct WarpFunctions {
     std::string label;  // "warp NAME alpha=..."
-    std::function<stats::Vec3(const Point2f& u)> sample;
-    stats::PdfFunction pdf;
+    // Points (z = 0 on planar domains) or directions for n variates.
+    std::function<void(size_t n, const Point2f* u, stats::Vec3* out)> sample;
+    stats::PdfBatchFunction pdf;
     std::shared_ptr<const stats::Domain> domain;  // a planar domain, or the sphere
     // Sharp or visible microfacet normals: binned in the lobe domain centred on +z.
     bool lobe_at_pole = false;

@@ -134,7 +134,8 @@ def _properties(bsdf):
     params = mi.traverse(bsdf)
     keys = set(params.keys())
     alpha = 1.0
-    for key in ("alpha", "alpha_u"):
+    # A constant roughness is a texture: "alpha.value" (Mitsuba 3.9).
+    for key in ("alpha", "alpha.value", "alpha_u", "alpha_u.value"):
         if key in keys:
             alpha = float(np.array(params[key]).reshape(-1)[0])
             break

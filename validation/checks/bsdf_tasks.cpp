@@ -14,6 +14,12 @@ double monotonic_seconds() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+bool wanted(const BsdfTaskOptions& options, const std::string& kind) {
+    return std::find(options.kinds.begin(), options.kinds.end(), kind) != options.kinds.end();
+}
+
+}  // namespace
+
 CheckRecord outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o) {
     CheckRecord r;
     r.name = name;
@@ -24,12 +30,6 @@ CheckRecord outcome_record(const std::string& name, const std::string& kind, con
     r.reason = o.reason;
     return r;
 }
-
-bool wanted(const BsdfTaskOptions& options, const std::string& kind) {
-    return std::find(options.kinds.begin(), options.kinds.end(), kind) != options.kinds.end();
-}
-
-}  // namespace
 
 CheckRecord run_chi2_record(const std::string& name, const Chi2Case& c, uint64_t samples, uint64_t seed,
                             double significance) {

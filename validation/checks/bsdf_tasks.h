@@ -36,6 +36,9 @@ struct BsdfTaskOptions {
 std::vector<BsdfTask> bsdf_tasks(const std::string& label, std::function<BsdfSetup()> make_setup, bool transmissive,
                                  bool dirac, const BsdfTaskOptions& options);
 
+// The record of a consistency, stability or batch check (no seconds).
+CheckRecord outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o);
+
 // Runs one chi2 case with `samples` samples on its own grid: its record.
 CheckRecord run_chi2_record(const std::string& name, const Chi2Case& c, uint64_t samples, uint64_t seed,
                             double significance);

@@ -83,7 +83,7 @@ void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
             for (float theta : chi2_thetas(transmissive)) {
                 const std::string config = fmt::format("{} theta={:g}", label, theta);
                 tasks.push_back({name, "batch " + config, false, [=](uint64_t seed, double) {
-                                     return plugin_outcome_record("batch " + config, "batch",
+                                     return outcome_record("batch " + config, "batch",
                                                                   check_bsdf_batches(*setup().bsdf, incident_direction(theta),
                                                                                      BatchQueries, seed));
                                  }});
@@ -107,7 +107,7 @@ void add_warp_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
                                  Properties props({"<parameters>", 0});
                                  for (const auto& [key, text] : s) props.set(key, parse_param_value(text));
                                  const PluginWarp warp(ref.lib, ref.index, props);
-                                 return plugin_outcome_record("batch warp " + name + setting_label(s), "batch",
+                                 return outcome_record("batch warp " + name + setting_label(s), "batch",
                                                               check_warp_batches(warp, BatchQueries, seed));
                              }});
     }

@@ -5,6 +5,7 @@
 #include "renderer/core/pcg32.h"
 #include "renderer/emitters/zoo/zoo.h"
 #include "validation/checks/bsdf_checks.h"
+#include "validation/checks/bsdf_tasks.h"
 #include "validation/checks/plugin_suite.h"
 #include "validation/checks/emitter_checks.h"
 #include "validation/checks/light_choice_checks.h"
@@ -158,14 +159,8 @@ CheckRecord run_pending_chi2(const PendingChi2& t, const SuiteOptions& options, 
 }
 
 CheckRecord outcome_record(const std::string& name, const std::string& kind, const CheckOutcome& o, double seconds) {
-    CheckRecord r;
-    r.name = name;
-    r.kind = kind;
-    r.passed = o.passed;
-    r.statistic = o.statistic;
-    r.samples = o.samples;
+    CheckRecord r = outcome_record(name, kind, o);
     r.seconds = seconds;
-    r.reason = o.reason;
     return r;
 }
 

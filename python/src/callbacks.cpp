@@ -76,6 +76,7 @@ stats::SampleBatchFunction sample_batch(py::object sample, int dims) {
     const bool with_lobe = positional_parameters(sample) >= 2;
     auto callable = shared_callable(std::move(sample));
     return [callable, with_lobe, dims](IndependentSampler& sampler, size_t n, stats::Sample* out) {
+        if (n == 0) return;
         std::vector<float> u_lobe(with_lobe ? n : 0);
         std::vector<Point2f> u(n);
         checks::draw_variates(sampler, n, with_lobe ? u_lobe.data() : nullptr, u.data());
@@ -104,6 +105,7 @@ stats::SampleBatchFunction sample_batch(py::object sample, int dims) {
 stats::PdfBatchFunction pdf_batch(py::object pdf, int dims) {
     auto callable = shared_callable(std::move(pdf));
     return [callable, dims](size_t n, const stats::Vec3* points, double* out) {
+        if (n == 0) return;
         py::gil_scoped_acquire gil;
         py::array_t<double> x({py::ssize_t(n), py::ssize_t(dims)});
         double* d = x.mutable_data();

@@ -22,7 +22,10 @@ Directions directions_of(size_t n, const BSDFQuery* recs) {
 
 }  // namespace
 
+// Empty batches (a check with nothing left to evaluate) never reach the
+// callbacks: array code need not handle n = 0 (Mitsuba's does not).
 void CallbackBSDF::eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const {
+    if (n == 0) return;
     const Directions d = directions_of(n, recs);
     callbacks_.eval(n, d.wi.data(), d.wo.data(), out);
     // Only the solid-angle measure has a density; Dirac queries get nothing.
@@ -31,6 +34,7 @@ void CallbackBSDF::eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const {
 }
 
 void CallbackBSDF::pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
+    if (n == 0) return;
     const Directions d = directions_of(n, recs);
     callbacks_.pdf(n, d.wi.data(), d.wo.data(), out);
     for (size_t i = 0; i < n; ++i)
@@ -38,6 +42,7 @@ void CallbackBSDF::pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
 }
 
 void CallbackBSDF::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
+    if (n == 0) return;
     std::vector<Vector3f> wi(n), wo(n, Vector3f::Zero());
     std::vector<Color3f> weight(n, Color3f::Zero());
     std::vector<float> pdf(n, 0.0f), eta(n, NAN);

@@ -41,9 +41,11 @@ TEST(Verdict, NonFinitePixelsFail) {
 }
 
 TEST(Verdict, ZTestFailsABiasedRender) {
-    const Image reference = wb::testing::render_synthetic({}, 64, 1);
-    const Image same = wb::testing::render_synthetic({}, 64, 2);
-    const Image biased = wb::testing::render_synthetic({64, 1.0f, 1.05f}, 64, 3);
+    // Per-sample noise 0.2 / sqrt(12) over 64 spp: a pixel mean is known to
+    // 0.7 %, so a 20 % bias is rejected everywhere, no bias nowhere.
+    const Image reference = wb::testing::render_synthetic({64, 0.2f, 1.0f}, 64, 1);
+    const Image same = wb::testing::render_synthetic({64, 0.2f, 1.0f}, 64, 2);
+    const Image biased = wb::testing::render_synthetic({64, 0.2f, 1.2f}, 64, 3);
     EXPECT_NE(judge(compare(ImagePair(same, reference)), "z", {}), Verdict::Failure);
     EXPECT_EQ(judge(compare(ImagePair(biased, reference)), "z", {}), Verdict::Failure);
 }

@@ -27,9 +27,9 @@ target_link_libraries(_warpbench PRIVATE warpbench_validation)
 target_compile_options(_warpbench PRIVATE -Wall -Wextra)
 set_target_properties(_warpbench PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 
-# `warpbench bench chi2` runs python/bench/chi2.py with this interpreter and module.
+# `warpbench bench chi2` runs python/bench/numpy_cosine.py with this interpreter and module.
 target_compile_definitions(warpbench PRIVATE WARPBENCH_PYTHON_EXECUTABLE="${Python3_EXECUTABLE}"
-  WARPBENCH_PYTHON_PATH="${CMAKE_CURRENT_BINARY_DIR}" WARPBENCH_PYTHON_BENCH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/chi2.py")
+  WARPBENCH_PYTHON_PATH="${CMAKE_CURRENT_BINARY_DIR}" WARPBENCH_PYTHON_BENCH_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/bench/numpy_cosine.py")
 
 # The pure-Python part of the package beside the extension, so that
 # PYTHONPATH=build/<preset>/python imports it from the build tree.

@@ -1,8 +1,11 @@
 """Shared fixtures of the pytest files, and the skip convention of ctest."""
 import os
+import sys
 
-import numpy as np
 import pytest
+
+# The numpy samplers of python/bench are the tests' too.
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "bench"))
 
 SKIPPED_EXIT_CODE = 77  # ctest's SKIP_RETURN_CODE for these files
 

@@ -4,19 +4,9 @@ import numpy as np
 import pytest
 
 import warpbench
+from numpy_cosine import cosine_hemisphere, cosine_pdf  # the sampler of `warpbench bench chi2` (python/bench)
 
 SAMPLES = 100_000  # the tests' budget (1M is the default; see `warpbench bench chi2`)
-
-
-def cosine_hemisphere(u):
-    """Malley's method on the uniform disk (polar): pdf cos(theta) / pi."""
-    r, phi = np.sqrt(u[:, 0]), 2 * np.pi * u[:, 1]
-    x, y = r * np.cos(phi), r * np.sin(phi)
-    return np.stack([x, y, np.sqrt(np.maximum(0, 1 - x * x - y * y))], axis=1)
-
-
-def cosine_pdf(d):
-    return np.maximum(d[:, 2], 0) / np.pi
 
 
 def test_correct_cosine_hemisphere_passes():

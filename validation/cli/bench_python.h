@@ -1,4 +1,4 @@
-// The Python row of `warpbench bench chi2`: python/bench/chi2.py (a numpy
+// The Python row of `warpbench bench chi2`: python/bench/numpy_cosine.py (a numpy
 // cosine-hemisphere sampler through warpbench.chi2, 1M samples) run by the
 // interpreter the module was built for, with this build's module. A
 // subprocess rather than an embedded interpreter: the executable then

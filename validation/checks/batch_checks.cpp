@@ -2,6 +2,7 @@
 
 #include "renderer/core/sampler.h"
 #include "renderer/warps/warps.h"
+#include "validation/checks/variates.h"
 
 #include <fmt/format.h>
 
@@ -44,7 +45,9 @@ CheckOutcome check_bsdf_batches(const BSDF& bsdf, const Vector3f& wi, uint64_t s
     IndependentSampler sampler(1, seed);
     sampler.start_stream(0);
     const size_t n = samples;
-    const auto [u_lobe, u] = draw_variates(sampler, n);
+    std::vector<float> u_lobe(n);
+    std::vector<Point2f> u(n);
+    draw_variates(sampler, n, u_lobe.data(), u.data());
     std::vector<BSDFQuery> batched(n, BSDFQuery(wi));
     std::vector<BSDFSample> batched_samples(n);
     bsdf.sample_n(n, batched.data(), u_lobe.data(), u.data(), batched_samples.data());

@@ -1,5 +1,6 @@
 #include "renderer/warps/plugin_warp.h"
 
+#include "renderer/bsdfs/catalog.h"
 #include "renderer/plugins/plugin_registry.h"
 
 #include <vector>
@@ -58,6 +59,17 @@ std::optional<PluginWarpRef> find_plugin_warp(const std::string& name) {
         for (int i = 0; i < lib->table().warp_count; ++i)
             if (name == lib->table().warps[i].name) return PluginWarpRef{lib, i};
     return std::nullopt;
+}
+
+std::shared_ptr<const PluginWarp> create_plugin_warp(const PluginWarpRef& ref,
+                                                     const std::map<std::string, std::string>& params) {
+    Properties props({"<parameters>", 0});
+    for (const auto& [key, text] : params) props.set(key, parse_param_value(text));
+    auto warp = std::make_shared<const PluginWarp>(ref.lib, ref.index, props);
+    if (const auto unused = props.unqueried(); !unused.empty())
+        throw InputError(fmt::format("parameter {}: warp '{}' ({}) declares no such parameter", unused.front(),
+                                     warp->name(), ref.lib->path()));
+    return warp;
 }
 
 }  // namespace wb

@@ -5,7 +5,10 @@
 #include "renderer/core/math.h"
 #include "renderer/plugins/plugin_library.h"
 
+#include <map>
+#include <memory>
 #include <optional>
+#include <string>
 
 namespace wb {
 
@@ -44,5 +47,10 @@ struct PluginWarpRef {
     int index = -1;
 };
 std::optional<PluginWarpRef> find_plugin_warp(const std::string& name);
+
+// The warp of `ref` made from key=value text (declared defaults for absent
+// keys); an InputError names a key the warp does not declare.
+std::shared_ptr<const PluginWarp> create_plugin_warp(const PluginWarpRef& ref,
+                                                     const std::map<std::string, std::string>& params);
 
 }  // namespace wb

@@ -50,14 +50,6 @@ std::string setting_label(const Setting& s) {
 
 std::vector<std::pair<std::string, std::string>> as_params(const Setting& s) { return {s.begin(), s.end()}; }
 
-CheckRecord plugin_failed_record(const std::string& name, const std::string& kind, const std::string& reason) {
-    CheckRecord r;
-    r.name = name;
-    r.kind = kind;
-    r.reason = reason;
-    return r;
-}
-
 CheckRecord run_chi2_case(const std::string& name, const Chi2Case& c, const SuiteOptions& options, uint64_t seed,
                           double significance) {
     return run_chi2_record(name, c, suite_budget(options.level).chi2_samples, seed, significance);
@@ -84,8 +76,8 @@ void add_bsdf_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
                 const std::string config = fmt::format("{} theta={:g}", label, theta);
                 tasks.push_back({name, "batch " + config, false, [=](uint64_t seed, double) {
                                      return outcome_record("batch " + config, "batch",
-                                                                  check_bsdf_batches(*setup().bsdf, incident_direction(theta),
-                                                                                     BatchQueries, seed));
+                                                           check_bsdf_batches(*setup().bsdf, incident_direction(theta),
+                                                                              BatchQueries, seed));
                                  }});
             }
         add(bsdf_tasks(label, setup, transmissive, dirac, stability));
@@ -101,15 +93,13 @@ void add_warp_tasks(std::vector<PluginTask>& tasks, const PluginLibrary& lib, in
                              return run_chi2_case(record, make_warp_case(name, ParamList(s), 0, 0, seed), options, seed,
                                                   significance);
                          }});
-        if (type.sample_n || type.pdf_n)
-            tasks.push_back({name, "batch warp " + name + setting_label(s), false, [=](uint64_t seed, double) {
-                                 const PluginWarpRef ref = *find_plugin_warp(name);
-                                 Properties props({"<parameters>", 0});
-                                 for (const auto& [key, text] : s) props.set(key, parse_param_value(text));
-                                 const PluginWarp warp(ref.lib, ref.index, props);
-                                 return outcome_record("batch warp " + name + setting_label(s), "batch",
-                                                              check_warp_batches(warp, BatchQueries, seed));
+        if (type.sample_n || type.pdf_n) {
+            const std::string batch = "batch " + record;
+            tasks.push_back({name, batch, false, [=](uint64_t seed, double) {
+                                 const auto warp = create_plugin_warp(*find_plugin_warp(name), s);
+                                 return outcome_record(batch, "batch", check_warp_batches(*warp, BatchQueries, seed));
                              }});
+        }
     }
 }
 
@@ -192,7 +182,7 @@ std::vector<CheckRecord> run_plugin_tasks(const std::vector<PluginTask>& tasks, 
         try {
             r = t.run(test_seed(options.seed, t.name), significance);
         } catch (const std::exception& e) {
-            r = plugin_failed_record(t.name, record_kind_of(t.name), fmt::format("could not run: {}", e.what()));
+            r = outcome_record(t.name, record_kind_of(t.name), {false, fmt::format("could not run: {}", e.what())});
         }
         r.seconds = monotonic_seconds() - t0;
         r.plugin = library;

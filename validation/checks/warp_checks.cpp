@@ -154,12 +154,7 @@ std::string format_param(float v) { return fmt::format("{:g}", v); }
 // declares; hemispheres on the whole sphere, so that a sample below the
 // horizon lands in a cell that expects nothing and fails the test.
 WarpFunctions plugin_warp(const PluginWarpRef& ref, ParamList& params) {
-    Properties props({"<parameters>", 0});
-    for (const auto& [key, text] : params.values()) props.set(key, parse_param_value(text));
-    auto warp = std::make_shared<const PluginWarp>(ref.lib, ref.index, props);
-    if (const auto unused = props.unqueried(); !unused.empty())
-        throw InputError(fmt::format("parameter {}: warp '{}' ({}) declares no such parameter", unused.front(),
-                                     warp->name(), ref.lib->path()));
+    const auto warp = create_plugin_warp(ref, params.values());
     params.values().clear();
     const wb_domain domain = warp->domain();
     const bool planar = domain == WB_DOMAIN_SQUARE || domain == WB_DOMAIN_SYMMETRIC_SQUARE || domain == WB_DOMAIN_DISK;

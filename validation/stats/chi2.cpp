@@ -80,7 +80,6 @@ struct CellIntegral {
 
 // The integration of one cell in flight, and the chart of each point it asked for.
 struct CellProcess {
-    int cell = 0;
     AdaptiveIntegration integration;
     std::optional<std::string> failure;
     std::vector<Chart> charts;
@@ -158,8 +157,7 @@ std::vector<CellIntegral> integrate_cells(const PdfBatchFunction& pdf, const Dom
         std::vector<CellProcess> block;
         const size_t first = b * CellsPerBlock, last = std::min(cells.size(), first + CellsPerBlock);
         for (size_t i = first; i < last; ++i)
-            block.push_back({cells[i],
-                             AdaptiveIntegration(cell_corner(config, cells[i], 0, 0), cell_corner(config, cells[i], 1, 1), options),
+            block.push_back({AdaptiveIntegration(cell_corner(config, cells[i], 0, 0), cell_corner(config, cells[i], 1, 1), options),
                              std::nullopt, {}, {}});
         integrate_block(pdf, domain, config, block);
         for (size_t i = first; i < last; ++i) out[i] = {block[i - first].integration.result(), block[i - first].failure};

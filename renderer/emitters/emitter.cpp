@@ -13,4 +13,12 @@ EmitterQuery EmitterQuery::escaped(const Point3f& ref, const Vector3f& wi) {
     return q;
 }
 
+void Emitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
+    for (size_t i = 0; i < n; ++i) out[i] = sample(q[i], u[i]);
+}
+
+void Emitter::pdf_n(size_t n, const EmitterQuery* q, float* out) const {
+    for (size_t i = 0; i < n; ++i) out[i] = pdf(q[i]);
+}
+
 }  // namespace wb

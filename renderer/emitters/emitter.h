@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -52,6 +53,10 @@ public:
     virtual EmitterSample sample(EmitterQuery& q, const Point2f& u) const = 0;
     // The solid-angle density with which sample() would produce q.wi.
     virtual float pdf(const EmitterQuery& q) const = 0;
+    // The same for n queries at once (the checks' million-sample tests):
+    // one sample() or pdf() per query, unless the emitter has batched forms.
+    virtual void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const;
+    virtual void pdf_n(size_t n, const EmitterQuery* q, float* out) const;
 
     // Point lights: sampled but never hit.
     virtual bool is_delta() const { return false; }

@@ -1,5 +1,7 @@
 #include "renderer/emitters/envmap.h"
 
+#include "renderer/emitters/envmap_kernels.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -11,11 +13,16 @@ namespace {
 // Mitsuba's minimum size (Bitmap::pad_to(2, 3) in envmap.cpp).
 constexpr int MinWidth = 2, MinHeight = 3;
 
-// sin(theta) of a unit direction of the emitter's frame (theta from +y),
-// kept away from 0 as Mitsuba keeps it (max(sin theta, epsilon)).
-float sin_theta_of(const Vector3f& local) {
-    return std::max(std::sqrt(sqr(local.x()) + sqr(local.z())), 0x1p-24f);
+envmap_formula::Linear linear_part(const Matrix4f& m) {
+    envmap_formula::Linear l;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) l[size_t(3 * r + c)] = m(r, c);
+    return l;
 }
+
+simd::Vec3<float> lanes_of(const Vector3f& v) { return {v.x(), v.y(), v.z()}; }
+Vector3f vector_of(const simd::Vec3<float>& v) { return {v.x, v.y, v.z}; }
+Point2f point_of(const simd::Vec2<float>& v) { return {v.x, v.y}; }
 
 }  // namespace
 
@@ -54,20 +61,15 @@ EnvmapEmitter::EnvmapEmitter(EnvmapTexels texels, float scale, const Transform& 
     : texels_(std::move(texels)),
       scale_(scale),
       to_world_(to_world),
-      from_world_(to_world.inverse()),
+      to_world_linear_(linear_part(to_world.matrix())),
+      from_world_linear_(linear_part(to_world.inverse().matrix())),
       scene_radius_(scene_radius),
       distribution_(cell_weights(texels_), texels_.width, texels_.height - 1) {}
 
-Point2f EnvmapEmitter::direction_to_uv(const Vector3f& d) {
-    // Exactly at a pole Dr.Jit's atan2(0, -0) is 0 (std::atan2 gives pi):
-    // the pole's row is interpolated at u = 0, as Mitsuba does.
-    const float u = d.x() == 0.0f && d.z() == 0.0f ? 0.0f : std::atan2(d.x(), -d.z()) * Inv2Pi;
-    return {u, std::acos(std::clamp(d.y(), -1.0f, 1.0f)) * InvPi};
-}
+Point2f EnvmapEmitter::direction_to_uv(const Vector3f& d) { return point_of(envmap_formula::direction_to_uv(lanes_of(d))); }
 
 Vector3f EnvmapEmitter::uv_to_direction(const Point2f& uv) {
-    const float theta = uv.y() * Pi, phi = uv.x() * (2.0f * Pi);
-    return {std::sin(phi) * std::sin(theta), std::cos(theta), -std::cos(phi) * std::sin(theta)};
+    return vector_of(envmap_formula::uv_to_direction(simd::Vec2<float>{uv.x(), uv.y()}));
 }
 
 Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
@@ -78,7 +80,8 @@ Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
     const float px = u * float(W) - 0.5f, py = v * float(H - 1);
     const float fx = std::floor(px), fy = std::floor(py);
     const float wx = px - fx, wy = py - fy;
-    const int x0 = (int(fx) % W + W) % W, x1 = (x0 + 1) % W;
+    // fx is in [-1, W - 1] (u in [0, 1]): column -1 is the last one.
+    const int x0 = fx < 0 ? W - 1 : std::min(int(fx), W - 1), x1 = x0 + 1 == W ? 0 : x0 + 1;
     const int y0 = std::clamp(int(fy), 0, H - 1), y1 = std::min(y0 + 1, H - 1);
     const Color3f top = (1 - wx) * texels_.at(x0, y0) + wx * texels_.at(x1, y0);
     const Color3f bottom = (1 - wx) * texels_.at(x0, y1) + wx * texels_.at(x1, y1);
@@ -86,43 +89,71 @@ Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
 }
 
 Color3f EnvmapEmitter::eval(const EmitterQuery& q) const {
-    return lookup(direction_to_uv(from_world_.apply_vector(q.wi).normalized()));
+    return lookup(point_of(envmap_formula::image_point(from_world_linear_, lanes_of(q.wi)).uv));
 }
 
-Point2f EnvmapEmitter::sample_cell_point(const Point2f& u) const { return distribution_.sample(u); }
+void EnvmapEmitter::sample_cell_points(size_t n, const Point2f* u, Point2f* s) const { distribution_.sample_n(n, u, s, nullptr); }
 float EnvmapEmitter::cell_density(const Point2f& s) const { return distribution_.pdf(s); }
 float EnvmapEmitter::solid_angle_density(float density, float sin_theta) const {
     return density / (2.0f * Pi * Pi * sin_theta);
 }
 
+float EnvmapEmitter::density_at(const Point2f& uv, float sin_theta) const {
+    // Back to the distribution's square: remove the half texel, wrap to [0, 1).
+    float s = uv.x() - half_texel();
+    s -= std::floor(s);
+    return solid_angle_density(cell_density({std::min(s, OneMinusEpsilon), uv.y()}), sin_theta);
+}
+
 // The density and radiance are those of the direction returned, as a ray
 // along it finds them (pdf(), eval()): the round trip through the
 // direction can move a point on a cell's edge into its neighbour, and the
-// integrators' MIS weight sees only the direction.
-// The direction's uv is found once for both (the same arithmetic as pdf()
-// and eval(), so the same values).
-EmitterSample EnvmapEmitter::sample(EmitterQuery& q, const Point2f& u) const {
-    const Point2f s = sample_cell_point(u);
+// integrators' MIS weight sees only the direction. The direction's uv is
+// found once for both (envmap_formula::sampled_direction).
+EmitterSample EnvmapEmitter::finish_sample(EmitterQuery& q, const Point2f& uv, float sin_theta) const {
     q.distance = Infinity;
-    q.wi = to_world_.apply_vector(uv_to_direction({s.x() + sample_u_offset(), s.y()})).normalized();
     if (!(distribution_.total() > 0)) return {};
-    const Vector3f local = from_world_.apply_vector(q.wi).normalized();
-    const Point2f uv = direction_to_uv(local);
-    const float pdf = local_pdf(local, uv);
+    const float pdf = density_at(uv, sin_theta);
     if (!(pdf > 0)) return {};
     return {lookup(uv) / pdf, pdf};
 }
 
-float EnvmapEmitter::pdf(const EmitterQuery& q) const {
-    const Vector3f local = from_world_.apply_vector(q.wi).normalized();
-    return local_pdf(local, direction_to_uv(local));
+EmitterSample EnvmapEmitter::sample(EmitterQuery& q, const Point2f& u) const {
+    Point2f s;
+    sample_cell_points(1, &u, &s);
+    const auto d = envmap_formula::sampled_direction(simd::Vec2<float>{s.x(), s.y()}, sample_u_offset(), to_world_linear_,
+                                                     from_world_linear_);
+    q.wi = vector_of(d.wi);
+    return finish_sample(q, point_of(d.at.uv), d.at.sin_theta);
 }
 
-float EnvmapEmitter::local_pdf(const Vector3f& local, const Point2f& uv) const {
-    // Back to the distribution's square: remove the half texel, wrap to [0, 1).
-    float s = uv.x() - half_texel();
-    s -= std::floor(s);
-    return solid_angle_density(cell_density({std::min(s, OneMinusEpsilon), uv.y()}), sin_theta_of(local));
+void EnvmapEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
+    thread_local std::vector<Point2f> s, uv;
+    thread_local std::vector<Vector3f> wi;
+    thread_local std::vector<float> sin_theta;
+    s.resize(n), uv.resize(n), wi.resize(n), sin_theta.resize(n);
+    sample_cell_points(n, u, s.data());
+    WB_SIMD_CALL(envmap_sampled_directions_n, n, s.data(), sample_u_offset(), to_world_linear_.data(),
+                 from_world_linear_.data(), wi.data(), uv.data(), sin_theta.data());
+    for (size_t i = 0; i < n; ++i) {
+        q[i].wi = wi[i];
+        out[i] = finish_sample(q[i], uv[i], sin_theta[i]);
+    }
+}
+
+float EnvmapEmitter::pdf(const EmitterQuery& q) const {
+    const auto at = envmap_formula::image_point(from_world_linear_, lanes_of(q.wi));
+    return density_at(point_of(at.uv), at.sin_theta);
+}
+
+void EnvmapEmitter::pdf_n(size_t n, const EmitterQuery* q, float* out) const {
+    thread_local std::vector<Vector3f> wi;
+    thread_local std::vector<Point2f> uv;
+    thread_local std::vector<float> sin_theta;
+    wi.resize(n), uv.resize(n), sin_theta.resize(n);
+    for (size_t i = 0; i < n; ++i) wi[i] = q[i].wi;
+    WB_SIMD_CALL(envmap_image_points_n, n, wi.data(), from_world_linear_.data(), uv.data(), sin_theta.data());
+    for (size_t i = 0; i < n; ++i) out[i] = density_at(uv[i], sin_theta[i]);
 }
 
 // What an environment delivers through a disk of the scene's radius

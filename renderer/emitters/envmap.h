@@ -17,6 +17,7 @@
 
 #include "renderer/core/transform.h"
 #include "renderer/emitters/emitter.h"
+#include "renderer/emitters/envmap_formulas.h"
 #include "renderer/image/image.h"
 #include "renderer/warps/piecewise_constant_2d.h"
 
@@ -43,6 +44,10 @@ public:
     Color3f eval(const EmitterQuery& q) const override;
     EmitterSample sample(EmitterQuery& q, const Point2f& u) const override;
     float pdf(const EmitterQuery& q) const override;
+    // The mapping's arithmetic in SIMD batches (envmap_formulas.h), the
+    // table lookups one query at a time.
+    void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const override;
+    void pdf_n(size_t n, const EmitterQuery* q, float* out) const override;
     bool is_environment() const override { return true; }
     float power() const override;
     std::string to_string() const override;
@@ -69,8 +74,8 @@ public:
 
 protected:
     // The steps the emitter zoo (renderer/emitters/zoo) replaces one at a time.
-    // The distribution's point for u on its unit square.
-    virtual Point2f sample_cell_point(const Point2f& u) const;
+    // The distribution's points for the variates u on its unit square.
+    virtual void sample_cell_points(size_t n, const Point2f* u, Point2f* s) const;
     // The distribution's density at the point s (its unit square).
     virtual float cell_density(const Point2f& s) const;
     // The offset in u between the distribution's square and the image's uv
@@ -82,12 +87,15 @@ protected:
     float half_texel() const { return 0.5f / float(texels_.width); }
 
 private:
-    // The solid-angle density at a direction of the emitter's frame and its uv.
-    float local_pdf(const Vector3f& local, const Point2f& uv) const;
+    // The solid-angle density at a point of the image and the sin theta there.
+    float density_at(const Point2f& uv, float sin_theta) const;
+    // The sample at the direction q.wi that lands at uv (sin theta there).
+    EmitterSample finish_sample(EmitterQuery& q, const Point2f& uv, float sin_theta) const;
 
     EnvmapTexels texels_;
     float scale_;
-    Transform to_world_, from_world_;
+    Transform to_world_;
+    envmap_formula::Linear to_world_linear_, from_world_linear_;
     float scene_radius_;
     warp::PiecewiseConstant2D distribution_;
 };

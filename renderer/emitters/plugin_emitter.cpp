@@ -73,10 +73,7 @@ EmitterSample PluginEmitter::sample(EmitterQuery& q, const Point2f& u) const {
 }
 
 void PluginEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
-    if (!type_.sample_n) {
-        for (size_t i = 0; i < n; ++i) out[i] = sample(q[i], u[i]);
-        return;
-    }
+    if (!type_.sample_n) return Emitter::sample_n(n, q, u, out);
     const AbiQueries abi(n, q);
     std::vector<float> uu(2 * n);
     for (size_t i = 0; i < n; ++i) {
@@ -95,10 +92,7 @@ void PluginEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, Emitte
 }
 
 void PluginEmitter::pdf_n(size_t n, const EmitterQuery* q, float* out) const {
-    if (!type_.pdf_n) {
-        for (size_t i = 0; i < n; ++i) out[i] = pdf(q[i]);
-        return;
-    }
+    if (!type_.pdf_n) return Emitter::pdf_n(n, q, out);
     const AbiQueries abi(n, q);
     PluginCallScope scope(site(PdfN));
     type_.pdf_n(object_, n, abi.ref.data(), abi.wi.data(), out);

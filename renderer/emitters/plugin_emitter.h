@@ -43,8 +43,8 @@ public:
     // The same for n queries: the plugin's batched entry points when it has
     // them, else the one-query forms (batch_checks.h compares the two).
     bool has_batched_forms() const { return type_.sample_n || type_.pdf_n || type_.eval_n; }
-    void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const;
-    void pdf_n(size_t n, const EmitterQuery* q, float* out) const;
+    void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const override;
+    void pdf_n(size_t n, const EmitterQuery* q, float* out) const override;
     void eval_n(size_t n, const EmitterQuery* q, Color3f* out) const;
 
     // The query a ray from ref along wi makes of this light (what a query

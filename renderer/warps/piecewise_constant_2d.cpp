@@ -30,8 +30,17 @@ void build_cdf(const float* w, size_t stride, int count, float* cdf) {
 }  // namespace
 
 int find_interval(const float* cdf, int count, float u) {
-    // upper_bound: the first entry > u; the one before it is the last <= u.
-    const int i = int(std::upper_bound(cdf, cdf + count + 1, u) - cdf) - 1;
+    // The last entry e with !(u < e), as std::upper_bound's position minus
+    // one, halving without branches: upper_bound's unpredictable jumps were
+    // a fifth of an environment map's chi2 test. The entries before `first`
+    // all satisfy it (cdf[0] = 0 <= u, else i = 0 is clamped anyway).
+    const float* first = cdf;
+    for (size_t length = size_t(count) + 1; length > 1;) {
+        const size_t half = length / 2;
+        first = !(u < first[half]) ? first + half : first;
+        length -= half;
+    }
+    const int i = int(first - cdf) - (u < cdf[0] ? 1 : 0);
     return std::clamp(i, 0, count - 1);
 }
 
@@ -65,45 +74,53 @@ float PiecewiseConstant2D::keep_in_cell(float x, int index, int count) const {
     return x;
 }
 
+PiecewiseLookup PiecewiseConstant2D::lookup(const Point2f& u) const {
+    PiecewiseLookup l;
+    l.u = u;
+    l.row = find_interval(marginal_.data(), height_, u.y());
+    l.row_lo = marginal_[size_t(l.row)];
+    l.row_hi = marginal_[size_t(l.row) + 1];
+    const float* cdf = row_cdf(l.row);
+    l.column = find_interval(cdf, width_, u.x());
+    l.column_lo = cdf[l.column];
+    l.column_hi = cdf[l.column + 1];
+    l.weight = weight(l.column, l.row);
+    return l;
+}
+
+Point2f PiecewiseConstant2D::kept_in_cell(const Point2f& p, const PiecewiseLookup& l) const {
+    return {keep_in_cell(p.x(), l.column, width_), keep_in_cell(p.y(), l.row, height_)};
+}
+
 void PiecewiseConstant2D::sample_n(size_t n, const Point2f* u, Point2f* out, float* pdf) const {
     // The table searches, one sample at a time (a binary search per lane
     // has no SIMD form worth its shuffles); then the arithmetic in batches.
-    std::vector<PiecewiseLookup> lookups(n);
-    for (size_t i = 0; i < n; ++i) {
-        PiecewiseLookup& l = lookups[i];
-        l.u = u[i];
-        l.row = find_interval(marginal_.data(), height_, u[i].y());
-        l.row_lo = marginal_[size_t(l.row)];
-        l.row_hi = marginal_[size_t(l.row) + 1];
-        const float* cdf = row_cdf(l.row);
-        l.column = find_interval(cdf, width_, u[i].x());
-        l.column_lo = cdf[l.column];
-        l.column_hi = cdf[l.column + 1];
-        l.weight = weight(l.column, l.row);
+    if (n == 1) {
+        float density_of_one;
+        out[0] = sample(u[0], pdf ? pdf : &density_of_one);
+        return;
     }
-    std::vector<float> density(n);
+    thread_local std::vector<PiecewiseLookup> lookups;
+    thread_local std::vector<float> density;
+    lookups.resize(n);
+    density.resize(n);
+    for (size_t i = 0; i < n; ++i) lookups[i] = lookup(u[i]);
     float* pdf_out = pdf ? pdf : density.data();
-    if (n == 1) {  // the renderer's one sample: the one-lane formulas
-        const PiecewiseLookup& l = lookups[0];
-        out[0] = {formula::piecewise_constant_point(l.u.x(), l.column_lo, l.column_hi, float(l.column), 1.0f / float(width_)),
-                  formula::piecewise_constant_point(l.u.y(), l.row_lo, l.row_hi, float(l.row), 1.0f / float(height_))};
-        pdf_out[0] = formula::piecewise_constant_density(l.weight, density_scale_);
-    } else {
-        WB_SIMD_CALL(piecewise_constant_2d_n, n, lookups.data(), 1.0f / float(width_), 1.0f / float(height_), density_scale_,
-                     out, pdf_out);
-    }
+    WB_SIMD_CALL(piecewise_constant_2d_n, n, lookups.data(), 1.0f / float(width_), 1.0f / float(height_), density_scale_,
+                 out, pdf_out);
     for (size_t i = 0; i < n; ++i) {
-        out[i] = {keep_in_cell(out[i].x(), lookups[i].column, width_), keep_in_cell(out[i].y(), lookups[i].row, height_)};
+        out[i] = kept_in_cell(out[i], lookups[i]);
         if (!(total_ > 0)) pdf_out[i] = 0;
     }
 }
 
+// The renderer's one sample: the one-lane formulas.
 Point2f PiecewiseConstant2D::sample(const Point2f& u, float* pdf) const {
-    Point2f p;
-    float density;
-    sample_n(1, &u, &p, &density);
-    if (pdf) *pdf = density;
-    return p;
+    const PiecewiseLookup l = lookup(u);
+    const Point2f p{formula::piecewise_constant_point(l.u.x(), l.column_lo, l.column_hi, float(l.column), 1.0f / float(width_)),
+                    formula::piecewise_constant_point(l.u.y(), l.row_lo, l.row_hi, float(l.row), 1.0f / float(height_))};
+    if (pdf) *pdf = total_ > 0 ? formula::piecewise_constant_density(l.weight, density_scale_) : 0.0f;
+    return kept_in_cell(p, l);
 }
 
 float PiecewiseConstant2D::pdf(const Point2f& p) const {

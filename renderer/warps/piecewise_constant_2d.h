@@ -13,6 +13,8 @@
 
 namespace wb::warp {
 
+struct PiecewiseLookup;
+
 class PiecewiseConstant2D {
 public:
     // `weights` row by row, row 0 first (v in [0, 1 / height)); each finite
@@ -52,6 +54,10 @@ private:
     std::vector<float> conditional_; // per row, width + 1 entries, 0 ... 1
 
     const float* row_cdf(int row) const { return conditional_.data() + size_t(row) * size_t(width_ + 1); }
+    // The table entries around u (the CDFs' intervals it falls in).
+    PiecewiseLookup lookup(const Point2f& u) const;
+    // The formulas' point p kept inside the cell l chose.
+    Point2f kept_in_cell(const Point2f& p, const PiecewiseLookup& l) const;
     // A point inside cell `index` of `count` for the offset the CDF gives,
     // nudged back into the cell if rounding put it on the next one.
     float keep_in_cell(float x, int index, int count) const;

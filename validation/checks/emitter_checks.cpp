@@ -156,25 +156,43 @@ double plane_chart_width(const LightPlane& plane) {
     return extent / std::tan(Pi_ * (0.25 - Inside));
 }
 
-// The chi2 case's sample and pdf through the setup's batched forms (a light
-// that answers any direction: EmitterSetup::direction_queries), drawing the
-// variates in the order the one-query form does.
-void use_batches(Chi2Case& c, const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
-    c.sample = [setup, o](IndependentSampler& sampler, size_t n, stats::Sample* out) {
-        std::vector<Point2f> u(n);
+// The chi2 case's sample: the emitter's sample_n (SIMD where it has a
+// batched form), or the setup's batched forms (a plugin's, a Python
+// light's), the variates drawn in the order the one-query form takes them;
+// a sample whose point the light itself hides is absorbed (hidden()).
+stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
+    return [setup, o](IndependentSampler& sampler, size_t n, stats::Sample* out) {
+        thread_local std::vector<Point2f> u;
+        thread_local std::vector<EmitterQuery> q;
+        thread_local std::vector<EmitterSample> s;
+        u.resize(n);
+        s.resize(n);
+        q.assign(n, EmitterQuery(o));
         for (Point2f& x : u) x = sampler.next_2d();
-        std::vector<EmitterQuery> q(n, EmitterQuery(o));
-        std::vector<EmitterSample> s(n);
-        setup->batches->sample_n(n, q.data(), u.data(), s.data());
+        if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
+        else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
         for (size_t i = 0; i < n; ++i)
-            out[i] = s[i].pdf > 0 ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0} : stats::Sample::absorbed_sample();
+            out[i] = s[i].pdf > 0 && !hidden(*setup, q[i]) ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0}
+                                                           : stats::Sample::absorbed_sample();
     };
-    c.pdf = [setup, o](size_t n, const Vec3* d, double* out) {
+}
+
+// Its pdf: a plugin's batched pdf_n for a light that answers any direction,
+// an environment's pdf_n, else what a ray from o finds, one direction at a time.
+stats::PdfBatchFunction batched_pdf(const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
+    const bool environment = !setup->direction_queries && setup->emitter->is_environment();
+    if (!setup->batches && !environment)
+        return stats::batched([setup, o](const Vec3& d) { return emitter_solid_angle_pdf(*setup, o, d.cast<float>().normalized()); });
+    return [setup, o, environment](size_t n, const Vec3* d, double* out) {
         std::vector<EmitterQuery> q(n);
-        for (size_t i = 0; i < n; ++i) q[i] = PluginEmitter::query(o, d[i].cast<float>().normalized());
+        for (size_t i = 0; i < n; ++i) {
+            const Vector3f wi = d[i].cast<float>().normalized();
+            q[i] = environment ? EmitterQuery::escaped(o, wi) : PluginEmitter::query(o, wi);
+        }
         std::vector<float> pdf(n);
-        setup->batches->pdf_n(n, q.data(), pdf.data());
-        for (size_t i = 0; i < n; ++i) out[i] = pdf[i];
+        if (setup->batches) setup->batches->pdf_n(n, q.data(), pdf.data());
+        else setup->emitter->pdf_n(n, q.data(), pdf.data());
+        std::copy(pdf.begin(), pdf.end(), out);
     };
 }
 
@@ -435,13 +453,8 @@ Chi2Case make_emitter_case(std::shared_ptr<const EmitterSetup> setup, const Refe
     Chi2Case c;
     c.name = fmt::format("emitter {} ref={}", setup->label(), ref.name);
     const Point3f o = ref.p;
-    c.sample = stats::batched([setup, o](IndependentSampler& sampler) {
-        const auto d = sample_emitter_direction(*setup, o, sampler.next_2d());
-        if (!d) return stats::Sample::absorbed_sample();
-        return stats::Sample{d->wi.cast<double>(), 1, false, 0};
-    });
-    c.pdf = stats::batched([setup, o](const Vec3& d) { return emitter_solid_angle_pdf(*setup, o, d.cast<float>().normalized()); });
-    if (setup->batches) use_batches(c, setup, o);
+    c.sample = batched_sample(setup, o);
+    c.pdf = batched_pdf(setup, o);
     if (setup->texel_grid) {
         c.domain = texel_aligned_domain(*setup->texel_grid);
     } else if (setup->sun) {

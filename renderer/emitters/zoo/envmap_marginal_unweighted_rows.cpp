@@ -15,7 +15,7 @@ public:
 
 protected:
     // BUG: samples the distribution of the unweighted luminance.
-    Point2f sample_cell_point(const Point2f& u) const override { return unweighted_.sample(u); }
+    void sample_cell_points(size_t n, const Point2f* u, Point2f* s) const override { unweighted_.sample_n(n, u, s, nullptr); }
 
     std::string to_string() const override { return "zoo/envmap_marginal_unweighted_rows"; }
 

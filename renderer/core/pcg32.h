@@ -4,6 +4,7 @@
 // random rotation (the XSH-RR output function).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <cstring>
 
@@ -30,9 +31,30 @@ public:
     uint32_t next_uint() {
         const uint64_t old = state_;
         state_ = old * Multiplier + inc_;
-        const auto xorshifted = static_cast<uint32_t>(((old >> 18u) ^ old) >> 27u);
-        const auto rot = static_cast<uint32_t>(old >> 59u);
-        return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31u));
+        return output(old);
+    }
+
+    // The next n outputs, exactly as n calls of next_uint() give them, from
+    // four states at a time: s_{k+4} = a^4 s_k + c (a + 1)(a^2 + 1), the
+    // LCG four steps on, so that the four multiply chains overlap instead of
+    // each step waiting for the one before (the checks draw 3 * 10^6
+    // variates per chi2 test).
+    void next_uints(size_t n, uint32_t* out) {
+        constexpr size_t Chains = 4;
+        uint64_t states[Chains], jump_mult = 1, jump_plus = 0;
+        for (size_t k = 0; k < Chains; ++k) {
+            states[k] = k == 0 ? state_ : states[k - 1] * Multiplier + inc_;
+            jump_plus = jump_plus * Multiplier + inc_;
+            jump_mult *= Multiplier;
+        }
+        size_t i = 0;
+        for (; i + Chains <= n; i += Chains)
+            for (size_t k = 0; k < Chains; ++k) {
+                out[i + k] = output(states[k]);
+                states[k] = states[k] * jump_mult + jump_plus;
+            }
+        state_ = states[0];  // the state after i outputs
+        for (; i < n; ++i) out[i] = next_uint();
     }
 
     // Uniform integer in [0, bound) without modulo bias (rejects the low tail).
@@ -45,8 +67,9 @@ public:
     }
 
     // Uniform float in [0, 1): 23 random mantissa bits in [1, 2), minus one.
-    float next_float() {
-        const uint32_t bits = (next_uint() >> 9) | 0x3f800000u;
+    float next_float() { return to_float(next_uint()); }
+    static float to_float(uint32_t random) {
+        const uint32_t bits = (random >> 9) | 0x3f800000u;
         float f;
         std::memcpy(&f, &bits, sizeof f);
         return f - 1.0f;
@@ -80,6 +103,13 @@ public:
     bool operator==(const PCG32&) const = default;
 
 private:
+    // XSH-RR: the state's high bits xorshifted, then rotated by its top five.
+    static uint32_t output(uint64_t old) {
+        const auto xorshifted = static_cast<uint32_t>(((old >> 18u) ^ old) >> 27u);
+        const auto rot = static_cast<uint32_t>(old >> 59u);
+        return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31u));
+    }
+
     uint64_t state_, inc_;
 };
 

@@ -7,6 +7,8 @@
 #include "renderer/core/math.h"
 #include "renderer/core/pcg32.h"
 
+#include <algorithm>
+
 namespace wb {
 
 class IndependentSampler {
@@ -34,6 +36,16 @@ public:
     Point2f next_2d() {
         const float u = next_1d();
         return {u, next_1d()};
+    }
+    // The next n next_1d() values, in order (PCG32::next_uints).
+    void next_1d_n(size_t n, float* out) {
+        constexpr size_t Block = 256;
+        uint32_t bits[Block];
+        for (size_t first = 0; first < n; first += Block) {
+            const size_t m = std::min(Block, n - first);
+            rng_.next_uints(m, bits);
+            for (size_t i = 0; i < m; ++i) out[first + i] = std::min(PCG32::to_float(bits[i]), OneMinusEpsilon);
+        }
     }
 
     PCG32& rng() { return rng_; }

@@ -11,6 +11,7 @@
 #include "renderer/shapes/sphere.h"
 #include "renderer/warps/warps.h"
 #include "validation/checks/lobe_domain.h"
+#include "validation/checks/variates.h"
 #include "validation/stats/latlong_domain.h"
 #include "validation/stats/plane_domain.h"
 
@@ -168,7 +169,7 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         u.resize(n);
         s.resize(n);
         q.assign(n, EmitterQuery(o));
-        for (Point2f& x : u) x = sampler.next_2d();
+        draw_variates(sampler, n, nullptr, u.data());
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
         for (size_t i = 0; i < n; ++i)

@@ -8,14 +8,20 @@
 #include "renderer/core/sampler.h"
 
 #include <cstddef>
+#include <vector>
 
 namespace wb::checks {
 
 // Variates of n samples; u_lobe may be null for routines without one (warps).
 inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, Point2f* u) {
+    const size_t per_sample = u_lobe ? 3 : 2;
+    thread_local std::vector<float> stream;
+    stream.resize(per_sample * n);
+    sampler.next_1d_n(stream.size(), stream.data());
     for (size_t i = 0; i < n; ++i) {
-        if (u_lobe) u_lobe[i] = sampler.next_1d();
-        u[i] = sampler.next_2d();
+        const float* v = stream.data() + per_sample * i;
+        if (u_lobe) u_lobe[i] = *v++;
+        u[i] = {v[0], v[1]};
     }
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 using namespace wb;
 
@@ -21,6 +22,27 @@ TEST(PCG32, AdvanceJumpsLikeRepeatedSteps) {
     b.advance(1000);
     EXPECT_EQ(a, b);
     EXPECT_EQ(a.next_uint(), b.next_uint());
+}
+
+TEST(PCG32, BlocksOfOutputsAreTheOneAtATimeSequence) {
+    // Every length around the four chains' stride, and the state after it.
+    for (size_t n : {0, 1, 3, 4, 5, 8, 11, 1000}) {
+        PCG32 one(9, 5), block(9, 5);
+        std::vector<uint32_t> out(n);
+        block.next_uints(n, out.data());
+        for (size_t i = 0; i < n; ++i) ASSERT_EQ(out[i], one.next_uint()) << "output " << i << " of " << n;
+        EXPECT_EQ(block, one) << n;
+    }
+}
+
+TEST(IndependentSampler, BatchedVariatesAreTheOneAtATimeSequence) {
+    IndependentSampler one(1, 4), batch(1, 4);
+    one.start_stream(2);
+    batch.start_stream(2);
+    std::vector<float> out(700);  // crosses next_1d_n's 256-value blocks
+    batch.next_1d_n(out.size(), out.data());
+    for (size_t i = 0; i < out.size(); ++i) ASSERT_EQ(out[i], one.next_1d()) << i;
+    EXPECT_EQ(batch.next_1d(), one.next_1d());
 }
 
 TEST(PCG32, FloatsAreInUnitIntervalWithTheRightMean) {

@@ -90,7 +90,7 @@ std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_z
 // points (9 per 10^6); the normal tells the two apart: the near face faces
 // elsewhere, the rim's entry point is the same surface.
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
-    if (!setup.accel || !std::isfinite(q.distance)) return false;
+    if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
     constexpr float Slack = 1e-4f, SameFacing = 0.999f;
     Intersection its;
     if (!setup.accel->intersect(Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + Slack)), its)) return false;
@@ -318,6 +318,7 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
         // seen from its base plane the pyramid is no sliver (0.2 high), and
         // the centred chart is kept.
         const bool flat = kind != "mesh";
+        s->flat = flat;
         s->references = {{"far", 20.0f * out, false, kind == "disk"},
                          {"close", 0.7f * toward(0.2f, -0.3f, 0.9f), false, kind == "disk"},
                          {"grazing", grazing_point(), false, flat},

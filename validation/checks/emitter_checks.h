@@ -70,6 +70,9 @@ struct EmitterSetup {
     bool one_sided = false;   // area lights emit toward their normal only
     float radius = 0;         // of a sphere light
     std::optional<LightPlane> plane;  // flat lights (rectangle, disk) and the mesh's base
+    // The light lies in one plane (rectangle, disk): no point of it is
+    // behind another from anywhere, so hidden() casts no ray.
+    bool flat = false;
     // The light's edges in world space (polygon sides, the disk's rim as a
     // polygon): what the workbench draws as its outline.
     std::vector<std::pair<Point3f, Point3f>> edges;

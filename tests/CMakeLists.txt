@@ -31,6 +31,10 @@ target_compile_definitions(reload_plugin_b PRIVATE VARIANT_B)
 target_compile_definitions(reload_plugin_v1 PRIVATE ABI_V1)
 target_compile_definitions(test_renderer PRIVATE TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_plugins")
 warpbench_test_module(test_validation validation warpbench_validation)
+# The command line's own pieces live in the warpbench executable; the ones
+# tested alone are compiled into the test as well.
+target_sources(test_validation PRIVATE ${PROJECT_SOURCE_DIR}/validation/cli/line_process.cpp
+                                       ${PROJECT_SOURCE_DIR}/validation/cli/shell_command.cpp)
 
 # GUI tests run warpbench-gui --screenshot under Xvfb (xvfb-run), never on a
 # real display. One Xvfb at a time: xvfb-run -a races for display numbers.

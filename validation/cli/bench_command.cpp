@@ -66,15 +66,23 @@ struct TimedCase {
     stats::Chi2Result fastest;
 };
 
+// One run of the case's test with `seed`.
+Timing time_run(const checks::Chi2Case& c, uint64_t seed, stats::Chi2Result* result = nullptr) {
+    stats::Chi2Config config = checks::chi2_config(c);
+    config.seed = seed;
+    stats::Chi2Result r;
+    const Timing t = timed([&] { r = stats::chi2_test(c.sample, c.pdf, *c.domain, config); });
+    if (result) *result = std::move(r);
+    return t;
+}
+
 // Best wall time of `repeats` runs, printed as one row.
 TimedCase time_case_result(const checks::Chi2Case& c, int repeats) {
-    stats::Chi2Config config = checks::chi2_config(c);
     Timing best{1e30, 0};
     stats::Chi2Result fastest;
     for (int i = 0; i < repeats; ++i) {
-        config.seed = uint64_t(i);
         stats::Chi2Result r;
-        const Timing t = timed([&] { r = stats::chi2_test(c.sample, c.pdf, *c.domain, config); });
+        const Timing t = time_run(c, uint64_t(i), &r);
         if (t.wall < best.wall) {
             best = t;
             fastest = r;
@@ -210,7 +218,6 @@ int run_bench(const BenchOptions& o) {
         {"roughdielectric beckmann alpha=0.3", bsdf("roughdielectric", {{"alpha", "0.3"}, {"distribution", "beckmann"}})},
         {"roughconductor beckmann alpha=0.01", bsdf("roughconductor", {{"alpha", "0.01"}, {"distribution", "beckmann"}})},
     };
-    std::map<std::string, double> ours;
     for (const checks::Chi2Case& c : {
              warp("uniform_sphere", {}),
              warp("cosine_hemisphere", {}),
@@ -226,7 +233,11 @@ int run_bench(const BenchOptions& o) {
              bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
          })
         time_case(c, o.repeats);
-    for (const auto& [name, c] : compared) ours[name] = time_case(c, o.repeats).wall;
+    OurChi2Runs ours;
+    for (const auto& [name, c] : compared) {
+        time_case(c, o.repeats);
+        ours[name] = [&c = c](int round) { return time_run(c, uint64_t(round)).wall; };
+    }
     if (!o.no_mitsuba) print_mitsuba_chi2_rows({o.mitsuba.python, o.mitsuba.script, o.repeats}, ours);
     time_gui_retests(o.repeats);
     print_python_bench_row(o.repeats);

@@ -241,7 +241,8 @@ void rough_conductor_eval_pdf_n(size_t n, const BSDFQuery* recs, const Microface
     });
 }
 
-void rough_dielectric_eval_pdf_n(size_t n, const BSDFQuery* recs, const MicrofacetParams& d, float eta, float* value, float* pdf) {
+void rough_dielectric_eval_pdf_n(size_t n, const BSDFQuery* recs, const MicrofacetParams& d, const MicrofacetParams& normals,
+                                 float eta, float* value, float* pdf) {
     const Interface ior(eta);
     formula::RecentLambdaOfA<Doubles> lambda_of_wi;
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
@@ -252,12 +253,12 @@ void rough_dielectric_eval_pdf_n(size_t n, const BSDFQuery* recs, const Microfac
         const DielectricPair pair(wi, wo, ior);
         const Mask valid = solid_angle(first, count, recs) && pair.connected;
         if (value) scatter_to(value, select(valid, pair.value(D(pair.hv.h, d) * G(wi, wo, pair.hv.h, d)), zero), first, count);
-        if (pdf) scatter_to(pdf, select(valid, pair.density(normal_pdf(select(wi.z < zero, -wi, wi), pair.hv.h, d, lambda_of_wi)), zero), first, count);
+        if (pdf) scatter_to(pdf, select(valid, pair.density(normal_pdf(select(wi.z < zero, -wi, wi), pair.hv.h, normals, lambda_of_wi)), zero), first, count);
     });
 }
 
 void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_lobe, const Point2f* u, const MicrofacetParams& d,
-                               float eta, const SampleArrays& out) {
+                               const MicrofacetParams& normals, float eta, const SampleArrays& out) {
     const Interface ior(eta);
     formula::RecentSlopeNormaliser<Doubles> normaliser;
     formula::RecentLambdaOfA<Doubles> lambda_of_wi;
@@ -267,7 +268,7 @@ void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_l
         const Floats zero(0.0f), one(1.0f), cos_i = wi.z;
         // RoughDielectric::sample, step by step, its tests written as it writes them.
         const Vec3<Floats> upper = select(cos_i < zero, -wi, wi);
-        const Vec3<Floats> m = sample_normal(upper, gather_variates(first, count, u), d, normaliser);
+        const Vec3<Floats> m = sample_normal(upper, gather_variates(first, count, u), normals, normaliser);
         const Floats wi_m = dot(wi, m);
         const Mask has_direction = !(cos_i == zero) && !(wi_m * cos_i <= zero);
         // The lobe is chosen only now that F(wi.m) is known.
@@ -279,7 +280,7 @@ void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_l
         const Mask right_side = (reflection && cos_i * cos_o > zero) || (!reflection && cos_i * cos_o < zero);
         // RoughDielectric::geometry at the half-vector of the float wo.
         const DielectricPair pair(wi, wo, ior);
-        const Floats pdf_m = normal_pdf(upper, pair.hv.h, d, lambda_of_wi);
+        const Floats pdf_m = normal_pdf(upper, pair.hv.h, normals, lambda_of_wi);
         const Floats pdf = pair.density(pdf_m);
         const Mask sampled = has_direction && right_side && pair.connected && pdf > zero && pdf_m > zero;
         const HalfVectorFloats& hv = pair.hv;

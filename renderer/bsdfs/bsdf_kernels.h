@@ -41,17 +41,20 @@ struct SampleArrays {
 // wo, the weight without the reflectance, the pdf and the status of each query.
 WB_SIMD_DECLARE(void, rough_conductor_sample_n,
                 (size_t n, const wb::BSDFQuery* recs, const wb::Point2f* u, const wb::MicrofacetParams& dist, const wb::SampleArrays& out))
-// RoughDielectric::sample for eta != 1 (int_ior / ext_ior).
+// RoughDielectric::sample for eta != 1 (int_ior / ext_ior): the normals
+// drawn from `normals` (RoughDielectric::sampling_distribution: the BSDF's
+// own, or Walter's widened lobe of the queries' common |wi.z|), D and G of `dist`.
 WB_SIMD_DECLARE(void, rough_dielectric_sample_n,
                 (size_t n, const wb::BSDFQuery* recs, const float* u_lobe, const wb::Point2f* u, const wb::MicrofacetParams& dist,
-                 float eta, const wb::SampleArrays& out))
+                 const wb::MicrofacetParams& normals, float eta, const wb::SampleArrays& out))
 // RoughConductor::eval (without the reflectance) and pdf of each query; either output may be null (not computed).
 WB_SIMD_DECLARE(void, rough_conductor_eval_pdf_n,
                 (size_t n, const wb::BSDFQuery* recs, const wb::MicrofacetParams& dist, float* value, float* pdf))
 // RoughDielectric::eval (without the reflectance or transmittance: the lobe
-// is that of wi.z wo.z) and pdf for eta != 1.
+// is that of wi.z wo.z) and pdf for eta != 1, the pdf's normals of `normals`.
 WB_SIMD_DECLARE(void, rough_dielectric_eval_pdf_n,
-                (size_t n, const wb::BSDFQuery* recs, const wb::MicrofacetParams& dist, float eta, float* value, float* pdf))
+                (size_t n, const wb::BSDFQuery* recs, const wb::MicrofacetParams& dist, const wb::MicrofacetParams& normals,
+                 float eta, float* value, float* pdf))
 // NoriMicrofacet::sample for eta != 1 (the coating's Beckmann alpha, eta and
 // ks): wo, f's specular term at wo, the pdf, the status, the lobe.
 WB_SIMD_DECLARE(void, nori_microfacet_sample_n,

@@ -148,32 +148,45 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
     return {(reflection ? reflectance_ : transmittance_) * weight, pdf};
 }
 
-// The kernels sample and weigh normals with the BSDF's alpha: visible
-// normals only, since without them the lobe is widened by a factor of each
-// query's wi (sampling_distribution), which the kernels' uniform
-// MicrofacetParams cannot carry.
-bool RoughDielectric::batches_normals() const {
-    return !index_matched_ && batches(typeid(RoughDielectric)) && sample_visible_;
+// The kernels' distribution of normals for these queries, when it is one:
+// the BSDF's own with visible normals; without them Walter's widened lobe,
+// whose factor depends on |wi.z| alone, so the queries must share it (a
+// chi2 test's and the consistency checks' batches do; others take the
+// one-query loop).
+std::optional<MicrofacetParams> RoughDielectric::batched_normals(size_t n, const BSDFQuery* recs) const {
+    if (index_matched_ || !batches(typeid(RoughDielectric))) return std::nullopt;
+    MicrofacetParams normals = microfacet_params();
+    if (sample_visible_ || n == 0) return normals;
+    const float cos_i = std::abs(recs[0].wi.z());
+    for (size_t i = 1; i < n; ++i)
+        if (!(std::abs(recs[i].wi.z()) == cos_i)) return std::nullopt;
+    const MicrofacetDistribution widened = sampling_distribution(recs[0].wi);
+    normals.alpha_u = widened.alpha_u();
+    normals.alpha_v = widened.alpha_v();
+    return normals;
 }
 
 void RoughDielectric::eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const {
     if (index_matched_ || !batches(typeid(RoughDielectric))) return BSDF::eval_n(n, recs, out);
     std::vector<float> value(n);
-    WB_SIMD_CALL(rough_dielectric_eval_pdf_n, n, recs, microfacet_params(), eta_, value.data(), nullptr);
+    const MicrofacetParams dist = microfacet_params();  // eval's D and G: the normals' distribution is not read
+    WB_SIMD_CALL(rough_dielectric_eval_pdf_n, n, recs, dist, dist, eta_, value.data(), nullptr);
     for (size_t i = 0; i < n; ++i)
         out[i] = (recs[i].wi.z() * recs[i].wo.z() > 0.0f ? reflectance_ : transmittance_) * value[i];
 }
 
 void RoughDielectric::pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
-    if (!batches_normals()) return BSDF::pdf_n(n, recs, out);
-    WB_SIMD_CALL(rough_dielectric_eval_pdf_n, n, recs, microfacet_params(), eta_, nullptr, out);
+    const auto normals = batched_normals(n, recs);
+    if (!normals) return BSDF::pdf_n(n, recs, out);
+    WB_SIMD_CALL(rough_dielectric_eval_pdf_n, n, recs, microfacet_params(), *normals, eta_, nullptr, out);
 }
 
 void RoughDielectric::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
     // The SIMD kernel composes sample()'s formulas.
-    if (!batches_normals()) return BSDF::sample_n(n, recs, u_lobe, u, out);
+    const auto normals = batched_normals(n, recs);
+    if (!normals) return BSDF::sample_n(n, recs, u_lobe, u, out);
     SampleBuffers s(n);
-    WB_SIMD_CALL(rough_dielectric_sample_n, n, recs, u_lobe, u, microfacet_params(), eta_, s.arrays());
+    WB_SIMD_CALL(rough_dielectric_sample_n, n, recs, u_lobe, u, microfacet_params(), *normals, eta_, s.arrays());
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];
         if (s.status[i] == SampleStatus::NoDirection) {

@@ -15,6 +15,8 @@
 #include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/rough_bsdf.h"
 
+#include <optional>
+
 namespace wb {
 
 class RoughDielectric : public RoughBSDF {
@@ -54,8 +56,9 @@ private:
     double refraction_eta(float cos_theta_i) const { return cos_theta_i > 0.0f ? double(eta_) : 1.0 / double(eta_); }
     // The sampling distribution of m: alpha widened unless visible normals are used.
     MicrofacetDistribution sampling_distribution(const Vector3f& wi) const;
-    // Whether sample_n and pdf_n may run the SIMD kernels.
-    bool batches_normals() const;
+    // The kernels' distribution of normals for these queries (sample_n,
+    // pdf_n), or none: the one-query loop.
+    std::optional<MicrofacetParams> batched_normals(size_t n, const BSDFQuery* recs) const;
     struct Geometry;
     // The configuration of (wi, wo) for a given path eta and half-vector;
     // false when no microfacet can connect them.

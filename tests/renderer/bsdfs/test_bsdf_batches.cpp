@@ -135,6 +135,25 @@ void expect_eval_pdf_batches_match(const BSDF& bsdf) {
     }
 }
 
+// pdf_n of queries that share wi (above and below the surface) against pdf().
+void expect_pdf_batch_of_one_wi_matches(const BSDF& bsdf) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    for (float theta : {20.0f, 70.0f, 150.0f}) {
+        const Vector3f wi = spherical_direction(deg_to_rad(theta), 0.4f);
+        std::vector<BSDFQuery> queries;
+        for (int i = 0; i < 1001; ++i)
+            queries.emplace_back(wi, spherical_direction(std::acos(1.0f - 2.0f * uniform(rng)), 2.0f * Pi * uniform(rng)));
+        std::vector<float> pdfs(queries.size());
+        bsdf.pdf_n(queries.size(), queries.data(), pdfs.data());
+        for (size_t i = 0; i < queries.size(); ++i) {
+            const float single = bsdf.pdf(queries[i]);
+            EXPECT_LE(std::abs(pdfs[i] - single), 1e-4f * std::max(pdfs[i], single) + 1e-30f)
+                << bsdf.to_string() << " theta " << theta << " query " << i << ": " << pdfs[i] << " vs " << single;
+        }
+    }
+}
+
 TEST(BsdfBatches, RoughBsdfEvalAndPdfBatchesAreTheSingleQuery) {
     for (const char* type : {"roughconductor", "roughdielectric"})
         for (const char* distribution : {"beckmann", "ggx"})
@@ -146,16 +165,19 @@ TEST(BsdfBatches, RoughBsdfEvalAndPdfBatchesAreTheSingleQuery) {
 // sample_visible=false: the distribution's own normals (D(m) cos theta_m),
 // whose samples fall below the horizon or face away from wi more often
 // (no direction, no sample), for both distributions and an anisotropic GGX.
-// (The dielectric's lobe is widened by a factor of wi, Walter et al. 2007,
-// sec. 5.3: its sample_n keeps the one-sample loop there.)
+// The rough dielectric's lobe is widened by a factor of |wi.z| (Walter et
+// al. 2007, sec. 5.3): its batches run the kernels when the queries share
+// |wi.z| (here, and pdf_n below), the one-query loop otherwise (the mixed
+// directions of expect_eval_pdf_batches_match).
 TEST(BsdfBatches, PlainNormalSamplingBatchIsTheSingleSample) {
     const std::vector<std::vector<std::pair<std::string, std::string>>> cases = {
         {{"alpha", "0.3"}, {"distribution", "beckmann"}, {"sample_visible", "false"}},
         {{"alpha", "0.5"}, {"distribution", "ggx"}, {"sample_visible", "false"}},
         {{"alpha_u", "0.05"}, {"alpha_v", "0.4"}, {"distribution", "ggx"}, {"sample_visible", "false"}},
     };
-    for (const auto& params : cases) {
-            const auto bsdf = create_bsdf(make_bsdf_node("roughconductor", params));
+    for (const char* type : {"roughconductor", "roughdielectric"})
+        for (const auto& params : cases) {
+            const auto bsdf = create_bsdf(make_bsdf_node(type, params));
             ASSERT_NE(bsdf->to_string().find("sample_visible=false"), std::string::npos) << bsdf->to_string();
             for (float theta : {0.0f, 30.0f, 60.0f, 89.0f, 120.0f}) {
                 const Worst w = compare_batch_with_single(*bsdf, spherical_direction(deg_to_rad(theta), 0.3f), 1003);
@@ -165,6 +187,7 @@ TEST(BsdfBatches, PlainNormalSamplingBatchIsTheSingleSample) {
                 EXPECT_LE(w.pdf, 1e-3f) << bsdf->to_string() << " theta " << theta;
             }
             expect_eval_pdf_batches_match(*bsdf);
+            expect_pdf_batch_of_one_wi_matches(*bsdf);
         }
 }
 

@@ -15,6 +15,7 @@
 #include "renderer/warps/plugin_warp.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -76,6 +77,22 @@ Timing time_run(const checks::Chi2Case& c, uint64_t seed, stats::Chi2Result* res
     return t;
 }
 
+// The built-in rows' best wall times, for the summary against the target
+// "every built-in row <= 0.05 s wall idle" (issue 26).
+std::vector<std::pair<std::string, double>>& builtin_rows() {
+    static std::vector<std::pair<std::string, double>> rows;
+    return rows;
+}
+
+void print_builtin_row_summary() {
+    constexpr double Target = 0.05;
+    std::vector<std::string> over;
+    for (const auto& [name, wall] : builtin_rows())
+        if (wall > Target) over.push_back(fmt::format("{} {:.3f}", name, wall));
+    fmt::print("built-in rows over {} s wall (target: none, on 2 idle cores): {} of {}{}{}\n", Target, over.size(),
+               builtin_rows().size(), over.empty() ? "" : ": ", fmt::join(over, ", "));
+}
+
 // Best wall time of `repeats` runs, printed as one row.
 TimedCase time_case_result(const checks::Chi2Case& c, int repeats) {
     Timing best{1e30, 0};
@@ -88,6 +105,7 @@ TimedCase time_case_result(const checks::Chi2Case& c, int repeats) {
             fastest = r;
         }
     }
+    builtin_rows().emplace_back(c.name, best.wall);
     fmt::print("  {:<62} {:6.3f} {:6.3f}   {:6.3f} {:6.3f} {:>9}{}\n", c.name, best.wall, best.cpu,
                fastest.sampling_seconds, fastest.integration_seconds, fastest.pdf_evaluations,
                fastest.accepted ? "" : "  (rejected: " + fastest.reason + ")");
@@ -209,6 +227,7 @@ int run_bench(const BenchOptions& o) {
     }
     time_emitters(o);
     if (o.emitters_only) {
+        print_builtin_row_summary();
         fmt::print("load average after: {}\n", load_average());
         return ExitOk;
     }
@@ -230,6 +249,7 @@ int run_bench(const BenchOptions& o) {
              bsdf("roughconductor", {{"alpha", "0.3"}, {"distribution", "beckmann"}, {"sample_visible", "false"}}),
              bsdf("roughconductor", {{"alpha", "0.3"}, {"distribution", "beckmann"}}),
              bsdf("roughdielectric", {{"alpha", "0.3"}, {"distribution", "ggx"}}),
+             bsdf("roughdielectric", {{"alpha", "0.3"}, {"distribution", "beckmann"}, {"sample_visible", "false"}}),
              bsdf("roughdielectric", {{"alpha", "0.001"}, {"distribution", "beckmann"}}),
          })
         time_case(c, o.repeats);
@@ -238,6 +258,7 @@ int run_bench(const BenchOptions& o) {
         time_case(c, o.repeats);
         ours[name] = [&c = c](int round) { return time_run(c, uint64_t(round)).wall; };
     }
+    print_builtin_row_summary();
     if (!o.no_mitsuba) print_mitsuba_chi2_rows({o.mitsuba.python, o.mitsuba.script, o.repeats}, ours);
     time_gui_retests(o.repeats);
     print_python_bench_row(o.repeats);

@@ -1,6 +1,6 @@
 // An emitter as the explorer shows it: the directions sample() draws from
-// the reference point (checks::sample_emitter_direction, the function the
-// chi2 test counts), the solid-angle pdf (checks::emitter_solid_angle_pdf)
+// the reference point (checks::sample_emitter_direction: sample() and the
+// shadow test hidden(), what the chi2 test's batches count), the solid-angle pdf (checks::emitter_solid_angle_pdf)
 // as its value, and the light's outline projected on the sphere of
 // directions around the reference point.
 #pragma once

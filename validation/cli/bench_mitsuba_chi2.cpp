@@ -8,12 +8,16 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
+#include <thread>
 #include <filesystem>
 #include <optional>
 #include <vector>
 
 namespace wb::cli {
 namespace {
+
+constexpr int SettleMilliseconds = 200;
 
 struct PairedTimes {
     std::vector<double> ours, theirs;
@@ -63,9 +67,15 @@ void print_mitsuba_chi2_rows(const MitsubaChi2Options& o, const OurChi2Runs& our
         why = e.what();
     }
     std::map<std::string, PairedTimes> times;
+    // Each side's worker threads spin for a while after a run before they
+    // sleep (TBB's and Dr.Jit's pools); a run started at once shares the
+    // two cores with them (ours ran 20-27 % slower right after Mitsuba's).
+    auto settle = [] { std::this_thread::sleep_for(std::chrono::milliseconds(SettleMilliseconds)); };
     for (int round = 0; round < o.repeats && !version.empty() && why.empty(); ++round)
         for (const auto& [name, run] : ours) {
+            settle();
             const double our_seconds = run(round);
+            settle();
             const auto theirs = mitsuba_run(mitsuba, name, why);
             if (!theirs) break;
             times[name].ours.push_back(our_seconds);

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <ctime>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <optional>
 
@@ -91,9 +92,13 @@ ChunkHistogram sample_chunk(const SampleBatchFunction& sample, const Domain& dom
                 ++h.absorbed;
                 continue;
             }
-            if (auto failure = classify_sample(s, domain, first + j, cells[j])) {
-                h.failure = std::move(failure);
-                return h;
+            // The common case without building a verdict: a finite point in
+            // a cell (a NaN point has none), a finite weight >= 0.
+            const bool counted = cells[j] >= 0 && s.weight >= 0 && s.weight <= std::numeric_limits<double>::max() &&
+                                 s.point.allFinite();
+            if (!counted) {
+                h.failure = classify_sample(s, domain, first + j, cells[j]);
+                if (h.failure) return h;
             }
             h.counts[cells[j]] += s.weight;
         }

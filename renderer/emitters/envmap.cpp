@@ -1,5 +1,6 @@
 #include "renderer/emitters/envmap.h"
 
+#include "renderer/core/one_lane.h"
 #include "renderer/emitters/envmap_kernels.h"
 
 #include <fmt/format.h>
@@ -19,10 +20,6 @@ envmap_formula::Linear linear_part(const Matrix4f& m) {
         for (int c = 0; c < 3; ++c) l[size_t(3 * r + c)] = m(r, c);
     return l;
 }
-
-simd::Vec3<float> lanes_of(const Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-Vector3f vector_of(const simd::Vec3<float>& v) { return {v.x, v.y, v.z}; }
-Point2f point_of(const simd::Vec2<float>& v) { return {v.x, v.y}; }
 
 }  // namespace
 
@@ -66,10 +63,12 @@ EnvmapEmitter::EnvmapEmitter(EnvmapTexels texels, float scale, const Transform& 
       scene_radius_(scene_radius),
       distribution_(cell_weights(texels_), texels_.width, texels_.height - 1) {}
 
-Point2f EnvmapEmitter::direction_to_uv(const Vector3f& d) { return point_of(envmap_formula::direction_to_uv(lanes_of(d))); }
+Point2f EnvmapEmitter::direction_to_uv(const Vector3f& d) {
+    return simd::eigen_point(envmap_formula::direction_to_uv(simd::one_lane(d)));
+}
 
 Vector3f EnvmapEmitter::uv_to_direction(const Point2f& uv) {
-    return vector_of(envmap_formula::uv_to_direction(simd::Vec2<float>{uv.x(), uv.y()}));
+    return simd::eigen_vector(envmap_formula::uv_to_direction(simd::one_lane(uv)));
 }
 
 Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
@@ -89,7 +88,7 @@ Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
 }
 
 Color3f EnvmapEmitter::eval(const EmitterQuery& q) const {
-    return lookup(point_of(envmap_formula::image_point(from_world_linear_, lanes_of(q.wi)).uv));
+    return lookup(simd::eigen_point(envmap_formula::image_point(from_world_linear_, simd::one_lane(q.wi)).uv));
 }
 
 void EnvmapEmitter::sample_cell_points(size_t n, const Point2f* u, Point2f* s) const { distribution_.sample_n(n, u, s, nullptr); }
@@ -121,10 +120,10 @@ EmitterSample EnvmapEmitter::finish_sample(EmitterQuery& q, const Point2f& uv, f
 EmitterSample EnvmapEmitter::sample(EmitterQuery& q, const Point2f& u) const {
     Point2f s;
     sample_cell_points(1, &u, &s);
-    const auto d = envmap_formula::sampled_direction(simd::Vec2<float>{s.x(), s.y()}, sample_u_offset(), to_world_linear_,
+    const auto d = envmap_formula::sampled_direction(simd::one_lane(s), sample_u_offset(), to_world_linear_,
                                                      from_world_linear_);
-    q.wi = vector_of(d.wi);
-    return finish_sample(q, point_of(d.at.uv), d.at.sin_theta);
+    q.wi = simd::eigen_vector(d.wi);
+    return finish_sample(q, simd::eigen_point(d.at.uv), d.at.sin_theta);
 }
 
 void EnvmapEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
@@ -142,8 +141,8 @@ void EnvmapEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, Emitte
 }
 
 float EnvmapEmitter::pdf(const EmitterQuery& q) const {
-    const auto at = envmap_formula::image_point(from_world_linear_, lanes_of(q.wi));
-    return density_at(point_of(at.uv), at.sin_theta);
+    const auto at = envmap_formula::image_point(from_world_linear_, simd::one_lane(q.wi));
+    return density_at(simd::eigen_point(at.uv), at.sin_theta);
 }
 
 void EnvmapEmitter::pdf_n(size_t n, const EmitterQuery* q, float* out) const {

@@ -2,7 +2,7 @@
 
 #include "renderer/phase/phase_formulas.h"
 #include "renderer/phase/phase_kernels.h"
-#include "renderer/phase/phase_lanes.h"
+#include "renderer/core/one_lane.h"
 
 #include <fmt/format.h>
 
@@ -29,12 +29,12 @@ float HenyeyGreenstein::read_g(const SceneNode& node, const std::string& name, f
 float HenyeyGreenstein::eval(const Vector3f& wi, const Vector3f& wo) const { return pdf(wi, wo); }
 
 float HenyeyGreenstein::pdf(const Vector3f& wi, const Vector3f& wo) const {
-    return pf::hg_density(g_, pf::cosine_between(phase::lanes(wi), phase::lanes(wo)));
+    return pf::hg_density(g_, pf::cosine_between(simd::one_lane(wi), simd::one_lane(wo)));
 }
 
 PhaseSample HenyeyGreenstein::sample(const Vector3f& wi, const Point2f& u) const {
     const pf::Cosine<float> c = pf::hg_cosine(g_, u.x());
-    return {phase::vector(pf::scattered_direction(phase::lanes(wi), c, u.y())), 1.0f, pf::hg_density(g_, c)};
+    return {simd::eigen_vector(pf::scattered_direction(simd::one_lane(wi), c, u.y())), 1.0f, pf::hg_density(g_, c)};
 }
 
 // A subclass overriding the one-query code (the zoo) is tested through it.

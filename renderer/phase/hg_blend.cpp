@@ -3,7 +3,7 @@
 #include "renderer/phase/henyey_greenstein.h"
 #include "renderer/phase/phase_formulas.h"
 #include "renderer/phase/phase_kernels.h"
-#include "renderer/phase/phase_lanes.h"
+#include "renderer/core/one_lane.h"
 
 #include <fmt/format.h>
 
@@ -21,14 +21,14 @@ HgBlend::HgBlend(const SceneNode& node)
 float HgBlend::eval(const Vector3f& wi, const Vector3f& wo) const { return pdf(wi, wo); }
 
 float HgBlend::pdf(const Vector3f& wi, const Vector3f& wo) const {
-    return pf::hg_blend_density(weight_, g1_, g2_, pf::cosine_between(phase::lanes(wi), phase::lanes(wo)));
+    return pf::hg_blend_density(weight_, g1_, g2_, pf::cosine_between(simd::one_lane(wi), simd::one_lane(wo)));
 }
 
 PhaseSample HgBlend::sample(const Vector3f& wi, const Point2f& u) const {
     float ux = 0;
     const bool second = pf::hg_blend_choice(weight_, u.x(), ux);
     const pf::Cosine<float> c = pf::hg_cosine(second ? g2_ : g1_, ux);
-    return {phase::vector(pf::scattered_direction(phase::lanes(wi), c, u.y())), 1.0f,
+    return {simd::eigen_vector(pf::scattered_direction(simd::one_lane(wi), c, u.y())), 1.0f,
             pf::hg_blend_density(weight_, g1_, g2_, c)};
 }
 

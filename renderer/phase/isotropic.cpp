@@ -2,7 +2,7 @@
 
 #include "renderer/phase/phase_formulas.h"
 #include "renderer/phase/phase_kernels.h"
-#include "renderer/phase/phase_lanes.h"
+#include "renderer/core/one_lane.h"
 
 #include <typeinfo>
 
@@ -13,7 +13,7 @@ float IsotropicPhase::eval(const Vector3f& wi, const Vector3f& wo) const { retur
 float IsotropicPhase::pdf(const Vector3f&, const Vector3f&) const { return phase::formula::isotropic_density<float>(); }
 
 PhaseSample IsotropicPhase::sample(const Vector3f&, const Point2f& u) const {
-    return {phase::vector(phase::formula::isotropic_direction(phase::lanes(u))), 1.0f,
+    return {simd::eigen_vector(phase::formula::isotropic_direction(simd::one_lane(u))), 1.0f,
             phase::formula::isotropic_density<float>()};
 }
 

@@ -2,7 +2,7 @@
 
 #include "renderer/phase/phase_formulas.h"
 #include "renderer/phase/phase_kernels.h"
-#include "renderer/phase/phase_lanes.h"
+#include "renderer/core/one_lane.h"
 
 #include <typeinfo>
 
@@ -13,12 +13,12 @@ namespace pf = phase::formula;
 float RayleighPhase::eval(const Vector3f& wi, const Vector3f& wo) const { return pdf(wi, wo); }
 
 float RayleighPhase::pdf(const Vector3f& wi, const Vector3f& wo) const {
-    return pf::rayleigh_density(pf::cosine_between(phase::lanes(wi), phase::lanes(wo)));
+    return pf::rayleigh_density(pf::cosine_between(simd::one_lane(wi), simd::one_lane(wo)));
 }
 
 PhaseSample RayleighPhase::sample(const Vector3f& wi, const Point2f& u) const {
     const pf::Cosine<float> c = pf::rayleigh_cosine(u.x());
-    return {phase::vector(pf::scattered_direction(phase::lanes(wi), c, u.y())), 1.0f, pf::rayleigh_density(c)};
+    return {simd::eigen_vector(pf::scattered_direction(simd::one_lane(wi), c, u.y())), 1.0f, pf::rayleigh_density(c)};
 }
 
 // A subclass overriding the one-query code (the zoo) is tested through it.

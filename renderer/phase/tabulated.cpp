@@ -1,7 +1,7 @@
 #include "renderer/phase/tabulated.h"
 
 #include "renderer/phase/phase_formulas.h"
-#include "renderer/phase/phase_lanes.h"
+#include "renderer/core/one_lane.h"
 
 #include <fmt/format.h>
 
@@ -74,7 +74,7 @@ float TabulatedPhase::mu_density(float mu) const {
 float TabulatedPhase::eval(const Vector3f& wi, const Vector3f& wo) const { return pdf(wi, wo); }
 
 float TabulatedPhase::pdf(const Vector3f& wi, const Vector3f& wo) const {
-    const pf::Cosine<float> c = pf::cosine_between(phase::lanes(wi), phase::lanes(wo));
+    const pf::Cosine<float> c = pf::cosine_between(simd::one_lane(wi), simd::one_lane(wo));
     // Uniform in phi: the density in solid angle is that of mu over 2 pi.
     return mu_density(0.5f * (c.one_plus_mu - c.one_minus_mu)) * Inv2Pi;
 }
@@ -91,7 +91,7 @@ PhaseSample TabulatedPhase::sample_from(const std::vector<float>& density, const
     const pf::Cosine<float> c{h * (float(segments - k) - t), h * (float(k) + t)};
     const float p = ((1.0f - t) * density[k] + t * density[k + 1]) * Inv2Pi;
     // Mitsuba's azimuth, mirrored (tabulated.h).
-    return {phase::vector(pf::scattered_direction(phase::lanes(wi), c, u.y(), true)), 1.0f, p};
+    return {simd::eigen_vector(pf::scattered_direction(simd::one_lane(wi), c, u.y(), true)), 1.0f, p};
 }
 
 PhaseSample TabulatedPhase::sample(const Vector3f& wi, const Point2f& u) const {

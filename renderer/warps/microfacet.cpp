@@ -1,5 +1,6 @@
 #include "renderer/warps/microfacet.h"
 
+#include "renderer/core/one_lane.h"
 #include "renderer/warps/beckmann_visible_formulas.h"
 #include "renderer/warps/microfacet_formulas.h"
 
@@ -9,8 +10,6 @@ namespace wb {
 namespace {
 
 float sin2_of(const Vector3f& v) { return v.x() * v.x() + v.y() * v.y(); }
-simd::Vec3<float> lanes(const Vector3f& v) { return {v.x(), v.y(), v.z()}; }
-Vector3f vector(const simd::Vec3<float>& v) { return {v.x, v.y, v.z}; }
 
 // Lambda(a) of Heitz 2014, eq. 71. The pdf of visible normals and G both
 // need Lambda(wi), and a chi2 test (or a BSDF sampled for one wi) asks for
@@ -40,23 +39,24 @@ struct CachedLambdaOfA {
 const char* to_string(MicrofacetType type) { return type == MicrofacetType::Beckmann ? "beckmann" : "ggx"; }
 
 float MicrofacetDistribution::D(const Vector3f& m) const {
-    return formula::microfacet_D(lanes(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann);
+    return formula::microfacet_D(simd::one_lane(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann);
 }
 
 float MicrofacetDistribution::Lambda(const Vector3f& v) const {
     // Anisotropic Lambda is the isotropic one at the roughness alpha(phi_v)
     // of v's azimuth (Heitz 2014, sec. 5, anisotropic shape-invariant distributions):
     //   alpha(phi)^2 = cos^2 phi au^2 + sin^2 phi av^2.
-    if (type_ == MicrofacetType::GGX) return formula::ggx_lambda(lanes(v), alpha_u_, alpha_v_);
-    return formula::beckmann_lambda(lanes(v), alpha_u_, alpha_v_, CachedLambdaOfA{});
+    if (type_ == MicrofacetType::GGX) return formula::ggx_lambda(simd::one_lane(v), alpha_u_, alpha_v_);
+    return formula::beckmann_lambda(simd::one_lane(v), alpha_u_, alpha_v_, CachedLambdaOfA{});
 }
 
 float MicrofacetDistribution::exact_G1(const Vector3f& v, const Vector3f& m) const {
-    return formula::exact_G1(lanes(v), lanes(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann, CachedLambdaOfA{});
+    return formula::exact_G1(simd::one_lane(v), simd::one_lane(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann,
+                             CachedLambdaOfA{});
 }
 
 float MicrofacetDistribution::G1(const Vector3f& v, const Vector3f& m) const {
-    return formula::reported_G1(lanes(v), lanes(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann,
+    return formula::reported_G1(simd::one_lane(v), simd::one_lane(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann,
                                 g1_ == SmithG1::WalterRational, CachedLambdaOfA{});
 }
 
@@ -65,7 +65,7 @@ float MicrofacetDistribution::G(const Vector3f& wi, const Vector3f& wo, const Ve
 }
 
 Vector3f MicrofacetDistribution::sample(const Point2f& u) const {
-    const simd::Vec3<float> m = formula::microfacet_sample(simd::Vec2<float>{u.x(), u.y()}, alpha_u_, alpha_v_,
+    const simd::Vec3<float> m = formula::microfacet_sample(simd::one_lane(u), alpha_u_, alpha_v_,
                                                            type_ == MicrofacetType::Beckmann);
     return {m.x, m.y, m.z};
 }
@@ -94,17 +94,18 @@ Vector3f MicrofacetDistribution::sample_visible(const Vector3f& wi, const Point2
 }
 
 float MicrofacetDistribution::pdf_visible(const Vector3f& wi, const Vector3f& m) const {
-    return formula::microfacet_pdf_visible(lanes(wi), lanes(m), alpha_u_, alpha_v_, type_ == MicrofacetType::Beckmann,
-                                           CachedLambdaOfA{});
+    return formula::microfacet_pdf_visible(simd::one_lane(wi), simd::one_lane(m), alpha_u_, alpha_v_,
+                                           type_ == MicrofacetType::Beckmann, CachedLambdaOfA{});
 }
 
 Vector3f MicrofacetDistribution::sample_visible_beckmann(const Vector3f& wi, const Point2f& u) const {
     thread_local formula::RecentSlopeNormaliser<double> normaliser;
-    return vector(formula::beckmann_sample_visible(lanes(wi), simd::Vec2<float>{u.x(), u.y()}, alpha_u_, alpha_v_, normaliser));
+    return simd::eigen_vector(
+        formula::beckmann_sample_visible(simd::one_lane(wi), simd::one_lane(u), alpha_u_, alpha_v_, normaliser));
 }
 
 Vector3f MicrofacetDistribution::sample_visible_ggx(const Vector3f& wi, const Point2f& u) const {
-    return vector(formula::ggx_sample_visible(lanes(wi), simd::Vec2<float>{u.x(), u.y()}, alpha_u_, alpha_v_));
+    return simd::eigen_vector(formula::ggx_sample_visible(simd::one_lane(wi), simd::one_lane(u), alpha_u_, alpha_v_));
 }
 
 std::string MicrofacetDistribution::to_string() const {

@@ -1,5 +1,6 @@
 #include "renderer/warps/warps.h"
 
+#include "renderer/core/one_lane.h"
 #include "renderer/warps/microfacet.h"
 #include "renderer/warps/warp_formulas.h"
 #include "renderer/warps/warp_kernels.h"
@@ -16,10 +17,8 @@ float phi_to_unit(float x, float y) {
     return std::min(phi * Inv2Pi, OneMinusEpsilon);
 }
 
-Vector3f to_eigen(const simd::Vec3<float>& v) { return {v.x, v.y, v.z}; }
-simd::Vec2<float> lanes(const Point2f& u) { return {u.x(), u.y()}; }
 
-Vector3f direction_from_z(float z, float v) { return to_eigen(formula::direction_from_z(z, v)); }
+Vector3f direction_from_z(float z, float v) { return simd::eigen_vector(formula::direction_from_z(z, v)); }
 
 // 1D tent on [-1, 1] by inverting its CDF, piecewise quadratic.
 float unit_to_tent(float u) { return u < 0.5f ? std::sqrt(2.0f * u) - 1.0f : 1.0f - std::sqrt(2.0f - 2.0f * u); }
@@ -48,7 +47,7 @@ float square_to_uniform_disk_pdf(const Point2f& p) { return in_unit_disk(p) ? In
 Point2f uniform_disk_to_square(const Point2f& p) { return {std::min(p.squaredNorm(), 1.0f), phi_to_unit(p.x(), p.y())}; }
 
 Point2f square_to_concentric_disk(const Point2f& u) {
-    const simd::Vec2<float> d = formula::square_to_concentric_disk(lanes(u));
+    const simd::Vec2<float> d = formula::square_to_concentric_disk(simd::one_lane(u));
     return {d.x, d.y};
 }
 float square_to_concentric_disk_pdf(const Point2f& p) { return square_to_uniform_disk_pdf(p); }
@@ -74,7 +73,9 @@ Point2f concentric_disk_to_square(const Point2f& p) {
     return {0.5f * (ox + 1.0f), 0.5f * (oy + 1.0f)};
 }
 
-Vector3f square_to_uniform_sphere(const Point2f& u) { return to_eigen(formula::square_to_uniform_sphere(lanes(u))); }
+Vector3f square_to_uniform_sphere(const Point2f& u) {
+    return simd::eigen_vector(formula::square_to_uniform_sphere(simd::one_lane(u)));
+}
 void square_to_uniform_sphere_n(size_t n, const Point2f* u, Vector3f* out) { WB_SIMD_CALL(uniform_sphere_n, n, u, out); }
 float square_to_uniform_sphere_pdf(const Vector3f&) { return Inv4Pi; }
 Point2f uniform_sphere_to_square(const Vector3f& v) {
@@ -88,7 +89,7 @@ Point2f uniform_hemisphere_to_square(const Vector3f& v) {
 }
 
 Vector3f square_to_cosine_hemisphere(const Point2f& u) {
-    return to_eigen(formula::square_to_cosine_hemisphere(lanes(u)));
+    return simd::eigen_vector(formula::square_to_cosine_hemisphere(simd::one_lane(u)));
 }
 void square_to_cosine_hemisphere_n(size_t n, const Point2f* u, Vector3f* out) {
     WB_SIMD_CALL(cosine_hemisphere_n, n, u, out);

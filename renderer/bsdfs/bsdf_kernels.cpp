@@ -15,12 +15,8 @@ namespace {
 using Mask = Floats::batch_bool_type;
 
 Vec3<Floats> gather_vec(size_t first, size_t count, const Vector3f* base, size_t stride_bytes) {
-    auto at = [&](size_t i) -> const Vector3f& {
-        return *reinterpret_cast<const Vector3f*>(reinterpret_cast<const char*>(base) + i * stride_bytes);
-    };
-    return {gather<float>(first, count, [&](size_t i) { return at(i).x(); }),
-            gather<float>(first, count, [&](size_t i) { return at(i).y(); }),
-            gather<float>(first, count, [&](size_t i) { return at(i).z(); })};
+    return {strided(&base->x(), stride_bytes)(first, count), strided(&base->y(), stride_bytes)(first, count),
+            strided(&base->z(), stride_bytes)(first, count)};
 }
 
 Vec3<Floats> gather_wi(size_t first, size_t count, const BSDFQuery* recs) {
@@ -28,8 +24,7 @@ Vec3<Floats> gather_wi(size_t first, size_t count, const BSDFQuery* recs) {
 }
 
 Vec2<Floats> gather_variates(size_t first, size_t count, const Point2f* u) {
-    return {gather<float>(first, count, [&](size_t i) { return u[i].x(); }),
-            gather<float>(first, count, [&](size_t i) { return u[i].y(); })};
+    return {strided(&u->x(), sizeof(Point2f))(first, count), strided(&u->y(), sizeof(Point2f))(first, count)};
 }
 
 Floats as_lanes(const Mask& m) { return select(m, Floats(1.0f), Floats(0.0f)); }
@@ -183,7 +178,7 @@ void nori_microfacet_sample_n(size_t n, const BSDFQuery* recs, const float* u_lo
         const Floats zero(0.0f);
         // NoriMicrofacet::sample: the lobe by u_lobe, then the mixture's pdf and f at wo.
         const Mask has_direction = !(wi.z <= zero);
-        const Mask specular = gather<float>(first, count, [&](size_t i) { return u_lobe[i]; }) < Floats(ks);
+        const Mask specular = strided(u_lobe)(first, count) < Floats(ks);
         const Vec3<Floats> wo = select(specular, formula::reflect(wi, formula::microfacet_sample(v, alpha, alpha, true)),
                                        warp::formula::square_to_cosine_hemisphere(v));
         const Mask above = has_direction && !(wo.z <= zero);
@@ -264,7 +259,7 @@ void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_l
     formula::RecentLambdaOfA<Doubles> lambda_of_wi;
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         const Vec3<Floats> wi = gather_wi(first, count, recs);
-        const Floats u_l = gather<float>(first, count, [&](size_t i) { return u_lobe[i]; });
+        const Floats u_l = strided(u_lobe)(first, count);
         const Floats zero(0.0f), one(1.0f), cos_i = wi.z;
         // RoughDielectric::sample, step by step, its tests written as it writes them.
         const Vec3<Floats> upper = select(cos_i < zero, -wi, wi);

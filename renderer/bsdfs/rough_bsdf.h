@@ -37,8 +37,18 @@ protected:
     bool batches(const std::type_info& own_class) const;
 
     // The arrays a sample kernel writes for n queries.
+    // Kept per thread and grown, never shrunk: built per call (value-initialised
+    // and freed again) they were a tenth of a cheap BSDF's chi2 test.
     struct SampleBuffers {
-        explicit SampleBuffers(size_t n) : wo(n), weight(n), pdf(n), eta(n), reflected(n), status(n) {}
+        static SampleBuffers& of_size(size_t n) {
+            thread_local SampleBuffers buffers;
+            buffers.resize(n);
+            return buffers;
+        }
+        void resize(size_t n) {
+            if (wo.size() >= n) return;
+            wo.resize(n), weight.resize(n), pdf.resize(n), eta.resize(n), reflected.resize(n), status.resize(n);
+        }
         SampleArrays arrays() { return {wo.data(), weight.data(), pdf.data(), status.data(), eta.data(), reflected.data()}; }
         std::vector<Vector3f> wo;
         std::vector<float> weight, pdf, eta;

@@ -65,7 +65,7 @@ void RoughConductor::pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
 void RoughConductor::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
     // The SIMD kernel composes sample()'s formulas.
     if (!batches(typeid(RoughConductor))) return BSDF::sample_n(n, recs, u_lobe, u, out);
-    SampleBuffers s(n);
+    SampleBuffers& s = SampleBuffers::of_size(n);
     WB_SIMD_CALL(rough_conductor_sample_n, n, recs, u, microfacet_params(), s.arrays());
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];

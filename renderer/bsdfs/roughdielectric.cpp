@@ -185,7 +185,7 @@ void RoughDielectric::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, c
     // The SIMD kernel composes sample()'s formulas.
     const auto normals = batched_normals(n, recs);
     if (!normals) return BSDF::sample_n(n, recs, u_lobe, u, out);
-    SampleBuffers s(n);
+    SampleBuffers& s = SampleBuffers::of_size(n);
     WB_SIMD_CALL(rough_dielectric_sample_n, n, recs, u_lobe, u, microfacet_params(), *normals, eta_, s.arrays());
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];

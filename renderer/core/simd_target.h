@@ -51,6 +51,44 @@ xsimd::batch<T, Arch> gather(size_t first, size_t count, Get&& get) {
     return xsimd::batch<T, Arch>::load_aligned(values);
 }
 
+// gather() from memory: lane k is the T at byte (first + k) * stride of
+// `base` (a field of an array of structures, or a plain array). A full group
+// is one load (stride sizeof(T)) or one hardware gather; the scalar loads
+// of gather() filled a buffer that the vector load then read back, a stall
+// for every group (a sixth of a cheap chi2 test's time).
+template <class T>
+class StridedLanes {
+    using Index = xsimd::batch<xsimd::as_integer_t<T>, Arch>;
+    static constexpr size_t N = xsimd::batch<T, Arch>::size;
+
+  public:
+    // The index is computed in registers: built in memory lane by lane, it
+    // would stall like gather() does.
+    StridedLanes(const T* base, size_t stride_bytes)
+        : base_(reinterpret_cast<const char*>(base)),
+          stride_(stride_bytes),
+          index_(Index::load_aligned(lane_numbers) * Index(static_cast<xsimd::as_integer_t<T>>(stride_bytes / sizeof(T)))) {}
+
+    xsimd::batch<T, Arch> operator()(size_t first, size_t count) const {
+        if (count == N && stride_ == sizeof(T)) return xsimd::batch<T, Arch>::load_unaligned(at(first));
+        if (count == N && stride_ % sizeof(T) == 0) return xsimd::batch<T, Arch>::gather(at(first), index_);
+        return gather<T>(first, count, [&](size_t i) { return *at(i); });
+    }
+
+  private:
+    alignas(64) static constexpr xsimd::as_integer_t<T> lane_numbers[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+    const T* at(size_t i) const { return reinterpret_cast<const T*>(base_ + i * stride_); }
+    const char* base_;
+    size_t stride_;
+    Index index_;
+};
+
+// The lanes of a field of an array of structures: strided(&items[0].field, sizeof(Item)).
+template <class T>
+StridedLanes<T> strided(const T* field_of_first, size_t stride_bytes = sizeof(T)) {
+    return StridedLanes<T>(field_of_first, stride_bytes);
+}
+
 template <class T, class Put>
 void scatter(const xsimd::batch<T, Arch>& lanes, size_t first, size_t count, Put&& put) {
     constexpr size_t N = xsimd::batch<T, Arch>::size;

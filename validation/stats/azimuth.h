@@ -13,19 +13,25 @@
 
 namespace wb::stats {
 
-// atan t for 0 <= t <= 1. Above tan(pi/8), atan t = pi/4 + atan((t - 1) / (t + 1))
-// brings the argument to |t| <= tan(pi/8) = 0.414, where the alternating series
-// atan t = sum_k (-1)^k t^(2k+1) / (2k+1) stopped after k = 10 errs by less than
-// its next term, 0.414^23 / 23 < 1e-10.
+// The series of atan t for |t| <= tan(pi/8) = 0.414: the alternating
+// series atan t = sum_k (-1)^k t^(2k+1) / (2k+1) stopped after k = 10 errs by
+// less than its next term, 0.414^23 / 23 < 1e-10.
 template <class D>
-D atan_unit(D t) {
-    const auto reduce = t > D(0.41421356237309503);
-    t = simd::select(reduce, (t - D(1.0)) / (t + D(1.0)), t);
-    const D offset = simd::select(reduce, D(std::numbers::pi / 4.0), D(0.0));
+D atan_series(const D& t) {
     const D t2 = t * t;
     D series(1.0 / 21.0);
     for (int k = 9; k >= 0; --k) series = D((k % 2 == 0 ? 1.0 : -1.0) / (2 * k + 1)) + t2 * series;
-    return offset + t * series;
+    return t * series;
+}
+
+// atan(s / l) for 0 <= s <= l, l > 0, with one division. Above tan(pi/8),
+// atan(s / l) = pi/4 + atan((s - l) / (s + l)) brings the argument into the
+// series' range (the difference of the sides, not of their ratio and 1).
+template <class D>
+D atan_of_ratio(const D& s, const D& l) {
+    const auto reduce = s > D(0.41421356237309503) * l;
+    const D t = simd::select(reduce, s - l, s) / simd::select(reduce, s + l, l);
+    return simd::select(reduce, D(std::numbers::pi / 4.0), D(0.0)) + atan_series(t);
 }
 
 // atan2(y, x) wrapped to [0, 2 pi); 0 for (0, 0). Absolute error below
@@ -36,9 +42,9 @@ D wrapped_azimuth(const D& y, const D& x) {
     const D ax = simd::abs(x), ay = simd::abs(y);
     const auto steep = ay > ax;
     // The first octant, then its reflections into the other seven. The
-    // ratio's denominator is the larger side, so it is 0 only at (0, 0).
+    // larger side is 0 only at (0, 0).
     const D larger = simd::select(steep, ay, ax), smaller = simd::select(steep, ax, ay);
-    const D base = atan_unit(smaller / simd::select(larger > D(0.0), larger, D(1.0)));
+    const D base = atan_of_ratio(smaller, simd::select(larger > D(0.0), larger, D(1.0)));
     D a = simd::select(steep, D(std::numbers::pi / 2.0) - base, base);
     a = simd::select(x < D(0.0), D(std::numbers::pi) - a, a);
     a = simd::select(y < D(0.0), D(2.0 * std::numbers::pi) - a, a);

@@ -11,34 +11,35 @@
 namespace wb::simd::WB_SIMD_ISA {
 namespace {
 
-Vec3<Doubles> load_points(const Eigen::Vector3d* x, size_t first, size_t count) {
-    return {gather<double>(first, count, [&](size_t i) { return x[i].x(); }),
-            gather<double>(first, count, [&](size_t i) { return x[i].y(); }),
-            gather<double>(first, count, [&](size_t i) { return x[i].z(); })};
-}
+// The lanes of each coordinate of points[0 .. n).
+struct PointLanes {
+    explicit PointLanes(const Eigen::Vector3d* points)
+        : x(strided(&points[0].x(), sizeof(Eigen::Vector3d))),
+          y(strided(&points[0].y(), sizeof(Eigen::Vector3d))),
+          z(strided(&points[0].z(), sizeof(Eigen::Vector3d))) {}
+    Vec3<Doubles> operator()(size_t first, size_t count) const { return {x(first, count), y(first, count), z(first, count)}; }
+    StridedLanes<double> x, y, z;
+};
 
-// stats::cell_index of each valid lane, -1 for the others.
+// stats::cell_index of each valid lane, -1 for the others: the column and
+// row floor(p * res) (p >= 0: the truncation), clamped to the last one for
+// p = 1, in doubles (exact for any grid), converted in one pass.
 void store_cells(const stats::ParamLanes<Doubles>& p, int res_x, int res_y, size_t first, size_t count, int* cells) {
-    alignas(64) double fx[Doubles::size], fy[Doubles::size];
-    (p.p.x * Doubles(double(res_x))).store_aligned(fx);
-    (p.p.y * Doubles(double(res_y))).store_aligned(fy);
-    alignas(64) bool valid[Doubles::size];
-    p.valid.store_aligned(valid);
-    for (size_t k = 0; k < count; ++k) {
-        if (!valid[k]) {  // its parameter may be NaN, which has no int
-            cells[first + k] = -1;
-            continue;
-        }
-        const int ix = std::min(static_cast<int>(fx[k]), res_x - 1), iy = std::min(static_cast<int>(fy[k]), res_y - 1);
-        cells[first + k] = iy * res_x + ix;
-    }
+    const Doubles column = min(floor(p.p.x * Doubles(double(res_x))), Doubles(double(res_x - 1)));
+    const Doubles row = min(floor(p.p.y * Doubles(double(res_y))), Doubles(double(res_y - 1)));
+    // An invalid lane's parameter may be NaN, which has no int.
+    alignas(64) double cell[Doubles::size];
+    select(p.valid, row * Doubles(double(res_x)) + column, Doubles(-1.0)).store_aligned(cell);
+    for (size_t k = 0; k < count; ++k) cells[first + k] = static_cast<int>(cell[k]);
 }
 
 // The cells of n points by `param` (a domain's *_param on a group of lanes).
 template <class Param>
 void cells_of(size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells, Param&& param) {
+    if (n == 0) return;
+    const PointLanes lanes(points);
     for_each_group(n, Doubles::size, [&](size_t first, size_t count) {
-        store_cells(param(load_points(points, first, count)), res_x, res_y, first, count, cells);
+        store_cells(param(lanes(first, count)), res_x, res_y, first, count, cells);
     });
 }
 

@@ -45,12 +45,13 @@ ParamLanes<D> unit_direction(const simd::Vec3<D>& x, simd::Vec3<D>& d) {
 }
 
 // p = (phi / 2 pi, (cos theta + 1) / 2); d omega = d(cos theta) dphi = 4 pi dp.
+// The azimuth of x is that of x / |x|: only z is divided by the length.
 template <class D>
 ParamLanes<D> sphere_param(const simd::Vec3<D>& x) {
-    simd::Vec3<D> d;
-    ParamLanes<D> out = unit_direction(x, d);
-    out.p.x = simd::min(wrapped_azimuth(d.y, d.x) / D(2 * std::numbers::pi), D(1.0));
-    out.p.y = simd::clamp((d.z + D(1.0)) / D(2.0), D(0.0), D(1.0));
+    const D length = simd::sqrt(simd::squared_norm(x));
+    ParamLanes<D> out{{D(0.0), D(0.0)}, simd::abs(length - D(1.0)) <= D(UnitLengthTolerance)};
+    out.p.x = simd::min(wrapped_azimuth(x.y, x.x) * D(0.5 / std::numbers::pi), D(1.0));
+    out.p.y = simd::clamp((x.z / length + D(1.0)) * D(0.5), D(0.0), D(1.0));
     return out;
 }
 

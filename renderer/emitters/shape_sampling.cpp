@@ -32,16 +32,28 @@ struct VisibleCone {
     float one_minus_cos_max;
 };
 
-std::optional<VisibleCone> visible_cone(const Sphere& sphere, const Point3f& ref) {
+// Where ref is for the sphere's rule: its squared distance to the centre
+// against r^2 (1 + 1e-4), at or below which the cone is not used (inside,
+// on, or a hair outside, where the cone degenerates) and area sampling is.
+struct SpherePosition {
+    Vector3f to_center;
+    float d2, r2;
+    bool outside_cone_threshold() const { return !(d2 <= r2 * (1.0f + 1e-4f)); }
+};
+
+SpherePosition sphere_position(const Sphere& sphere, const Point3f& ref) {
     const Vector3f to_center = sphere.center() - ref;
-    const float d2 = to_center.squaredNorm();
-    const float r2 = sphere.radius() * sphere.radius();
+    return {to_center, to_center.squaredNorm(), sphere.radius() * sphere.radius()};
+}
+
+std::optional<VisibleCone> visible_cone(const Sphere& sphere, const Point3f& ref) {
+    const SpherePosition where = sphere_position(sphere, ref);
     // Inside (or on) the sphere every direction sees it: no cone.
-    if (d2 <= r2 * (1.0f + 1e-4f)) return std::nullopt;
-    const float d = std::sqrt(d2), inv_d = 1.0f / d;
-    const float sin2_max = r2 * inv_d * inv_d;
+    if (!where.outside_cone_threshold()) return std::nullopt;
+    const float d = std::sqrt(where.d2), inv_d = 1.0f / d;
+    const float sin2_max = where.r2 * inv_d * inv_d;
     const float cos_max = std::sqrt(1.0f - sin2_max);
-    return VisibleCone{to_center * inv_d, d, sin2_max / (1.0f + cos_max)};
+    return VisibleCone{where.to_center * inv_d, d, sin2_max / (1.0f + cos_max)};
 }
 
 float cone_pdf(const VisibleCone& cone) { return 1.0f / (2.0f * Pi * cone.one_minus_cos_max); }
@@ -77,6 +89,23 @@ float ShapeDirectionSampler::sample(EmitterQuery& q, const Point2f& u) const {
     if (sphere_)
         if (const auto cone = visible_cone(*sphere_, q.ref)) return sample_cone(*sphere_, *cone, q, u);
     return sample_area(shape_, q, u);
+}
+
+// A sphere's sample is the first point of the sphere along its ray:
+// - From beyond the cone threshold, sample_cone() returns the nearer root t0
+//   of |ref + t wi - c|^2 = r^2 (t = along - sqrt(r^2 - off_axis^2)). A line
+//   meets a sphere in at most two points, t0 <= t1, so no point of the
+//   sphere lies on the ray before t0.
+// - From strictly inside (d^2 < r^2), area sampling: f(t) = |ref + t wi - c|^2
+//   is a convex quadratic with f(0) < r^2 and f(t*) = r^2 at the sampled
+//   point, so f < r^2 on [0, t*): the ray stays inside the ball until it
+//   reaches the point (the convexity of the ball).
+// - In the shell r^2 <= d^2 <= r^2 (1 + 1e-4) area sampling draws points of
+//   the far side from outside, which the near side hides: no such claim.
+bool ShapeDirectionSampler::samples_first_surface(const Point3f& ref) const {
+    if (!sphere_) return false;
+    const SpherePosition where = sphere_position(*sphere_, ref);
+    return where.outside_cone_threshold() || where.d2 < where.r2;
 }
 
 float ShapeDirectionSampler::pdf(const EmitterQuery& q) const {

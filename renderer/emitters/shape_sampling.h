@@ -27,6 +27,12 @@ public:
     // The density sample() gives q.wi, q.p being where q.wi meets the shape
     // first.
     float pdf(const EmitterQuery& q) const;
+    // Whether every point sample() draws from `ref` is the first point of
+    // the shape along its direction, so that no shadow ray is needed to
+    // know the shape does not hide it from itself (shape_sampling.cpp has
+    // the proof): a sphere seen from outside its cone threshold or from
+    // strictly inside. False for every other shape and case.
+    bool samples_first_surface(const Point3f& ref) const;
 
 private:
     const Shape& shape_;

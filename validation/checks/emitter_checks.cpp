@@ -88,9 +88,13 @@ std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_z
 // from 20 sizes away kept 0.3347 of its samples where the pdf integrates
 // to 1/3), and 1e-5 short let a sphere's rim, seen edge-on, hide its own
 // points (9 per 10^6); the normal tells the two apart: the near face faces
-// elsewhere, the rim's entry point is the same surface.
+// elsewhere, the rim's entry point is the same surface. A sphere sampled
+// from where its samples are the first surface along their rays needs no
+// ray at all (ShapeDirectionSampler::samples_first_surface: the ray was
+// half of its chi2 test's time).
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
     if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
+    if (setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref)) return false;
     constexpr float Slack = 1e-4f, SameFacing = 0.999f;
     Intersection its;
     if (!setup.accel->intersect(Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + Slack)), its)) return false;
@@ -304,6 +308,7 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
         // surface; inside: area sampling of the whole sphere.
         // Inside, every point of the light is seen from its back.
         s->references = {{"far", 20.0f * out}, {"close", 1.0f * out}, {"inside", {0.1f, 0.2f, -0.15f}, true}};
+        s->correct_sampling.emplace(*s->shape);
     } else if (kind == "rectangle" || kind == "mesh" || kind == "disk") {
         if (kind == "disk") s->shape = std::make_unique<Disk>(place * Transform::scale(Vector3f::Constant(0.5f)), false);
         else s->shape = make_mesh(kind, bug, place, s->edges);

@@ -8,6 +8,7 @@
 
 #include "renderer/emitters/emitter.h"
 #include "renderer/emitters/envmap.h"
+#include "renderer/emitters/shape_sampling.h"
 #include "renderer/shapes/accel.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/chi2_case.h"
@@ -73,6 +74,11 @@ struct EmitterSetup {
     // The light lies in one plane (rectangle, disk): no point of it is
     // behind another from anywhere, so hidden() casts no ray.
     bool flat = false;
+    // The sampling rule of the light when it is the correct area light's
+    // own (the sphere: no zoo entry derives from it): from the points where
+    // its samples are the first surface along their rays
+    // (ShapeDirectionSampler::samples_first_surface), hidden() casts no ray.
+    std::optional<ShapeDirectionSampler> correct_sampling;
     // The light's edges in world space (polygon sides, the disk's rim as a
     // polygon): what the workbench draws as its outline.
     std::vector<std::pair<Point3f, Point3f>> edges;

@@ -1,13 +1,14 @@
 // The lat-long domain's parameter of a direction (latlong_domain.h), written
 // once over the lane type D (double, or a batch of doubles:
 // renderer/core/simd.h), so that the chi2's batched binning and
-// LatLongDomain::to_param give the same bits. Its atan2, acos and floor are
-// glibc's in every lane (xsimd's atan2 and acos differ in the last bits, and
-// a cell boundary is where that shows); the rest is +, -, *, / and
-// comparisons.
+// LatLongDomain::to_param give the same bits: only +, -, *, /, sqrt and
+// comparisons (the azimuth's and the polar angle's atan series,
+// azimuth.h, arc_cosine.h), no glibc or xsimd transcendental function,
+// whose last bits would differ between the widths.
 #pragma once
 
-#include "validation/stats/glibc_lanes.h"
+#include "validation/stats/arc_cosine.h"
+#include "validation/stats/azimuth.h"
 #include "validation/stats/sphere_param.h"
 
 #include <array>
@@ -41,18 +42,15 @@ D piecewise_inverse(const D& t, const PiecewiseKnots& m) {
 }
 
 // u = atan2(x, -z) / 2 pi wrapped to [0, 1), v = acos(y) / pi (Mitsuba's
-// envmap frame), then each through its map's inverse.
+// envmap frame), then each through its map's inverse. wrapped_azimuth takes
+// +0 and -0 alike (atan2(0, +-0) is 0 or pi in glibc, 0 here, as at the
+// pole of envmap_formula::direction_to_uv).
 template <class D>
 ParamLanes<D> latlong_param(const simd::Vec3<D>& x, const PiecewiseKnots& u_map, const PiecewiseKnots& v_map) {
     simd::Vec3<D> d;
     ParamLanes<D> out = unit_direction(x, d);
-    // -z as z * -1: xsimd 8's AVX-512 negation is 0 - z, which makes -(+0)
-    // +0, and atan2(0, +-0) is 0 or pi (measured: the cell of (0, -1, 0)).
-    const D minus_z = d.z * D(-1.0);
-    D u = glibc_lanes([](double a, double b) { return std::atan2(a, b); }, d.x, minus_z) / D(2 * std::numbers::pi);
-    u = u - glibc_lanes([](double t) { return std::floor(t); }, u);
-    const D v = glibc_lanes([](double t) { return std::acos(t); }, simd::clamp(d.y, D(-1.0), D(1.0))) /
-                D(std::numbers::pi);
+    const D u = wrapped_azimuth(d.x, -d.z) / D(2 * std::numbers::pi);
+    const D v = arc_cosine(simd::clamp(d.y, D(-1.0), D(1.0))) / D(std::numbers::pi);
     out.p = {piecewise_inverse(simd::min(u, D(1.0)), u_map), piecewise_inverse(v, v_map)};
     return out;
 }

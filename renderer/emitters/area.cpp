@@ -2,6 +2,8 @@
 
 #include "renderer/shapes/shape.h"
 
+#include <vector>
+
 namespace wb {
 
 AreaEmitter::AreaEmitter(const Shape& shape, const Color3f& radiance) : directions_(shape), radiance_(radiance) {}
@@ -13,10 +15,18 @@ Color3f AreaEmitter::emitted(const EmitterQuery& q) const {
 
 Color3f AreaEmitter::eval(const EmitterQuery& q) const { return emitted(q); }
 
-EmitterSample AreaEmitter::sample(EmitterQuery& q, const Point2f& u) const {
-    const float pdf = directions_.sample(q, u);
+EmitterSample AreaEmitter::sampled(const EmitterQuery& q, float pdf) const {
     if (!(pdf > 0.0f) || !std::isfinite(pdf)) return {};
     return {emitted(q) / pdf, pdf};
+}
+
+EmitterSample AreaEmitter::sample(EmitterQuery& q, const Point2f& u) const { return sampled(q, directions_.sample(q, u)); }
+
+void AreaEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
+    thread_local std::vector<float> pdf;
+    pdf.resize(n);
+    directions_.sample_n(n, q, u, pdf.data());
+    for (size_t i = 0; i < n; ++i) out[i] = sampled(q[i], pdf[i]);
 }
 
 // A query without a point on the emitter (a ray that missed it, an

@@ -16,6 +16,12 @@ public:
 
     Color3f eval(const EmitterQuery& q) const override;
     EmitterSample sample(EmitterQuery& q, const Point2f& u) const override;
+    // The shape's directions in batches (ShapeDirectionSampler::sample_n: a
+    // sphere's cone in SIMD), then each sample as sample() finishes it. A
+    // subclass that overrides sample() must override this too (the zoo's
+    // override pdf(), eval() or the mesh's sample_position, which the
+    // per-query path of a mesh calls).
+    void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const override;
     float pdf(const EmitterQuery& q) const override;
     float power() const override;
     std::string to_string() const override;
@@ -28,6 +34,8 @@ protected:
     // sample() divides by its density (both call it, so that a subclass
     // overriding eval() alone changes eval() alone).
     Color3f emitted(const EmitterQuery& q) const;
+    // The sample of the direction the shape's sampler chose with density pdf.
+    EmitterSample sampled(const EmitterQuery& q, float pdf) const;
 
 private:
     ShapeDirectionSampler directions_;

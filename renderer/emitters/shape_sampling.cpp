@@ -1,6 +1,11 @@
 #include "renderer/emitters/shape_sampling.h"
 
+#include "renderer/core/one_lane.h"
+#include "renderer/emitters/sphere_cone_formulas.h"
+#include "renderer/emitters/sphere_cone_kernels.h"
 #include "renderer/shapes/sphere.h"
+
+#include <algorithm>
 
 namespace wb {
 namespace {
@@ -23,15 +28,6 @@ float sample_area(const Shape& shape, EmitterQuery& q, const Point2f& u) {
     return area_to_solid_angle(q, s.pdf);
 }
 
-// The cone of directions from ref toward a sphere that ref lies outside of:
-// its axis and 1 - cos(theta_max), computed as sin^2 / (1 + cos) so that
-// tiny, distant spheres keep their precision (1 - cos would cancel).
-struct VisibleCone {
-    Vector3f axis;
-    float center_distance;
-    float one_minus_cos_max;
-};
-
 // Where ref is for the sphere's rule: its squared distance to the centre
 // against r^2 (1 + 1e-4), at or below which the cone is not used (inside,
 // on, or a hair outside, where the cone degenerates) and area sampling is.
@@ -46,37 +42,31 @@ SpherePosition sphere_position(const Sphere& sphere, const Point3f& ref) {
     return {to_center, to_center.squaredNorm(), sphere.radius() * sphere.radius()};
 }
 
-std::optional<VisibleCone> visible_cone(const Sphere& sphere, const Point3f& ref) {
+// The cone of directions from ref toward a sphere that ref lies outside of
+// (sphere_cone_formulas.h).
+std::optional<sphere_cone::Cone> visible_cone(const Sphere& sphere, const Point3f& ref) {
     const SpherePosition where = sphere_position(sphere, ref);
     // Inside (or on) the sphere every direction sees it: no cone.
     if (!where.outside_cone_threshold()) return std::nullopt;
     const float d = std::sqrt(where.d2), inv_d = 1.0f / d;
     const float sin2_max = where.r2 * inv_d * inv_d;
     const float cos_max = std::sqrt(1.0f - sin2_max);
-    return VisibleCone{where.to_center * inv_d, d, sin2_max / (1.0f + cos_max)};
+    const Frame frame(where.to_center * inv_d);
+    return sphere_cone::Cone{simd::one_lane(ref), simd::one_lane(sphere.center()), simd::one_lane(frame.s),
+                             simd::one_lane(frame.t), simd::one_lane(frame.n), d, sphere.radius(),
+                             sin2_max / (1.0f + cos_max), sphere.flip_normals()};
 }
 
-float cone_pdf(const VisibleCone& cone) { return 1.0f / (2.0f * Pi * cone.one_minus_cos_max); }
+// Its solid-angle density, 1 / (2 pi (1 - cos theta_max)): the same for every direction.
+float cone_pdf(const sphere_cone::Cone& cone) { return 1.0f / (2.0f * Pi * cone.one_minus_cos_max); }
 
-// Uniform direction in the cone (pbrt-v3, sec. 14.2.2), then the nearest
-// point where it meets the sphere, projected back onto the surface.
-float sample_cone(const Sphere& sphere, const VisibleCone& cone, EmitterQuery& q, const Point2f& u) {
-    const float h = u.x() * cone.one_minus_cos_max;  // 1 - cos(theta)
-    const float cos_theta = 1.0f - h;
-    const float sin_theta = safe_sqrt(h * (2.0f - h));
-    const float phi = 2.0f * Pi * u.y();
-    const Frame frame(cone.axis);
-    q.wi = frame.to_world({sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta});
-    const float r = sphere.radius();
-    const float along = cone.center_distance * cos_theta;
-    const float off_axis2 = sqr(cone.center_distance * sin_theta);
-    const float t = along - safe_sqrt(r * r - off_axis2);
-    const Vector3f radial = q.ref + t * q.wi - sphere.center();
-    const Vector3f outward = radial * (1.0f / radial.norm());
-    q.p = sphere.center() + r * outward;
-    q.n = sphere.flip_normals() ? Vector3f(-outward) : outward;
-    // The projection moved the point by a rounding error only: t is its distance.
-    q.distance = t;
+// The one-lane case of the cone's formula (the renderer's sample).
+float sample_cone(const sphere_cone::Cone& cone, EmitterQuery& q, const Point2f& u) {
+    const sphere_cone::Sample<float> s = sphere_cone::sample(cone, simd::one_lane(u));
+    q.wi = simd::eigen_vector(s.wi);
+    q.p = simd::eigen_vector(s.p);
+    q.n = simd::eigen_vector(s.n);
+    q.distance = s.distance;
     return cone_pdf(cone);
 }
 
@@ -87,8 +77,21 @@ ShapeDirectionSampler::ShapeDirectionSampler(const Shape& shape)
 
 float ShapeDirectionSampler::sample(EmitterQuery& q, const Point2f& u) const {
     if (sphere_)
-        if (const auto cone = visible_cone(*sphere_, q.ref)) return sample_cone(*sphere_, *cone, q, u);
+        if (const auto cone = visible_cone(*sphere_, q.ref)) return sample_cone(*cone, q, u);
     return sample_area(shape_, q, u);
+}
+
+void ShapeDirectionSampler::sample_n(size_t n, EmitterQuery* q, const Point2f* u, float* pdf) const {
+    // One cone for the whole batch when its queries share one reference
+    // point (the checks' case); otherwise one sample() per query.
+    auto one_ref = [&] { return std::all_of(q, q + n, [&](const EmitterQuery& e) { return e.ref == q[0].ref; }); };
+    const auto cone = sphere_ && n > 1 && one_ref() ? visible_cone(*sphere_, q[0].ref) : std::nullopt;
+    if (!cone) {
+        for (size_t i = 0; i < n; ++i) pdf[i] = sample(q[i], u[i]);
+        return;
+    }
+    WB_SIMD_CALL(sphere_cone_samples_n, n, *cone, u, q);
+    std::fill(pdf, pdf + n, cone_pdf(*cone));
 }
 
 // A sphere's sample is the first point of the sphere along its ray:

@@ -24,6 +24,10 @@ public:
     // of q.wi, or 0 when the sample is unusable (ref on the sampled point,
     // or the point seen exactly edge-on).
     float sample(EmitterQuery& q, const Point2f& u) const;
+    // The same for n queries, densities in pdf: a sphere's cone in SIMD
+    // batches (sphere_cone_formulas.h) when the queries share their ref,
+    // else one sample() per query.
+    void sample_n(size_t n, EmitterQuery* q, const Point2f* u, float* pdf) const;
     // The density sample() gives q.wi, q.p being where q.wi meets the shape
     // first.
     float pdf(const EmitterQuery& q) const;

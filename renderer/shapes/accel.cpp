@@ -1,5 +1,6 @@
 #include "renderer/shapes/accel.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace wb {
@@ -73,6 +74,44 @@ bool Accel::intersect(const Ray3f& ray, Intersection& its) const {
     shapes_[rayhit.hit.geomID]->fill_intersection(ray, rayhit.ray.tfar, rayhit.hit.primID,
                                                   Point2f(rayhit.hit.u, rayhit.hit.v), its);
     return true;
+}
+
+void Accel::intersect_n(size_t n, const Ray3f* rays, Intersection* its, bool* hit) const {
+    constexpr size_t Packet = 16;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (size_t first = 0; first < n; first += Packet) {
+        const size_t count = std::min(Packet, n - first);
+        alignas(64) RTCRayHit16 packet;
+        alignas(64) int valid[Packet];
+        for (size_t k = 0; k < Packet; ++k) {
+            const Ray3f& ray = rays[first + (k < count ? k : 0)];
+            valid[k] = k < count ? -1 : 0;
+            packet.ray.org_x[k] = ray.o.x();
+            packet.ray.org_y[k] = ray.o.y();
+            packet.ray.org_z[k] = ray.o.z();
+            packet.ray.dir_x[k] = ray.d.x();
+            packet.ray.dir_y[k] = ray.d.y();
+            packet.ray.dir_z[k] = ray.d.z();
+            packet.ray.tnear[k] = ray.tmin;
+            packet.ray.tfar[k] = ray.tmax;
+            packet.ray.time[k] = 0.0f;
+            packet.ray.mask[k] = ~0u;
+            packet.ray.id[k] = 0;
+            packet.ray.flags[k] = 0;
+            packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+            packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+        }
+        rtcIntersect16(valid, scene_, &context, &packet);
+        for (size_t k = 0; k < count; ++k) {
+            const size_t i = first + k;
+            hit[i] = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
+            if (hit[i])
+                shapes_[packet.hit.geomID[k]]->fill_intersection(rays[i], packet.ray.tfar[k], packet.hit.primID[k],
+                                                                 Point2f(packet.hit.u[k], packet.hit.v[k]), its[i]);
+        }
+    }
 }
 
 bool Accel::occluded(const Ray3f& ray) const {

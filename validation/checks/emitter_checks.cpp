@@ -92,14 +92,50 @@ std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_z
 // from where its samples are the first surface along their rays needs no
 // ray at all (ShapeDirectionSampler::samples_first_surface: the ray was
 // half of its chi2 test's time).
-bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
+constexpr float HiddenSlack = 1e-4f, SameFacing = 0.999f;
+
+bool needs_shadow_ray(const EmitterSetup& setup, const EmitterQuery& q) {
     if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
-    if (setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref)) return false;
-    constexpr float Slack = 1e-4f, SameFacing = 0.999f;
+    return !(setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref));
+}
+
+Ray3f shadow_ray(const EmitterQuery& q) { return Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + HiddenSlack)); }
+
+// The verdict on what the shadow ray found (null: nothing).
+bool hidden_by(const EmitterQuery& q, const Intersection* its) {
+    if (!its) return false;
+    if (its->t < q.distance * (1.0f - HiddenSlack)) return true;
+    return EmitterQuery(q.ref, q.wi, *its).n.dot(q.n) < SameFacing;
+}
+
+bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
+    if (!needs_shadow_ray(setup, q)) return false;
     Intersection its;
-    if (!setup.accel->intersect(Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + Slack)), its)) return false;
-    if (its.t < q.distance * (1.0f - Slack)) return true;
-    return EmitterQuery(q.ref, q.wi, its).n.dot(q.n) < SameFacing;
+    return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
+}
+
+// hidden() of the samples with a density, their rays cast together
+// (Accel::intersect_n); the others are left false.
+void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const EmitterSample* s, bool* out) {
+    thread_local std::vector<size_t> cast;
+    thread_local std::vector<Ray3f> rays;
+    thread_local std::vector<Intersection> found;
+    thread_local std::unique_ptr<bool[]> hit;
+    thread_local size_t hit_capacity = 0;
+    cast.clear();
+    rays.clear();
+    for (size_t i = 0; i < n; ++i) {
+        out[i] = false;
+        if (s[i].pdf > 0 && needs_shadow_ray(setup, q[i])) {
+            cast.push_back(i);
+            rays.push_back(shadow_ray(q[i]));
+        }
+    }
+    if (cast.empty()) return;
+    found.resize(cast.size());
+    if (hit_capacity < cast.size()) hit.reset(new bool[hit_capacity = cast.size()]);
+    setup.accel->intersect_n(cast.size(), rays.data(), found.data(), hit.get());
+    for (size_t k = 0; k < cast.size(); ++k) out[cast[k]] = hidden_by(q[cast[k]], hit[k] ? &found[k] : nullptr);
 }
 
 // What a ray from ref along wi finds on the light, as the integrators build
@@ -170,15 +206,19 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         thread_local std::vector<Point2f> u;
         thread_local std::vector<EmitterQuery> q;
         thread_local std::vector<EmitterSample> s;
+        thread_local std::unique_ptr<bool[]> hidden;
+        thread_local size_t hidden_capacity = 0;
         u.resize(n);
         s.resize(n);
+        if (hidden_capacity < n) hidden.reset(new bool[hidden_capacity = n]);
         q.assign(n, EmitterQuery(o));
         draw_variates(sampler, n, nullptr, u.data());
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
+        hidden_n(*setup, n, q.data(), s.data(), hidden.get());
         for (size_t i = 0; i < n; ++i)
-            out[i] = s[i].pdf > 0 && !hidden(*setup, q[i]) ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0}
-                                                           : stats::Sample::absorbed_sample();
+            out[i] = s[i].pdf > 0 && !hidden[i] ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0}
+                                                : stats::Sample::absorbed_sample();
     };
 }
 

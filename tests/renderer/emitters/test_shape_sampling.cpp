@@ -1,4 +1,5 @@
 #include "renderer/core/sampler.h"
+#include "renderer/core/simd_isa.h"
 #include "renderer/emitters/area.h"
 #include "renderer/emitters/shape_sampling.h"
 #include "renderer/shapes/accel.h"
@@ -40,6 +41,38 @@ TEST(ShapeSampling, SphereSamplesAreTheFirstSurfaceWhereClaimed) {
     }
     EXPECT_FALSE(sampler.samples_first_surface(shell));
     EXPECT_GT(hidden_samples(sphere, shell, 2000), 500);  // the far half, behind the near one
+}
+
+// The batched sample (the cone in SIMD at every width the CPU has) is the
+// one-query sample lane for lane, to the last bits that xsimd's sin/cos
+// change: the same density, directions and points within 1e-6, the same
+// weight wherever the sample is not edge-on (its sign test there rounds).
+TEST(ShapeSampling, BatchedSphereSamplesAreTheOneAtATimeSamples) {
+    const Sphere sphere(Point3f(0.1f, -0.2f, 0.3f), 0.5f, false);
+    const AreaEmitter emitter(sphere, Color3f(1, 2, 4));
+    constexpr size_t N = 1003;  // a short last group at every width
+    std::vector<Point2f> u(N);
+    Sampler sampler(1, 9);
+    sampler.start_stream(0);
+    for (Point2f& v : u) v = sampler.next_2d();
+    for (const Point3f& ref : {Point3f(6, 7, 8), Point3f(0.4f, 0.2f, 0.8f)}) {
+        for (const simd::Isa isa : simd::available_isas()) {
+            const simd::ScopedIsa forced(isa);
+            std::vector<EmitterQuery> q(N, EmitterQuery(ref));
+            std::vector<EmitterSample> s(N);
+            emitter.sample_n(N, q.data(), u.data(), s.data());
+            for (size_t i = 0; i < N; ++i) {
+                EmitterQuery one(ref);
+                const EmitterSample expected = emitter.sample(one, u[i]);
+                ASSERT_EQ(s[i].pdf, expected.pdf) << simd::to_string(isa) << " sample " << i;
+                EXPECT_LT((q[i].wi - one.wi).norm(), 1e-6f) << simd::to_string(isa) << " sample " << i;
+                EXPECT_LT((q[i].p - one.p).norm(), 1e-6f) << simd::to_string(isa) << " sample " << i;
+                EXPECT_LT((q[i].n - one.n).norm(), 2e-6f) << simd::to_string(isa) << " sample " << i;
+                EXPECT_NEAR(q[i].distance, one.distance, 1e-6f * one.distance);
+                if (std::abs(one.n.dot(one.wi)) > 1e-3f) EXPECT_TRUE((s[i].weight == expected.weight).all()) << "sample " << i;
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -44,6 +44,18 @@ int find_interval(const float* cdf, int count, float u) {
     return std::clamp(i, 0, count - 1);
 }
 
+void build_guide(const float* cdf, int count, int* guide) {
+    for (int j = 0; j < count; ++j) guide[j] = find_interval(cdf, count, float(j) / float(count));
+}
+
+int find_guided(const float* cdf, int count, const int* guide, float u) {
+    if (!(u >= 0.0f && u < 1.0f)) return find_interval(cdf, count, u);
+    int i = guide[std::min(int(u * float(count)), count - 1)];
+    while (i > 0 && u < cdf[i]) --i;
+    while (i + 1 < count && !(u < cdf[i + 1])) ++i;
+    return i;
+}
+
 PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, int height)
     : width_(width), height_(height), weights_(std::move(weights)) {
     if (width < 1 || height < 1 || weights_.size() != size_t(width) * size_t(height))
@@ -61,6 +73,10 @@ PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, 
     }
     marginal_.resize(size_t(height) + 1);
     build_cdf(row_sums.data(), 1, height, marginal_.data());
+    marginal_guide_.resize(size_t(height));
+    build_guide(marginal_.data(), height, marginal_guide_.data());
+    conditional_guide_.resize(size_t(height) * size_t(width));
+    for (int y = 0; y < height; ++y) build_guide(row_cdf(y), width, conditional_guide_.data() + size_t(y) * size_t(width));
     density_scale_ = total_ > 0 ? float(double(width) * double(height) / total_) : 0.0f;
 }
 
@@ -77,11 +93,11 @@ float PiecewiseConstant2D::keep_in_cell(float x, int index, int count) const {
 PiecewiseLookup PiecewiseConstant2D::lookup(const Point2f& u) const {
     PiecewiseLookup l;
     l.u = u;
-    l.row = find_interval(marginal_.data(), height_, u.y());
+    l.row = find_guided(marginal_.data(), height_, marginal_guide_.data(), u.y());
     l.row_lo = marginal_[size_t(l.row)];
     l.row_hi = marginal_[size_t(l.row) + 1];
     const float* cdf = row_cdf(l.row);
-    l.column = find_interval(cdf, width_, u.x());
+    l.column = find_guided(cdf, width_, conditional_guide_.data() + size_t(l.row) * size_t(width_), u.x());
     l.column_lo = cdf[l.column];
     l.column_hi = cdf[l.column + 1];
     l.weight = weight(l.column, l.row);

@@ -52,6 +52,8 @@ private:
     float density_scale_ = 0;       // width * height / total (0 for an all-zero grid)
     std::vector<float> marginal_;    // height + 1 entries, 0 ... 1
     std::vector<float> conditional_; // per row, width + 1 entries, 0 ... 1
+    std::vector<int> marginal_guide_;     // height entries (build_guide)
+    std::vector<int> conditional_guide_;  // per row, width entries
 
     const float* row_cdf(int row) const { return conditional_.data() + size_t(row) * size_t(width_ + 1); }
     // The table entries around u (the CDFs' intervals it falls in).
@@ -66,5 +68,16 @@ private:
 // The interval of a CDF (count + 1 entries from 0 to 1) that u falls in: the
 // last entry <= u, so that empty intervals (zero weights) are never chosen.
 int find_interval(const float* cdf, int count, float u);
+
+// The guide table of a CDF (Chen and Asau 1974; Devroye 1986, sec. III.2.4):
+// guide[j] = find_interval(cdf, count, j / count) for the count equal
+// buckets of [0, 1). find_guided starts at u's bucket and walks to the last
+// entry <= u, which is find_interval's answer for every u (a walk in both
+// directions, so a bucket index rounded either way still ends there), in
+// about one step where the weights are not too uneven, and in none inside a
+// sun texel's jump: the binary search's dependent loads were a quarter of
+// an environment map's chi2 test.
+void build_guide(const float* cdf, int count, int* guide);
+int find_guided(const float* cdf, int count, const int* guide, float u);
 
 }  // namespace wb::warp

@@ -77,5 +77,29 @@ TEST(PiecewiseConstant2D, AllZeroReportsPdfZeroAndBadWeightsAreRefused) {
     EXPECT_NEAR(one.pdf({0.2f, 0.9f}), 1.0f, 1e-7f);
 }
 
+// The guide table's walk finds find_interval's interval for every u: at
+// and around every CDF entry (one float either side), in empty intervals
+// (zero weights) and inside a spike's jump, and at random.
+TEST(PiecewiseConstant2D, GuidedSearchIsTheBinarySearch) {
+    const std::vector<std::vector<float>> cdfs = {
+        {0.0f, 1.0f},
+        {0.0f, 0.0f, 0.0f, 0.25f, 0.25f, 0.5f, 1.0f, 1.0f},
+        {0.0f, 1e-4f, 2e-4f, 0.9997f, 0.9998f, 0.9999f, 1.0f},  // a sun in the third interval
+        {0.0f, 0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.6f, 0.7f, 0.8f, 0.9f, 1.0f}};
+    PCG32 rng(3, 5);
+    for (const auto& cdf : cdfs) {
+        const int count = int(cdf.size()) - 1;
+        std::vector<int> guide(static_cast<size_t>(count));
+        build_guide(cdf.data(), count, guide.data());
+        std::vector<float> us;
+        for (float e : cdf)
+            for (float u : {std::nextafter(e, -1.0f), e, std::nextafter(e, 2.0f)})
+                if (u >= 0.0f && u < 1.0f) us.push_back(u);
+        for (int k = 0; k < count; ++k) us.push_back(float(k) / float(count));
+        for (int k = 0; k < 10000; ++k) us.push_back(rng.next_float());
+        for (float u : us) ASSERT_EQ(find_guided(cdf.data(), count, guide.data(), u), find_interval(cdf.data(), count, u)) << u;
+    }
+}
+
 }  // namespace piecewise_constant_2d_test
 }  // namespace wb::warp

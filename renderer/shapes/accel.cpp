@@ -76,7 +76,7 @@ bool Accel::intersect(const Ray3f& ray, Intersection& its) const {
     return true;
 }
 
-void Accel::intersect_n(size_t n, const Ray3f* rays, Intersection* its, bool* hit) const {
+void Accel::intersect_n(size_t n, const Ray3f* rays, Intersection* its) const {
     constexpr size_t Packet = 16;
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -106,8 +106,8 @@ void Accel::intersect_n(size_t n, const Ray3f* rays, Intersection* its, bool* hi
         rtcIntersect16(valid, scene_, &context, &packet);
         for (size_t k = 0; k < count; ++k) {
             const size_t i = first + k;
-            hit[i] = packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID;
-            if (hit[i])
+            its[i] = Intersection{};
+            if (packet.hit.geomID[k] != RTC_INVALID_GEOMETRY_ID)
                 shapes_[packet.hit.geomID[k]]->fill_intersection(rays[i], packet.ray.tfar[k], packet.hit.primID[k],
                                                                  Point2f(packet.hit.u[k], packet.hit.v[k]), its[i]);
         }

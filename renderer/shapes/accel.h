@@ -19,8 +19,9 @@ public:
     bool intersect(const Ray3f& ray, Intersection& its) const;
     // The same for n rays at once (Embree's ray streams, packets of rays
     // traversed together: the checks' shadow rays of a batch of light
-    // samples, which share their origin): hit[i] says whether its[i] was filled.
-    void intersect_n(size_t n, const Ray3f* rays, Intersection* its, bool* hit) const;
+    // samples, which share their origin); its[i].shape is null where ray i
+    // hit nothing.
+    void intersect_n(size_t n, const Ray3f* rays, Intersection* its) const;
     // Any hit with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;
     // Distance to the nearest hit (Infinity for none): the traversal alone,

@@ -115,17 +115,15 @@ bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
 }
 
 // hidden() of the samples with a density, their rays cast together
-// (Accel::intersect_n); the others are left false.
-void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const EmitterSample* s, bool* out) {
+// (Accel::intersect_n); the others are left 0.
+void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const EmitterSample* s, uint8_t* out) {
     thread_local std::vector<size_t> cast;
     thread_local std::vector<Ray3f> rays;
     thread_local std::vector<Intersection> found;
-    thread_local std::unique_ptr<bool[]> hit;
-    thread_local size_t hit_capacity = 0;
     cast.clear();
     rays.clear();
     for (size_t i = 0; i < n; ++i) {
-        out[i] = false;
+        out[i] = 0;
         if (s[i].pdf > 0 && needs_shadow_ray(setup, q[i])) {
             cast.push_back(i);
             rays.push_back(shadow_ray(q[i]));
@@ -133,9 +131,8 @@ void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const 
     }
     if (cast.empty()) return;
     found.resize(cast.size());
-    if (hit_capacity < cast.size()) hit.reset(new bool[hit_capacity = cast.size()]);
-    setup.accel->intersect_n(cast.size(), rays.data(), found.data(), hit.get());
-    for (size_t k = 0; k < cast.size(); ++k) out[cast[k]] = hidden_by(q[cast[k]], hit[k] ? &found[k] : nullptr);
+    setup.accel->intersect_n(cast.size(), rays.data(), found.data());
+    for (size_t k = 0; k < cast.size(); ++k) out[cast[k]] = hidden_by(q[cast[k]], found[k].shape ? &found[k] : nullptr);
 }
 
 // What a ray from ref along wi finds on the light, as the integrators build
@@ -206,16 +203,15 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         thread_local std::vector<Point2f> u;
         thread_local std::vector<EmitterQuery> q;
         thread_local std::vector<EmitterSample> s;
-        thread_local std::unique_ptr<bool[]> hidden;
-        thread_local size_t hidden_capacity = 0;
+        thread_local std::vector<uint8_t> hidden;
         u.resize(n);
         s.resize(n);
-        if (hidden_capacity < n) hidden.reset(new bool[hidden_capacity = n]);
+        hidden.resize(n);
         q.assign(n, EmitterQuery(o));
         draw_variates(sampler, n, nullptr, u.data());
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
-        hidden_n(*setup, n, q.data(), s.data(), hidden.get());
+        hidden_n(*setup, n, q.data(), s.data(), hidden.data());
         for (size_t i = 0; i < n; ++i)
             out[i] = s[i].pdf > 0 && !hidden[i] ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0}
                                                 : stats::Sample::absorbed_sample();

@@ -178,6 +178,38 @@ TEST(Cube, HasOutwardNormalsOnEveryFace) {
         }
 }
 
+// Rays cast in packets (Accel::intersect_n, the checks' shadow rays) find
+// what they find one at a time: the same hits and misses, distances,
+// points and normals, for a cube and a sphere, including a short last packet.
+TEST(Accel, BatchedRaysFindWhatSingleRaysFind) {
+    const auto cube = mesh(make_cube());
+    const Sphere sphere(Point3f(3, 0, 0), 0.7f, false);
+    const Accel accel({cube.get(), &sphere});
+    PCG32 rng(4, 1);
+    const Point3f origin(0.3f, 2.5f, -3.0f);
+    std::vector<Ray3f> rays;
+    for (int i = 0; i < 1003; ++i) {
+        const Vector3f target(5.0f * rng.next_float() - 1.5f, 3.0f * rng.next_float() - 1.5f, 3.0f * rng.next_float() - 1.5f);
+        rays.emplace_back(origin, (target - origin).normalized(), 0.0f, 2.0f + 6.0f * rng.next_float());
+    }
+    std::vector<Intersection> batch(rays.size());
+    accel.intersect_n(rays.size(), rays.data(), batch.data());
+    int hits = 0;
+    for (size_t i = 0; i < rays.size(); ++i) {
+        Intersection one;
+        const bool hit_one = accel.intersect(rays[i], one);
+        ASSERT_EQ(batch[i].shape != nullptr, hit_one) << "ray " << i;
+        if (!hit_one) continue;
+        ++hits;
+        EXPECT_EQ(batch[i].shape, one.shape);
+        EXPECT_EQ(batch[i].t, one.t) << "ray " << i;
+        EXPECT_EQ(batch[i].p, one.p) << "ray " << i;
+        EXPECT_EQ(batch[i].shading.n, one.shading.n) << "ray " << i;
+    }
+    EXPECT_GT(hits, 200);
+    EXPECT_LT(hits, 1000);
+}
+
 TEST(TriangleMesh, AreaCdfAndUniformSampling) {
     // Two triangles of area 0.5 and 1.5.
     MeshData data;

@@ -20,7 +20,8 @@ public:
     // The same for n rays at once (Embree's ray streams, packets of rays
     // traversed together: the checks' shadow rays of a batch of light
     // samples, which share their origin); its[i].shape is null where ray i
-    // hit nothing.
+    // hit nothing. What intersect() finds, but for rays along an edge shared
+    // by two triangles, where the packet kernel may decide the tie otherwise.
     void intersect_n(size_t n, const Ray3f* rays, Intersection* its) const;
     // Any hit with t in (ray.tmin, ray.tmax).
     bool occluded(const Ray3f& ray) const;

@@ -180,16 +180,23 @@ TEST(Cube, HasOutwardNormalsOnEveryFace) {
 
 // Rays cast in packets (Accel::intersect_n, the checks' shadow rays) find
 // what they find one at a time: the same hits and misses, distances,
-// points and normals, for a cube and a sphere, including a short last packet.
+// points and normals, for a cube, a sphere and an open pyramid, including a
+// short last packet. (Not for every ray: along an edge shared by two
+// triangles, where the chi2's edge rule bisects, the packet kernel may take
+// the other triangle or miss: docs/performance.md, fifth pass.)
 TEST(Accel, BatchedRaysFindWhatSingleRaysFind) {
     const auto cube = mesh(make_cube());
     const Sphere sphere(Point3f(3, 0, 0), 0.7f, false);
-    const Accel accel({cube.get(), &sphere});
+    MeshData pyramid;
+    pyramid.positions = {{-0.5f, -0.5f, 1.5f}, {0.5f, -0.5f, 1.5f}, {0.5f, 0.5f, 1.5f}, {-0.5f, 0.5f, 1.5f}, {0.25f, 0.15f, 1.7f}};
+    pyramid.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    const auto tent = mesh(pyramid);
+    const Accel accel({cube.get(), &sphere, tent.get()});
     PCG32 rng(4, 1);
     const Point3f origin(0.3f, 2.5f, -3.0f);
     std::vector<Ray3f> rays;
-    for (int i = 0; i < 1003; ++i) {
-        const Vector3f target(5.0f * rng.next_float() - 1.5f, 3.0f * rng.next_float() - 1.5f, 3.0f * rng.next_float() - 1.5f);
+    for (int i = 0; i < 20003; ++i) {
+        const Vector3f target(5.0f * rng.next_float() - 1.5f, 3.0f * rng.next_float() - 1.5f, 3.5f * rng.next_float() - 1.5f);
         rays.emplace_back(origin, (target - origin).normalized(), 0.0f, 2.0f + 6.0f * rng.next_float());
     }
     std::vector<Intersection> batch(rays.size());
@@ -207,7 +214,7 @@ TEST(Accel, BatchedRaysFindWhatSingleRaysFind) {
         EXPECT_EQ(batch[i].shading.n, one.shading.n) << "ray " << i;
     }
     EXPECT_GT(hits, 200);
-    EXPECT_LT(hits, 1000);
+    EXPECT_LT(hits, 20000);
 }
 
 TEST(TriangleMesh, AreaCdfAndUniformSampling) {

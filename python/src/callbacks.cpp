@@ -82,7 +82,7 @@ stats::SampleBatchFunction sample_batch(py::object sample, int dims) {
     for (const auto& p : parameters) required += p.positional && !p.has_default;
     const std::string assumed = checks::describe_assumed(form, required);
     auto callable = shared_callable(std::move(sample));
-    return [callable, with_lobe, dims, assumed](IndependentSampler& sampler, size_t n, stats::Sample* out) {
+    return [callable, with_lobe, dims, assumed](IndependentSampler& sampler, size_t n, stats::SampleColumns& out) {
         if (n == 0) return;
         std::vector<float> u_lobe(with_lobe ? n : 0);
         std::vector<Point2f> u(n);
@@ -106,12 +106,12 @@ stats::SampleBatchFunction sample_batch(py::object sample, int dims) {
         for (size_t i = 0; i < n; ++i) {
             const double w = weights ? weights->data()[i] : 1.0;
             if (w == 0) {
-                out[i] = stats::Sample::absorbed_sample();
+                out.set_absorbed(i);
                 continue;
             }
             stats::Vec3 p = stats::Vec3::Zero();
             for (int k = 0; k < dims; ++k) p[k] = points.data()[dims * i + k];
-            out[i] = stats::Sample{p, w};
+            out.set(i, stats::Sample{p, w});
         }
     };
 }

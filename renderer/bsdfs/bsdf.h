@@ -76,6 +76,25 @@ struct BSDFSample {
     float pdf = 0.0f;
 };
 
+// The variates of n samples as columns: u_lobe (null for a routine without
+// one), then u = (x, y).
+struct VariateColumns {
+    const float* u_lobe = nullptr;
+    const float* x = nullptr;
+    const float* y = nullptr;
+};
+
+// What n samples of one wi gave, as columns (BSDF::sample_directions_n): wo,
+// whether it has a solid-angle density there (sampled, pdf > 0, measure
+// SolidAngle; else wo is unspecified) and the lobe that drew it.
+struct SampledDirections {
+    float* x;
+    float* y;
+    float* z;
+    uint8_t* sampled;
+    Lobe* lobe;
+};
+
 class BSDF {
 public:
     virtual ~BSDF() = default;
@@ -94,6 +113,10 @@ public:
     virtual void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const;
     virtual void pdf_n(size_t n, const BSDFQuery* recs, float* out) const;
     virtual void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const;
+    // sample_n's directions for n queries of one wi (the checks' chi2 tests,
+    // which bin wo and nothing else): by default through sample_n; the SIMD
+    // BSDFs run their kernels on columns, without the weights.
+    virtual void sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const;
 
     // True when every lobe is a Dirac delta (mirror, smooth dielectric).
     virtual bool is_delta() const { return false; }

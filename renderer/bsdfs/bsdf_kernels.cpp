@@ -23,9 +23,27 @@ Vec3<Floats> gather_wi(size_t first, size_t count, const BSDFQuery* recs) {
     return gather_vec(first, count, &recs[0].wi, sizeof(BSDFQuery));
 }
 
-Vec2<Floats> gather_variates(size_t first, size_t count, const Point2f* u) {
-    return {strided(&u->x(), sizeof(Point2f))(first, count), strided(&u->y(), sizeof(Point2f))(first, count)};
-}
+// The lanes of a sample kernel's SampleInputs: each query's wi or the common
+// one, the variates from pairs or from columns.
+class InputLanes {
+public:
+    explicit InputLanes(const SampleInputs& in)
+        : in_(in),
+          u_lobe_(in.u_lobe, sizeof(float)),
+          u_x_(in.u ? &in.u->x() : in.u_x, in.u ? sizeof(Point2f) : sizeof(float)),
+          u_y_(in.u ? &in.u->y() : in.u_y, in.u ? sizeof(Point2f) : sizeof(float)) {}
+
+    Vec3<Floats> wi(size_t first, size_t count) const {
+        if (in_.recs) return gather_wi(first, count, in_.recs);
+        return {Floats(in_.wi.x()), Floats(in_.wi.y()), Floats(in_.wi.z())};
+    }
+    Vec2<Floats> u(size_t first, size_t count) const { return {u_x_(first, count), u_y_(first, count)}; }
+    Floats u_lobe(size_t first, size_t count) const { return u_lobe_(first, count); }
+
+private:
+    const SampleInputs& in_;
+    StridedLanes<float> u_lobe_, u_x_, u_y_;
+};
 
 Floats as_lanes(const Mask& m) { return select(m, Floats(1.0f), Floats(0.0f)); }
 
@@ -84,16 +102,31 @@ HalfVectorFloats half_vectors(const Vec3<Floats>& wi, const Vec3<Floats>& wo, co
     return {{hx, hy, hz}, wi_h, wo_h, projected_sum};
 }
 
-// Writes lane k of group `first` to the arrays.
+// Lanes [0, count) to out[first ..], one store for a full group; nothing for a null array.
+void store_lanes(float* out, const Floats& lanes, size_t first, size_t count) {
+    if (!out) return;
+    if (count == Floats::size) return lanes.store_unaligned(out + first);
+    scatter(lanes, first, count, [&](size_t i, float v) { out[i] = v; });
+}
+
+// Writes lane k of group `first` to the arrays (those that are not null).
 void store(const SampleArrays& out, size_t first, size_t count, const Vec3<Floats>& wo, const Floats& weight, const Floats& pdf,
            const Mask& has_direction, const Mask& sampled) {
-    scatter(wo.x, first, count, [&](size_t i, float x) { out.wo[i].x() = x; });
-    scatter(wo.y, first, count, [&](size_t i, float y) { out.wo[i].y() = y; });
-    scatter(wo.z, first, count, [&](size_t i, float z) { out.wo[i].z() = z; });
-    scatter(weight, first, count, [&](size_t i, float w) { out.weight[i] = w; });
-    scatter(pdf, first, count, [&](size_t i, float p) { out.pdf[i] = p; });
-    const Floats status = select(sampled, Floats(2.0f), select(has_direction, Floats(1.0f), Floats(0.0f)));
-    scatter(status, first, count, [&](size_t i, float s) { out.status[i] = SampleStatus(int(s)); });
+    if (out.wo) {
+        scatter(wo.x, first, count, [&](size_t i, float x) { out.wo[i].x() = x; });
+        scatter(wo.y, first, count, [&](size_t i, float y) { out.wo[i].y() = y; });
+        scatter(wo.z, first, count, [&](size_t i, float z) { out.wo[i].z() = z; });
+    }
+    store_lanes(out.wo_x, wo.x, first, count);
+    store_lanes(out.wo_y, wo.y, first, count);
+    store_lanes(out.wo_z, wo.z, first, count);
+    store_lanes(out.weight, weight, first, count);
+    store_lanes(out.pdf, pdf, first, count);
+    if (out.status) {
+        const Floats status = select(sampled, Floats(2.0f), select(has_direction, Floats(1.0f), Floats(0.0f)));
+        scatter(status, first, count, [&](size_t i, float s) { out.status[i] = SampleStatus(int(s)); });
+    }
+    if (out.sampled) scatter(as_lanes(sampled), first, count, [&](size_t i, float s) { out.sampled[i] = s != 0.0f; });
 }
 
 // The uniform constants of RoughDielectric, rounded as it rounds them: eta_i /
@@ -169,16 +202,16 @@ NoriTerms nori_terms(const Vec3<Floats>& wi, const Vec3<Floats>& wo, const Mask&
 
 }  // namespace
 
-void nori_microfacet_sample_n(size_t n, const BSDFQuery* recs, const float* u_lobe, const Point2f* u, float alpha, float eta, float ks,
-                              const SampleArrays& out) {
+void nori_microfacet_sample_n(size_t n, const SampleInputs& in, float alpha, float eta, float ks, const SampleArrays& out) {
     const Interface ior(eta);
+    const InputLanes lanes(in);
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        const Vec3<Floats> wi = gather_wi(first, count, recs);
-        const Vec2<Floats> v = gather_variates(first, count, u);
+        const Vec3<Floats> wi = lanes.wi(first, count);
+        const Vec2<Floats> v = lanes.u(first, count);
         const Floats zero(0.0f);
         // NoriMicrofacet::sample: the lobe by u_lobe, then the mixture's pdf and f at wo.
         const Mask has_direction = !(wi.z <= zero);
-        const Mask specular = strided(u_lobe)(first, count) < Floats(ks);
+        const Mask specular = lanes.u_lobe(first, count) < Floats(ks);
         const Vec3<Floats> wo = select(specular, formula::reflect(wi, formula::microfacet_sample(v, alpha, alpha, true)),
                                        warp::formula::square_to_cosine_hemisphere(v));
         const Mask above = has_direction && !(wo.z <= zero);
@@ -201,21 +234,22 @@ void nori_microfacet_eval_pdf_n(size_t n, const BSDFQuery* recs, float alpha, fl
     });
 }
 
-void rough_conductor_sample_n(size_t n, const BSDFQuery* recs, const Point2f* u, const MicrofacetParams& d, const SampleArrays& out) {
+void rough_conductor_sample_n(size_t n, const SampleInputs& in, const MicrofacetParams& d, const SampleArrays& out) {
     formula::RecentSlopeNormaliser<Doubles> normaliser;
     formula::RecentLambdaOfA<Doubles> lambda_of_wi;
+    const InputLanes lanes(in);
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        const Vec3<Floats> wi = gather_wi(first, count, recs);
+        const Vec3<Floats> wi = lanes.wi(first, count);
         const Floats zero(0.0f);
         // RoughConductor::sample, step by step, its tests written as it
         // writes them (a NaN passes `x <= 0` tests and fails `x > 0` ones).
-        const Vec3<Floats> m = sample_normal(wi, gather_variates(first, count, u), d, normaliser);
+        const Vec3<Floats> m = sample_normal(wi, lanes.u(first, count), d, normaliser);
         const Mask has_direction = !(wi.z <= zero) && !(dot(wi, m) <= zero);
         const Vec3<Floats> wo = formula::reflect(wi, m);
         const HalfVectorFloats hv = half_vectors(wi, wo, Mask(false), 1.0);
         const Floats pdf_h = normal_pdf(wi, hv.h, d, lambda_of_wi);
         const Mask sampled = has_direction && !(wo.z <= zero) && hv.wo_h > zero && pdf_h > zero;
-        const Floats weight = formula::conductor_weight(D(hv.h, d), G(wi, wo, hv.h, d), hv.wo_h, wi.z, pdf_h);
+        const Floats weight = out.weight ? formula::conductor_weight(D(hv.h, d), G(wi, wo, hv.h, d), hv.wo_h, wi.z, pdf_h) : zero;
         store(out, first, count, wo, weight, formula::conductor_pdf(pdf_h, hv.wo_h), has_direction, sampled);
     });
 }
@@ -252,18 +286,19 @@ void rough_dielectric_eval_pdf_n(size_t n, const BSDFQuery* recs, const Microfac
     });
 }
 
-void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_lobe, const Point2f* u, const MicrofacetParams& d,
-                               const MicrofacetParams& normals, float eta, const SampleArrays& out) {
+void rough_dielectric_sample_n(size_t n, const SampleInputs& in, const MicrofacetParams& d, const MicrofacetParams& normals, float eta,
+                               const SampleArrays& out) {
     const Interface ior(eta);
     formula::RecentSlopeNormaliser<Doubles> normaliser;
     formula::RecentLambdaOfA<Doubles> lambda_of_wi;
+    const InputLanes lanes(in);
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        const Vec3<Floats> wi = gather_wi(first, count, recs);
-        const Floats u_l = strided(u_lobe)(first, count);
+        const Vec3<Floats> wi = lanes.wi(first, count);
+        const Floats u_l = lanes.u_lobe(first, count);
         const Floats zero(0.0f), one(1.0f), cos_i = wi.z;
         // RoughDielectric::sample, step by step, its tests written as it writes them.
         const Vec3<Floats> upper = select(cos_i < zero, -wi, wi);
-        const Vec3<Floats> m = sample_normal(upper, gather_variates(first, count, u), normals, normaliser);
+        const Vec3<Floats> m = sample_normal(upper, lanes.u(first, count), normals, normaliser);
         const Floats wi_m = dot(wi, m);
         const Mask has_direction = !(cos_i == zero) && !(wi_m * cos_i <= zero);
         // The lobe is chosen only now that F(wi.m) is known.
@@ -280,10 +315,11 @@ void rough_dielectric_sample_n(size_t n, const BSDFQuery* recs, const float* u_l
         const Mask sampled = has_direction && right_side && pair.connected && pdf > zero && pdf_m > zero;
         const HalfVectorFloats& hv = pair.hv;
         const Floats eta2 = pair.eta2, path_eta = pair.path_eta;
-        const Floats weight = formula::dielectric_weight(D(hv.h, d), G(wi, wo, hv.h, d), cos_i, pdf_m,
-                                                         select(reflection, hv.wo_h, hv.wi_h), select(reflection, one, eta2));
+        const Floats weight = out.weight ? formula::dielectric_weight(D(hv.h, d), G(wi, wo, hv.h, d), cos_i, pdf_m,
+                                                                      select(reflection, hv.wo_h, hv.wi_h), select(reflection, one, eta2))
+                                         : zero;
         store(out, first, count, wo, weight, pdf, has_direction, sampled);
-        scatter(select(reflection, one, path_eta), first, count, [&](size_t i, float e) { out.eta[i] = e; });
+        store_lanes(out.eta, select(reflection, one, path_eta), first, count);
         scatter(as_lanes(reflection), first, count, [&](size_t i, float r) { out.reflected[i] = r != 0.0f; });
     });
 }

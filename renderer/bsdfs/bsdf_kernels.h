@@ -34,19 +34,37 @@ struct SampleArrays {
     uint8_t* reflected = nullptr;
     // Nori's microfacet, whose weight mixes in kd: f's specular term at wo.
     float* specular = nullptr;
+    // BSDF::sample_directions_n: wo as columns (`wo` null) and whether it
+    // was sampled; weight, pdf, status and eta may then be null (not computed).
+    float* wo_x = nullptr;
+    float* wo_y = nullptr;
+    float* wo_z = nullptr;
+    uint8_t* sampled = nullptr;
+};
+
+// The queries of a sample kernel: wi of each BSDFQuery, or one wi for all
+// (`recs` null: BSDF::sample_directions_n), and the variates as pairs or as
+// the columns u_x, u_y (`u` null).
+struct SampleInputs {
+    const BSDFQuery* recs = nullptr;
+    Vector3f wi = Vector3f::UnitZ();
+    const float* u_lobe = nullptr;
+    const Point2f* u = nullptr;
+    const float* u_x = nullptr;
+    const float* u_y = nullptr;
 };
 }  // namespace wb
 
 // RoughConductor::sample (visible normals or not: MicrofacetParams::visible):
 // wo, the weight without the reflectance, the pdf and the status of each query.
 WB_SIMD_DECLARE(void, rough_conductor_sample_n,
-                (size_t n, const wb::BSDFQuery* recs, const wb::Point2f* u, const wb::MicrofacetParams& dist, const wb::SampleArrays& out))
+                (size_t n, const wb::SampleInputs& in, const wb::MicrofacetParams& dist, const wb::SampleArrays& out))
 // RoughDielectric::sample for eta != 1 (int_ior / ext_ior): the normals
 // drawn from `normals` (RoughDielectric::sampling_distribution: the BSDF's
 // own, or Walter's widened lobe of the queries' common |wi.z|), D and G of `dist`.
 WB_SIMD_DECLARE(void, rough_dielectric_sample_n,
-                (size_t n, const wb::BSDFQuery* recs, const float* u_lobe, const wb::Point2f* u, const wb::MicrofacetParams& dist,
-                 const wb::MicrofacetParams& normals, float eta, const wb::SampleArrays& out))
+                (size_t n, const wb::SampleInputs& in, const wb::MicrofacetParams& dist, const wb::MicrofacetParams& normals, float eta,
+                 const wb::SampleArrays& out))
 // RoughConductor::eval (without the reflectance) and pdf of each query; either output may be null (not computed).
 WB_SIMD_DECLARE(void, rough_conductor_eval_pdf_n,
                 (size_t n, const wb::BSDFQuery* recs, const wb::MicrofacetParams& dist, float* value, float* pdf))
@@ -58,8 +76,7 @@ WB_SIMD_DECLARE(void, rough_dielectric_eval_pdf_n,
 // NoriMicrofacet::sample for eta != 1 (the coating's Beckmann alpha, eta and
 // ks): wo, f's specular term at wo, the pdf, the status, the lobe.
 WB_SIMD_DECLARE(void, nori_microfacet_sample_n,
-                (size_t n, const wb::BSDFQuery* recs, const float* u_lobe, const wb::Point2f* u, float alpha, float eta, float ks,
-                 const wb::SampleArrays& out))
+                (size_t n, const wb::SampleInputs& in, float alpha, float eta, float ks, const wb::SampleArrays& out))
 // NoriMicrofacet::eval's specular term and its pdf (either may be null).
 WB_SIMD_DECLARE(void, nori_microfacet_eval_pdf_n,
                 (size_t n, const wb::BSDFQuery* recs, float alpha, float eta, float ks, float* specular, float* pdf))

@@ -69,11 +69,15 @@ void NoriMicrofacet::pdf_n(size_t n, const BSDFQuery* recs, float* out) const {
 void NoriMicrofacet::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const {
     if (!batches()) return BSDF::sample_n(n, recs, u_lobe, u, out);
     std::vector<Vector3f> wo(n);
-    std::vector<float> unused(n), pdf(n), specular(n);
+    std::vector<float> pdf(n), specular(n);
     std::vector<uint8_t> lobe(n);
     std::vector<SampleStatus> status(n);
-    WB_SIMD_CALL(nori_microfacet_sample_n, n, recs, u_lobe, u, dist_.alpha_u(), eta_, ks_,
-                 SampleArrays{wo.data(), unused.data(), pdf.data(), status.data(), nullptr, lobe.data(), specular.data()});
+    SampleInputs in;
+    in.recs = recs;
+    in.u_lobe = u_lobe;
+    in.u = u;
+    WB_SIMD_CALL(nori_microfacet_sample_n, n, in, dist_.alpha_u(), eta_, ks_,
+                 SampleArrays{wo.data(), nullptr, pdf.data(), status.data(), nullptr, lobe.data(), specular.data()});
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];
         if (status[i] != SampleStatus::NoDirection) rec.wo = wo[i];

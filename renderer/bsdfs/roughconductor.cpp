@@ -5,6 +5,7 @@
 #include "renderer/bsdfs/half_vector.h"
 #include "renderer/bsdfs/shading.h"
 
+#include <algorithm>
 #include <typeinfo>
 #include <vector>
 
@@ -66,7 +67,10 @@ void RoughConductor::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, co
     // The SIMD kernel composes sample()'s formulas.
     if (!batches(typeid(RoughConductor))) return BSDF::sample_n(n, recs, u_lobe, u, out);
     SampleBuffers& s = SampleBuffers::of_size(n);
-    WB_SIMD_CALL(rough_conductor_sample_n, n, recs, u, microfacet_params(), s.arrays());
+    SampleInputs in;
+    in.recs = recs;
+    in.u = u;
+    WB_SIMD_CALL(rough_conductor_sample_n, n, in, microfacet_params(), s.arrays());
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];
         if (s.status[i] != SampleStatus::NoDirection) rec.wo = s.wo[i];
@@ -79,6 +83,18 @@ void RoughConductor::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, co
         rec.eta = 1.0f;
         out[i] = {reflectance_ * s.weight[i], s.pdf[i]};
     }
+}
+
+void RoughConductor::sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const {
+    if (!batches(typeid(RoughConductor))) return BSDF::sample_directions_n(wi, n, u, out);
+    SampleInputs in;
+    in.wi = wi;
+    in.u_x = u.x;
+    in.u_y = u.y;
+    SampleArrays columns{};
+    columns.wo_x = out.x, columns.wo_y = out.y, columns.wo_z = out.z, columns.sampled = out.sampled;
+    WB_SIMD_CALL(rough_conductor_sample_n, n, in, microfacet_params(), columns);
+    std::fill(out.lobe, out.lobe + n, Lobe::GlossyReflection);
 }
 
 std::string RoughConductor::to_string() const { return fmt::format("roughconductor({})", parameters()); }

@@ -20,6 +20,7 @@ public:
     void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const override;
     void pdf_n(size_t n, const BSDFQuery* recs, float* out) const override;
     void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const override;
+    void sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const override;
     std::string to_string() const override;
 
 private:

@@ -154,13 +154,18 @@ BSDFSample RoughDielectric::sample(BSDFQuery& rec, float u_lobe, const Point2f& 
 // chi2 test's and the consistency checks' batches do; others take the
 // one-query loop).
 std::optional<MicrofacetParams> RoughDielectric::batched_normals(size_t n, const BSDFQuery* recs) const {
+    if (n == 0) return batched_normals(Vector3f::UnitZ());
+    const float cos_i = std::abs(recs[0].wi.z());
+    for (size_t i = 1; i < n && !sample_visible_; ++i)
+        if (!(std::abs(recs[i].wi.z()) == cos_i)) return std::nullopt;
+    return batched_normals(recs[0].wi);
+}
+
+std::optional<MicrofacetParams> RoughDielectric::batched_normals(const Vector3f& wi) const {
     if (index_matched_ || !batches(typeid(RoughDielectric))) return std::nullopt;
     MicrofacetParams normals = microfacet_params();
-    if (sample_visible_ || n == 0) return normals;
-    const float cos_i = std::abs(recs[0].wi.z());
-    for (size_t i = 1; i < n; ++i)
-        if (!(std::abs(recs[i].wi.z()) == cos_i)) return std::nullopt;
-    const MicrofacetDistribution widened = sampling_distribution(recs[0].wi);
+    if (sample_visible_) return normals;
+    const MicrofacetDistribution widened = sampling_distribution(wi);
     normals.alpha_u = widened.alpha_u();
     normals.alpha_v = widened.alpha_v();
     return normals;
@@ -186,7 +191,11 @@ void RoughDielectric::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, c
     const auto normals = batched_normals(n, recs);
     if (!normals) return BSDF::sample_n(n, recs, u_lobe, u, out);
     SampleBuffers& s = SampleBuffers::of_size(n);
-    WB_SIMD_CALL(rough_dielectric_sample_n, n, recs, u_lobe, u, microfacet_params(), *normals, eta_, s.arrays());
+    SampleInputs in;
+    in.recs = recs;
+    in.u_lobe = u_lobe;
+    in.u = u;
+    WB_SIMD_CALL(rough_dielectric_sample_n, n, in, microfacet_params(), *normals, eta_, s.arrays());
     for (size_t i = 0; i < n; ++i) {
         BSDFQuery& rec = recs[i];
         if (s.status[i] == SampleStatus::NoDirection) {
@@ -204,6 +213,23 @@ void RoughDielectric::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, c
         rec.eta = s.eta[i];
         out[i] = {(reflection ? reflectance_ : transmittance_) * s.weight[i], s.pdf[i]};
     }
+}
+
+void RoughDielectric::sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const {
+    const auto normals = batched_normals(wi);
+    if (!normals) return BSDF::sample_directions_n(wi, n, u, out);
+    thread_local std::vector<uint8_t> reflected;
+    reflected.resize(n);
+    SampleInputs in;
+    in.wi = wi;
+    in.u_lobe = u.u_lobe;
+    in.u_x = u.x;
+    in.u_y = u.y;
+    SampleArrays columns{};
+    columns.wo_x = out.x, columns.wo_y = out.y, columns.wo_z = out.z, columns.sampled = out.sampled;
+    columns.reflected = reflected.data();
+    WB_SIMD_CALL(rough_dielectric_sample_n, n, in, microfacet_params(), *normals, eta_, columns);
+    for (size_t i = 0; i < n; ++i) out.lobe[i] = reflected[i] ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
 }
 
 std::string RoughDielectric::to_string() const {

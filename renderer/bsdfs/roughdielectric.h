@@ -30,6 +30,7 @@ public:
     void eval_n(size_t n, const BSDFQuery* recs, Color3f* out) const override;
     void pdf_n(size_t n, const BSDFQuery* recs, float* out) const override;
     void sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, const Point2f* u, BSDFSample* out) const override;
+    void sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const override;
     bool is_delta() const override { return index_matched_; }
     bool has_transmission() const override { return true; }
     std::string to_string() const override;
@@ -59,6 +60,8 @@ private:
     // The kernels' distribution of normals for these queries (sample_n,
     // pdf_n), or none: the one-query loop.
     std::optional<MicrofacetParams> batched_normals(size_t n, const BSDFQuery* recs) const;
+    // The same for queries that all have this wi.
+    std::optional<MicrofacetParams> batched_normals(const Vector3f& wi) const;
     struct Geometry;
     // The configuration of (wi, wo) for a given path eta and half-vector;
     // false when no microfacet can connect them.

@@ -179,24 +179,21 @@ Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t see
     Chi2Case c;
     c.name = fmt::format("bsdf {} theta={:.4g}", setup.label(), rad_to_deg(safe_acos(wi.z())));
     std::shared_ptr<const BSDF> bsdf = setup.bsdf;
-    // Batched through BSDF::sample_n / pdf_n, the variates in the order of variates.h.
-    c.sample = [bsdf, wi](IndependentSampler& s, size_t n, stats::Sample* out) {
-        // Buffers kept per thread: allocated per batch, the queries (150 kB)
-        // were mapped and unmapped by malloc each time, a tenth of the test.
-        thread_local std::vector<float> u_lobe;
-        thread_local std::vector<Point2f> u;
-        thread_local std::vector<BSDFQuery> recs;
-        thread_local std::vector<BSDFSample> r;
-        u_lobe.resize(n);
-        u.resize(n);
-        r.resize(n);
-        recs.assign(n, BSDFQuery(wi));
-        draw_variates(s, n, u_lobe.data(), u.data());
-        bsdf->sample_n(n, recs.data(), u_lobe.data(), u.data(), r.data());
-        for (size_t i = 0; i < n; ++i)
-            out[i] = !(r[i].pdf > 0) || recs[i].measure == Measure::Discrete
-                         ? stats::Sample::absorbed_sample()
-                         : stats::Sample{recs[i].wo.cast<double>(), 1, false, int(recs[i].lobe)};
+    // Batched through BSDF::sample_directions_n / pdf_n, the variates in the order of variates.h.
+    c.sample = [bsdf, wi](IndependentSampler& s, size_t n, stats::SampleColumns& out) {
+        thread_local std::vector<float> u_lobe, u_x, u_y, x, y, z;
+        thread_local std::vector<uint8_t> sampled;
+        thread_local std::vector<Lobe> lobe;
+        for (auto* column : {&u_lobe, &u_x, &u_y, &x, &y, &z}) column->resize(n);
+        sampled.resize(n);
+        lobe.resize(n);
+        draw_variates(s, n, u_lobe.data(), u_x.data(), u_y.data());
+        bsdf->sample_directions_n(wi, n, {u_lobe.data(), u_x.data(), u_y.data()},
+                                  {x.data(), y.data(), z.data(), sampled.data(), lobe.data()});
+        for (size_t i = 0; i < n; ++i) {
+            if (sampled[i]) out.set_point(i, x[i], y[i], z[i], int(lobe[i]));
+            else out.set_absorbed(i);
+        }
     };
     c.pdf = [bsdf, wi](size_t n, const Vec3* d, double* out) {
         std::vector<BSDFQuery> recs;

@@ -162,7 +162,7 @@ double plane_chart_width(const LightPlane& plane) {
 // light's), the variates drawn in the order the one-query form takes them;
 // a sample whose point the light itself hides is absorbed (hidden()).
 stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
-    return [setup, o](IndependentSampler& sampler, size_t n, stats::Sample* out) {
+    return [setup, o](IndependentSampler& sampler, size_t n, stats::SampleColumns& out) {
         thread_local std::vector<Point2f> u;
         thread_local std::vector<EmitterQuery> q;
         thread_local std::vector<EmitterSample> s;
@@ -172,9 +172,10 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         draw_variates(sampler, n, nullptr, u.data());
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
-        for (size_t i = 0; i < n; ++i)
-            out[i] = s[i].pdf > 0 && !hidden(*setup, q[i]) ? stats::Sample{q[i].wi.cast<double>(), 1, false, 0}
-                                                           : stats::Sample::absorbed_sample();
+        for (size_t i = 0; i < n; ++i) {
+            if (s[i].pdf > 0 && !hidden(*setup, q[i])) out.set_point(i, q[i].wi.x(), q[i].wi.y(), q[i].wi.z());
+            else out.set_absorbed(i);
+        }
     };
 }
 

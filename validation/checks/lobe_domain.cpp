@@ -24,8 +24,10 @@ constexpr uint64_t PilotStream = uint64_t(1) << 40;
 std::vector<stats::Sample> pilot_samples(const stats::SampleBatchFunction& sample, uint64_t seed) {
     IndependentSampler sampler(1, seed);
     sampler.start_stream(PilotStream);
+    stats::SampleColumns columns(PilotSamples);
+    sample(sampler, PilotSamples, columns);
     std::vector<stats::Sample> samples(PilotSamples);
-    sample(sampler, samples.size(), samples.data());
+    for (size_t i = 0; i < PilotSamples; ++i) samples[i] = columns.get(i);
     return samples;
 }
 

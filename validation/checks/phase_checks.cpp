@@ -95,11 +95,13 @@ Chi2Case make_phase_case(const PhaseSetup& setup, const Vector3f& wi, uint64_t s
     Chi2Case c;
     c.name = fmt::format("phase_chi2 {} {}", setup.label(), theta_label(wi));
     std::shared_ptr<const PhaseFunction> phase = setup.phase;
-    c.sample = [phase, wi](IndependentSampler& sampler, size_t n, stats::Sample* out) {
+    c.sample = [phase, wi](IndependentSampler& sampler, size_t n, stats::SampleColumns& out) {
         thread_local std::vector<Vector3f> wis;
         const std::vector<PhaseSample> r = draw(*phase, wi, n, sampler, wis);
-        for (size_t i = 0; i < n; ++i)
-            out[i] = usable(r[i]) ? stats::Sample{r[i].wo.cast<double>(), 1, false, 0} : stats::Sample::absorbed_sample();
+        for (size_t i = 0; i < n; ++i) {
+            if (usable(r[i])) out.set_point(i, r[i].wo.x(), r[i].wo.y(), r[i].wo.z());
+            else out.set_absorbed(i);
+        }
     };
     c.pdf = [phase, wi](size_t n, const Vec3* d, double* out) {
         std::vector<Vector3f> wis(n, wi), wos(n);

@@ -12,16 +12,32 @@
 
 namespace wb::checks {
 
-// Variates of n samples; u_lobe may be null for routines without one (warps).
-inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, Point2f* u) {
-    const size_t per_sample = u_lobe ? 3 : 2;
+// The sampler's next per_sample * n numbers, sample after sample.
+inline const float* variate_stream(IndependentSampler& sampler, size_t n, size_t per_sample) {
     thread_local std::vector<float> stream;
     stream.resize(per_sample * n);
     sampler.next_1d_n(stream.size(), stream.data());
-    for (size_t i = 0; i < n; ++i) {
-        const float* v = stream.data() + per_sample * i;
-        if (u_lobe) u_lobe[i] = *v++;
-        u[i] = {v[0], v[1]};
+    return stream.data();
+}
+
+// Variates of n samples; u_lobe may be null for routines without one (warps).
+inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, Point2f* u) {
+    const size_t per_sample = u_lobe ? 3 : 2;
+    const float* v = variate_stream(sampler, n, per_sample);
+    for (size_t i = 0; i < n; ++i, v += per_sample) {
+        if (u_lobe) u_lobe[i] = v[0];
+        u[i] = {v[per_sample - 2], v[per_sample - 1]};
+    }
+}
+
+// The same numbers as columns: u_lobe (may be null), u_x, u_y.
+inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, float* u_x, float* u_y) {
+    const size_t per_sample = u_lobe ? 3 : 2;
+    const float* v = variate_stream(sampler, n, per_sample);
+    for (size_t i = 0; i < n; ++i, v += per_sample) {
+        if (u_lobe) u_lobe[i] = v[0];
+        u_x[i] = v[per_sample - 2];
+        u_y[i] = v[per_sample - 1];
     }
 }
 

@@ -302,12 +302,12 @@ WarpFunctions make_warp(const std::string& name, ParamList params, float theta_d
 Chi2Case make_warp_case(const WarpFunctions& w, uint64_t seed) {
     Chi2Case c;
     c.name = w.label;
-    c.sample = [warp = w.sample](IndependentSampler& s, size_t n, Sample* out) {
+    c.sample = [warp = w.sample](IndependentSampler& s, size_t n, stats::SampleColumns& out) {
         std::vector<Point2f> u(n);
         draw_variates(s, n, nullptr, u.data());
         std::vector<Vec3> points(n);
         warp(n, u.data(), points.data());
-        for (size_t i = 0; i < n; ++i) out[i] = Sample{points[i]};
+        for (size_t i = 0; i < n; ++i) out.set_point(i, points[i].x(), points[i].y(), points[i].z());
     };
     c.pdf = w.pdf;
     c.domain = w.domain;

@@ -73,34 +73,33 @@ ChunkHistogram sample_chunk(const SampleBatchFunction& sample, const Domain& dom
     h.counts.assign(static_cast<size_t>(config.res_x) * config.res_y, 0.0);
     IndependentSampler sampler(1, config.seed);
     sampler.start_stream(chunk);
-    std::vector<Sample> batch(SampleBatchSize);
-    std::vector<Vec3> points(SampleBatchSize);
+    SampleColumns batch(SampleBatchSize);
     std::vector<int> cells(SampleBatchSize);
     const uint64_t begin = chunk * ChunkSize, end = std::min(config.samples, begin + ChunkSize);
     uint64_t call = 0;
     for (uint64_t first = begin, n = 0; first < end; first += n) {
         n = static_cast<size_t>(std::min<uint64_t>(batch_size(config.seed, chunk, call++), end - first));
         const double sampling_start = thread_cpu_seconds();
-        sample(sampler, n, batch.data());
+        sample(sampler, n, batch);
         const double binning_start = thread_cpu_seconds();
         h.sampling_cpu_seconds += binning_start - sampling_start;
-        for (size_t j = 0; j < n; ++j) points[j] = batch[j].absorbed ? Vec3(0, 0, 1) : batch[j].point;
-        domain.cells_n(n, points.data(), config.res_x, config.res_y, cells.data());
+        // An absorbed sample's point is not read: its cell is not counted.
+        domain.cells_n(n, {batch.x.data(), batch.y.data(), batch.z.data()}, config.res_x, config.res_y, cells.data());
         for (size_t j = 0; j < n; ++j) {
-            const Sample& s = batch[j];
-            if (s.absorbed) {
+            if (batch.absorbed[j]) {
                 ++h.absorbed;
                 continue;
             }
             // The common case without building a verdict: a finite point in
             // a cell (a NaN point has none), a finite weight >= 0.
-            const bool counted = cells[j] >= 0 && s.weight >= 0 && s.weight <= std::numeric_limits<double>::max() &&
-                                 s.point.allFinite();
+            const double weight = batch.weight[j];
+            const bool counted = cells[j] >= 0 && weight >= 0 && weight <= std::numeric_limits<double>::max() &&
+                                 std::isfinite(batch.x[j]) && std::isfinite(batch.y[j]) && std::isfinite(batch.z[j]);
             if (!counted) {
-                h.failure = classify_sample(s, domain, first + j, cells[j]);
+                h.failure = classify_sample(batch.get(j), domain, first + j, cells[j]);
                 if (h.failure) return h;
             }
-            h.counts[cells[j]] += s.weight;
+            h.counts[cells[j]] += weight;
         }
         h.binning_cpu_seconds += thread_cpu_seconds() - binning_start;
     }
@@ -307,9 +306,20 @@ PooledStatistic pooled_chi2_statistic(const std::vector<double>& observed, const
     return s;
 }
 
+void SampleColumns::resize(size_t n) {
+    x.resize(n), y.resize(n), z.resize(n), weight.resize(n), absorbed.resize(n), component.resize(n);
+}
+
+void SampleColumns::set(size_t i, const Sample& s) {
+    x[i] = s.point.x(), y[i] = s.point.y(), z[i] = s.point.z();
+    weight[i] = s.weight, absorbed[i] = s.absorbed, component[i] = s.component;
+}
+
+Sample SampleColumns::get(size_t i) const { return {Vec3(x[i], y[i], z[i]), weight[i], absorbed[i] != 0, component[i]}; }
+
 SampleBatchFunction batched(SampleFunction sample) {
-    return [sample = std::move(sample)](IndependentSampler& sampler, size_t n, Sample* out) {
-        for (size_t i = 0; i < n; ++i) out[i] = sample(sampler);
+    return [sample = std::move(sample)](IndependentSampler& sampler, size_t n, SampleColumns& out) {
+        for (size_t i = 0; i < n; ++i) out.set(i, sample(sampler));
     };
 }
 

@@ -39,6 +39,25 @@ struct Sample {
     static Sample absorbed_sample() { return {Vec3::Zero(), 0, true}; }
 };
 
+// A batch of samples as the engine bins them: columns, so that a domain
+// reads the points with contiguous SIMD loads (docs/performance.md).
+struct SampleColumns {
+    std::vector<double> x, y, z, weight;
+    std::vector<uint8_t> absorbed;
+    std::vector<int> component;
+
+    explicit SampleColumns(size_t n = 0) { resize(n); }
+    void resize(size_t n);
+    size_t size() const { return x.size(); }
+    void set(size_t i, const Sample& s);
+    // A point of weight 1 drawn by `component`.
+    void set_point(size_t i, double px, double py, double pz, int by_component = 0) {
+        x[i] = px, y[i] = py, z[i] = pz, weight[i] = 1, absorbed[i] = false, component[i] = by_component;
+    }
+    void set_absorbed(size_t i) { set(i, Sample::absorbed_sample()); }
+    Sample get(size_t i) const;
+};
+
 // Draws one sample, taking its variates from the sampler (so that a BSDF may
 // take a lobe variate and a 2D variate, a warp just a 2D variate).
 using SampleFunction = std::function<Sample(IndependentSampler&)>;
@@ -50,8 +69,9 @@ using PdfFunction = std::function<double(const Vec3&)>;
 // and the density at n points. Code that is faster on arrays (a plugin's
 // batched entry points, a numpy callback) gives these; the engine's batches
 // are large (up to 4096 samples, of sizes varied with the seed, and the
-// cubature points of many cells).
-using SampleBatchFunction = std::function<void(IndependentSampler& sampler, size_t n, Sample* out)>;
+// cubature points of many cells). A batch writes samples [0, n) of `out`,
+// whose size is at least n.
+using SampleBatchFunction = std::function<void(IndependentSampler& sampler, size_t n, SampleColumns& out)>;
 using PdfBatchFunction = std::function<void(size_t n, const Vec3* points, double* out)>;
 
 // One call per sample or point, batched.

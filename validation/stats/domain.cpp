@@ -47,7 +47,7 @@ public:
         return {Vec3(r * std::cos(phi), r * std::sin(phi), 0.0), Pi, true};
     }
     std::optional<Vec2> to_param(const Vec3& x) const override { return param_or_nothing(disk_param(one_lane(x))); }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(disk_cells, n, points, res_x, res_y, cells);
     }
     double measure() const override { return Pi; }
@@ -64,7 +64,7 @@ public:
         return {Vec3(r * std::cos(phi), r * std::sin(phi), z), 4 * Pi, true};
     }
     std::optional<Vec2> to_param(const Vec3& x) const override { return param_or_nothing(sphere_param(one_lane(x))); }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(sphere_cells, n, points, res_x, res_y, cells);
     }
     double measure() const override { return 4 * Pi; }
@@ -102,7 +102,7 @@ public:
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(warped_sphere_param(one_lane(x), frame_));
     }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(warped_sphere_cells, n, points, frame_, res_x, res_y, cells);
     }
     double measure() const override { return 4 * Pi; }
@@ -149,7 +149,7 @@ public:
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(hemisphere_param(one_lane(x), param_chart_));
     }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(hemisphere_cells, n, points, param_chart_, res_x, res_y, cells);
     }
     double measure() const override { return 2 * Pi; }
@@ -190,7 +190,7 @@ public:
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(split_sphere_param(one_lane(x), upper_chart_, lower_chart_));
     }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(split_sphere_cells, n, points, upper_chart_, lower_chart_, res_x, res_y, cells);
     }
     double measure() const override { return upper_->measure() + lower_->measure(); }
@@ -203,7 +203,7 @@ private:
 
 }  // namespace
 
-void Domain::cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const {
+void Domain::cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const {
     for (size_t i = 0; i < n; ++i) {
         const auto p = to_param(points[i]);
         cells[i] = p ? cell_index(*p, res_x, res_y) : -1;

@@ -31,6 +31,14 @@ struct Chart {
     bool valid = false;
 };
 
+// n points as columns x[i], y[i], z[i] (the chi2 engine's SampleColumns).
+struct PointColumns {
+    const double* x;
+    const double* y;
+    const double* z;
+    Vec3 operator[](size_t i) const { return {x[i], y[i], z[i]}; }
+};
+
 class Domain {
 public:
     virtual ~Domain() = default;
@@ -42,7 +50,7 @@ public:
     // of the same formula where a domain has one (the sphere, warped sphere,
     // hemisphere, split sphere, disk and plane: validation/stats/*_param.h,
     // whose one-lane case is their to_param).
-    virtual void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const;
+    virtual void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const;
     // Total measure (area or solid angle) covered by the domain.
     virtual double measure() const = 0;
     // Directions on the unit sphere (else points of the plane, z = 0).

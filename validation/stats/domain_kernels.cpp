@@ -11,12 +11,9 @@
 namespace wb::simd::WB_SIMD_ISA {
 namespace {
 
-// The lanes of each coordinate of points[0 .. n).
+// The lanes of each coordinate of the points.
 struct PointLanes {
-    explicit PointLanes(const Eigen::Vector3d* points)
-        : x(strided(&points[0].x(), sizeof(Eigen::Vector3d))),
-          y(strided(&points[0].y(), sizeof(Eigen::Vector3d))),
-          z(strided(&points[0].z(), sizeof(Eigen::Vector3d))) {}
+    explicit PointLanes(const stats::PointColumns& points) : x(strided(points.x)), y(strided(points.y)), z(strided(points.z)) {}
     Vec3<Doubles> operator()(size_t first, size_t count) const { return {x(first, count), y(first, count), z(first, count)}; }
     StridedLanes<double> x, y, z;
 };
@@ -35,8 +32,7 @@ void store_cells(const stats::ParamLanes<Doubles>& p, int res_x, int res_y, size
 
 // The cells of n points by `param` (a domain's *_param on a group of lanes).
 template <class Param>
-void cells_of(size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells, Param&& param) {
-    if (n == 0) return;
+void cells_of(size_t n, const stats::PointColumns& points, int res_x, int res_y, int* cells, Param&& param) {
     const PointLanes lanes(points);
     for_each_group(n, Doubles::size, [&](size_t first, size_t count) {
         store_cells(param(lanes(first, count)), res_x, res_y, first, count, cells);
@@ -45,39 +41,39 @@ void cells_of(size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int
 
 }  // namespace
 
-void sphere_cells(size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells) {
+void sphere_cells(size_t n, const stats::PointColumns& points, int res_x, int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells, [](const Vec3<Doubles>& x) { return stats::sphere_param(x); });
 }
 
-void disk_cells(size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells) {
+void disk_cells(size_t n, const stats::PointColumns& points, int res_x, int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells, [](const Vec3<Doubles>& x) { return stats::disk_param(x); });
 }
 
-void warped_sphere_cells(size_t n, const Eigen::Vector3d* points, const stats::WarpedSphereFrame& frame, int res_x,
+void warped_sphere_cells(size_t n, const stats::PointColumns& points, const stats::WarpedSphereFrame& frame, int res_x,
                          int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells,
              [&](const Vec3<Doubles>& x) { return stats::warped_sphere_param(x, frame); });
 }
 
-void hemisphere_cells(size_t n, const Eigen::Vector3d* points, const stats::HemisphereChart<double>& chart, int res_x,
+void hemisphere_cells(size_t n, const stats::PointColumns& points, const stats::HemisphereChart<double>& chart, int res_x,
                       int res_y, int* cells) {
     const stats::HemisphereChart<Doubles> lanes{Doubles(chart.a_re), Doubles(chart.a_im), Doubles(chart.k),
                                                 Doubles(chart.sign)};
     cells_of(n, points, res_x, res_y, cells, [&](const Vec3<Doubles>& x) { return stats::hemisphere_param(x, lanes); });
 }
 
-void split_sphere_cells(size_t n, const Eigen::Vector3d* points, const stats::HemisphereChart<double>& upper,
+void split_sphere_cells(size_t n, const stats::PointColumns& points, const stats::HemisphereChart<double>& upper,
                         const stats::HemisphereChart<double>& lower, int res_x, int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells,
              [&](const Vec3<Doubles>& x) { return stats::split_sphere_param(x, upper, lower); });
 }
 
-void plane_cells(size_t n, const Eigen::Vector3d* points, const stats::PlaneFrame& frame, int res_x, int res_y,
+void plane_cells(size_t n, const stats::PointColumns& points, const stats::PlaneFrame& frame, int res_x, int res_y,
                  int* cells) {
     cells_of(n, points, res_x, res_y, cells, [&](const Vec3<Doubles>& x) { return stats::plane_param(x, frame); });
 }
 
-void latlong_cells(size_t n, const Eigen::Vector3d* points, const stats::PiecewiseKnots& u_map,
+void latlong_cells(size_t n, const stats::PointColumns& points, const stats::PiecewiseKnots& u_map,
                    const stats::PiecewiseKnots& v_map, int res_x, int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells,
              [&](const Vec3<Doubles>& x) { return stats::latlong_param(x, u_map, v_map); });

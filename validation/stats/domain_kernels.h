@@ -6,6 +6,7 @@
 #pragma once
 
 #include "renderer/core/simd_isa.h"
+#include "validation/stats/domain.h"
 #include "validation/stats/hemisphere_param.h"
 #include "validation/stats/latlong_param.h"
 #include "validation/stats/plane_param.h"
@@ -15,20 +16,20 @@
 
 #include <cstddef>
 
-WB_SIMD_DECLARE(void, sphere_cells, (size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells))
-WB_SIMD_DECLARE(void, disk_cells, (size_t n, const Eigen::Vector3d* points, int res_x, int res_y, int* cells))
+WB_SIMD_DECLARE(void, sphere_cells, (size_t n, const wb::stats::PointColumns& points, int res_x, int res_y, int* cells))
+WB_SIMD_DECLARE(void, disk_cells, (size_t n, const wb::stats::PointColumns& points, int res_x, int res_y, int* cells))
 WB_SIMD_DECLARE(void, warped_sphere_cells,
-                (size_t n, const Eigen::Vector3d* points, const wb::stats::WarpedSphereFrame& frame, int res_x,
+                (size_t n, const wb::stats::PointColumns& points, const wb::stats::WarpedSphereFrame& frame, int res_x,
                  int res_y, int* cells))
 WB_SIMD_DECLARE(void, hemisphere_cells,
-                (size_t n, const Eigen::Vector3d* points, const wb::stats::HemisphereChart<double>& chart, int res_x,
+                (size_t n, const wb::stats::PointColumns& points, const wb::stats::HemisphereChart<double>& chart, int res_x,
                  int res_y, int* cells))
 WB_SIMD_DECLARE(void, split_sphere_cells,
-                (size_t n, const Eigen::Vector3d* points, const wb::stats::HemisphereChart<double>& upper,
+                (size_t n, const wb::stats::PointColumns& points, const wb::stats::HemisphereChart<double>& upper,
                  const wb::stats::HemisphereChart<double>& lower, int res_x, int res_y, int* cells))
 WB_SIMD_DECLARE(void, plane_cells,
-                (size_t n, const Eigen::Vector3d* points, const wb::stats::PlaneFrame& frame, int res_x, int res_y,
+                (size_t n, const wb::stats::PointColumns& points, const wb::stats::PlaneFrame& frame, int res_x, int res_y,
                  int* cells))
 WB_SIMD_DECLARE(void, latlong_cells,
-                (size_t n, const Eigen::Vector3d* points, const wb::stats::PiecewiseKnots& u_map,
+                (size_t n, const wb::stats::PointColumns& points, const wb::stats::PiecewiseKnots& u_map,
                  const wb::stats::PiecewiseKnots& v_map, int res_x, int res_y, int* cells))

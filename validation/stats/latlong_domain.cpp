@@ -70,7 +70,7 @@ public:
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(latlong_param(one_lane(x), u_.lanes(), v_.lanes()));
     }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(latlong_cells, n, points, u_.lanes(), v_.lanes(), res_x, res_y, cells);
     }
     double measure() const override { return 4 * Pi; }

@@ -43,7 +43,7 @@ public:
     }
 
     std::optional<Vec2> to_param(const Vec3& d) const override { return param_or_nothing(plane_param(one_lane(d), frame_)); }
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
         WB_SIMD_CALL(plane_cells, n, points, frame_, res_x, res_y, cells);
     }
 

@@ -18,10 +18,13 @@ public:
     std::optional<Vec2> to_param(const Vec3& x) const override { return local_->to_param(rotation_.transpose() * x); }
     // The local domain's batch (SIMD where it has one) on the points turned
     // back as to_param turns them.
-    void cells_n(size_t n, const Vec3* points, int res_x, int res_y, int* cells) const override {
-        std::vector<Vec3> local(n);
-        for (size_t i = 0; i < n; ++i) local[i] = rotation_.transpose() * points[i];
-        local_->cells_n(n, local.data(), res_x, res_y, cells);
+    void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
+        std::vector<double> x(n), y(n), z(n);
+        for (size_t i = 0; i < n; ++i) {
+            const Vec3 local = rotation_.transpose() * points[i];
+            x[i] = local.x(), y[i] = local.y(), z[i] = local.z();
+        }
+        local_->cells_n(n, {x.data(), y.data(), z.data()}, res_x, res_y, cells);
     }
     double measure() const override { return local_->measure(); }
     bool spherical() const override { return local_->spherical(); }

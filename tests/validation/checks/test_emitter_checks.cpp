@@ -99,10 +99,10 @@ TEST(EmitterChecks, HiddenCubeFacesAreAbsorbed) {
     const Chi2Case c = make_emitter_case(setup, setup->references[0], 1);
     IndependentSampler sampler(1, 2);
     sampler.start_stream(0);
-    std::vector<stats::Sample> samples(4000);
-    c.sample(sampler, samples.size(), samples.data());
+    stats::SampleColumns samples(4000);
+    c.sample(sampler, samples.size(), samples);
     int absorbed = 0;
-    for (const stats::Sample& s : samples) absorbed += s.absorbed;
+    for (const uint8_t a : samples.absorbed) absorbed += a;
     // From afar about half of the cube's area faces away.
     EXPECT_GT(absorbed, 1400);
     EXPECT_LT(absorbed, 2600);

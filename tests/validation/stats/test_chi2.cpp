@@ -173,8 +173,8 @@ TEST(Chi2, BatchSizesVaryWithTheSeedAndNotTheThreads) {
     auto sizes_of_run = [&](uint64_t seed) {
         std::mutex m;
         std::multiset<size_t> sizes;
-        SampleBatchFunction sample = [&](wb::IndependentSampler& s, size_t n, Sample* out) {
-            for (size_t i = 0; i < n; ++i) out[i] = uniform_square(s);
+        SampleBatchFunction sample = [&](wb::IndependentSampler& s, size_t n, SampleColumns& out) {
+            for (size_t i = 0; i < n; ++i) out.set(i, uniform_square(s));
             std::lock_guard lock(m);
             sizes.insert(n);
         };

@@ -84,10 +84,12 @@ TEST(DomainCells, BatchEqualsToParamOnEveryInstructionSet) {
         // none, outside would fail.
         EXPECT_GT(inside, points.size() / 4) << named.label;
         EXPECT_LT(inside, points.size()) << named.label;
+        std::vector<double> x, y, z;
+        for (const Vec3& p : points) x.push_back(p.x()), y.push_back(p.y()), z.push_back(p.z());
         for (const simd::Isa isa : simd::available_isas()) {
             const simd::ScopedIsa forced(isa);
             std::vector<int> cells(points.size(), -7);
-            domain->cells_n(points.size(), points.data(), ResX, ResY, cells.data());
+            domain->cells_n(points.size(), {x.data(), y.data(), z.data()}, ResX, ResY, cells.data());
             for (size_t i = 0; i < points.size(); ++i)
                 ASSERT_EQ(cells[i], expected[i]) << named.label << " on " << simd::to_string(isa) << ", point " << i
                                                  << " (" << points[i].transpose() << ")";

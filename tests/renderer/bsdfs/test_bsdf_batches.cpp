@@ -215,5 +215,55 @@ TEST(BsdfBatches, DiffuseBatchIsTheSingleSample) {
     }
 }
 
+// sample_directions_n (the chi2 tests' columns, one wi) gives sample_n's
+// directions bit for bit, and the same sampled flags and lobes: for the
+// SIMD kernels without the weights, and for the default through sample_n.
+TEST(BsdfBatches, SampledDirectionsAreTheBatchSamples) {
+    const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>> cases = {
+        {"roughconductor", {{"alpha", "0.3"}, {"distribution", "ggx"}}},
+        {"roughconductor", {{"alpha", "0.01"}, {"distribution", "beckmann"}}},
+        {"roughconductor", {{"alpha", "0.3"}, {"distribution", "beckmann"}, {"sample_visible", "false"}}},
+        {"roughdielectric", {{"alpha", "0.3"}, {"distribution", "beckmann"}}},
+        {"roughdielectric", {{"alpha", "0.2"}, {"distribution", "ggx"}, {"sample_visible", "false"}}},
+        {"microfacet", {{"alpha", "0.2"}}},
+        {"diffuse", {}},
+    };
+    const size_t n = 1003;  // a short last group on every instruction set
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> uniform(0.0f, 1.0f);
+    std::vector<float> u_lobe(n), u_x(n), u_y(n);
+    std::vector<Point2f> u(n);
+    for (size_t i = 0; i < n; ++i) {
+        u_lobe[i] = uniform(rng), u_x[i] = uniform(rng), u_y[i] = uniform(rng);
+        u[i] = {u_x[i], u_y[i]};
+    }
+    for (const auto& [type, params] : cases) {
+        const auto bsdf = create_bsdf(make_bsdf_node(type, params));
+        for (float theta : {10.0f, 60.0f, 89.0f, 120.0f}) {
+            const Vector3f wi = spherical_direction(deg_to_rad(theta), 0.3f);
+            std::vector<BSDFQuery> recs(n, BSDFQuery(wi));
+            std::vector<BSDFSample> samples(n);
+            bsdf->sample_n(n, recs.data(), u_lobe.data(), u.data(), samples.data());
+            std::vector<float> x(n), y(n), z(n);
+            std::vector<uint8_t> sampled(n);
+            std::vector<Lobe> lobe(n);
+            bsdf->sample_directions_n(wi, n, {u_lobe.data(), u_x.data(), u_y.data()},
+                                      {x.data(), y.data(), z.data(), sampled.data(), lobe.data()});
+            size_t count = 0;
+            for (size_t i = 0; i < n; ++i) {
+                const bool expected = samples[i].pdf > 0 && recs[i].measure == Measure::SolidAngle;
+                ASSERT_EQ(bool(sampled[i]), expected) << bsdf->to_string() << " theta " << theta << " sample " << i;
+                if (!expected) continue;
+                ++count;
+                ASSERT_EQ(Vector3f(x[i], y[i], z[i]), recs[i].wo) << bsdf->to_string() << " theta " << theta << " sample " << i;
+                ASSERT_EQ(lobe[i], recs[i].lobe) << bsdf->to_string() << " theta " << theta << " sample " << i;
+            }
+            // One-sided reflection samples nothing from below.
+            if (wi.z() > 0 || bsdf->has_transmission()) EXPECT_GT(count, n / 4) << bsdf->to_string() << " theta " << theta;
+            else EXPECT_EQ(count, 0u) << bsdf->to_string() << " theta " << theta;
+        }
+    }
+}
+
 }  // namespace
 }  // namespace wb

@@ -194,7 +194,8 @@ F safe_sqrt(const F& x) {
 // erfc, Fresnel, the half vector). fn is a generic lambda over the double
 // lane type; it returns one value or a std::array of them. One lane: the
 // scalar code's own promotions and roundings. A batch of N floats: N / 2
-// doubles at a time (the lanes of a double vector of the same width).
+// doubles at a time (the lanes of a double vector of the same width; that
+// overload is in simd_target.h, for the kernels).
 namespace detail {
 template <class R>
 struct is_array : std::false_type {};
@@ -211,48 +212,6 @@ auto in_double(Fn&& fn, float first, Args... rest) {
         return out;
     } else {
         return static_cast<float>(r);
-    }
-}
-
-template <class A, class Fn, class... Args>
-auto in_double(Fn&& fn, const xsimd::batch<float, A>& first, const Args&... rest) {
-    using Floats = xsimd::batch<float, A>;
-    using Doubles = xsimd::batch<double, A>;
-    constexpr size_t N = Floats::size, H = Doubles::size, K = 1 + sizeof...(Args);
-    alignas(64) float in[K][N];
-    {
-        size_t k = 0;
-        first.store_aligned(in[k++]);
-        (rest.store_aligned(in[k++]), ...);
-    }
-    auto half = [&](size_t k, size_t h) {
-        alignas(64) double d[H];
-        for (size_t j = 0; j < H; ++j) d[j] = in[k][h + j];
-        return Doubles::load_aligned(d);
-    };
-    auto call = [&](size_t h) {
-        return [&]<size_t... I>(std::index_sequence<I...>) { return fn(half(I, h)...); }(std::make_index_sequence<K>{});
-    };
-    using R = std::decay_t<decltype(call(0))>;
-    auto narrow = [](const Doubles& d, float* out) {
-        alignas(64) double v[H];
-        d.store_aligned(v);
-        for (size_t j = 0; j < H; ++j) out[j] = static_cast<float>(v[j]);
-    };
-    if constexpr (detail::is_array<R>::value) {
-        constexpr size_t M = std::tuple_size_v<R>;
-        alignas(64) float out[M][N];
-        for (size_t h = 0; h < N; h += H) {
-            const R r = call(h);
-            for (size_t m = 0; m < M; ++m) narrow(r[m], out[m] + h);
-        }
-        std::array<Floats, M> lanes_out;
-        for (size_t m = 0; m < M; ++m) lanes_out[m] = Floats::load_aligned(out[m]);
-        return lanes_out;
-    } else {
-        alignas(64) float out[N];
-        for (size_t h = 0; h < N; h += H) narrow(call(h), out + h);
-        return Floats::load_aligned(out);
     }
 }
 

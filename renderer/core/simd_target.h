@@ -25,6 +25,64 @@
 #error "a kernel file is compiled through wb_simd_kernels (CMake), which defines WB_SIMD_ISA"
 #endif
 
+#include <immintrin.h>
+
+// simd::in_double for a batch of floats (the one-lane form is in simd.h):
+// declared here, before the formula headers that call it, because its
+// conversions are instructions of the kernel's instruction set.
+namespace wb::simd {
+namespace detail {
+// Lanes [half * N/2, (half + 1) * N/2) of N floats as N/2 doubles, and two
+// such halves back as floats: one conversion instruction each (the same
+// roundings as static_cast). Through memory, lane by lane, the conversions
+// were most of the cost of a formula evaluated in double.
+template <class A>
+xsimd::batch<double, A> widen(const xsimd::batch<float, A>& f, int half) {
+    if constexpr (std::is_same_v<A, xsimd::avx512f>) {
+        const __m512 v = f;
+        return _mm512_cvtps_pd(half == 0 ? _mm512_castps512_ps256(v)
+                                         : _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
+    } else if constexpr (std::is_same_v<A, xsimd::avx2>) {
+        const __m256 v = f;
+        return _mm256_cvtps_pd(half == 0 ? _mm256_castps256_ps128(v) : _mm256_extractf128_ps(v, 1));
+    } else {
+        static_assert(std::is_same_v<A, xsimd::sse2> || std::is_same_v<A, xsimd::sse4_2>, "an instruction set without widen()");
+        const __m128 v = f;
+        return _mm_cvtps_pd(half == 0 ? v : _mm_movehl_ps(v, v));
+    }
+}
+
+template <class A>
+xsimd::batch<float, A> narrow(const xsimd::batch<double, A>& low, const xsimd::batch<double, A>& high) {
+    if constexpr (std::is_same_v<A, xsimd::avx512f>) {
+        const __m256 l = _mm512_cvtpd_ps(low), h = _mm512_cvtpd_ps(high);
+        return _mm512_castpd_ps(_mm512_insertf64x4(_mm512_castpd256_pd512(_mm256_castps_pd(l)), _mm256_castps_pd(h), 1));
+    } else if constexpr (std::is_same_v<A, xsimd::avx2>) {
+        return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm256_cvtpd_ps(low)), _mm256_cvtpd_ps(high), 1);
+    } else {
+        return _mm_movelh_ps(_mm_cvtpd_ps(low), _mm_cvtpd_ps(high));
+    }
+}
+}  // namespace detail
+
+template <class A, class Fn, class... Args>
+auto in_double(Fn&& fn, const xsimd::batch<float, A>& first, const Args&... rest) {
+    using Floats = xsimd::batch<float, A>;
+    static_assert(Floats::size == 2 * xsimd::batch<double, A>::size);
+    const auto low = fn(detail::widen(first, 0), detail::widen(rest, 0)...);
+    const auto high = fn(detail::widen(first, 1), detail::widen(rest, 1)...);
+    using R = std::decay_t<decltype(low)>;
+    if constexpr (detail::is_array<R>::value) {
+        std::array<Floats, std::tuple_size_v<R>> out;
+        for (size_t m = 0; m < out.size(); ++m) out[m] = detail::narrow(low[m], high[m]);
+        return out;
+    } else {
+        return detail::narrow(low, high);
+    }
+}
+
+}  // namespace wb::simd
+
 namespace wb::simd::WB_SIMD_ISA {
 
 #define WB_SIMD_ARCH_sse2 xsimd::sse2

@@ -190,10 +190,7 @@ Chi2Case make_bsdf_case(const BsdfSetup& setup, const Vector3f& wi, uint64_t see
         draw_variates(s, n, u_lobe.data(), u_x.data(), u_y.data());
         bsdf->sample_directions_n(wi, n, {u_lobe.data(), u_x.data(), u_y.data()},
                                   {x.data(), y.data(), z.data(), sampled.data(), lobe.data()});
-        for (size_t i = 0; i < n; ++i) {
-            if (sampled[i]) out.set_point(i, x[i], y[i], z[i], int(lobe[i]));
-            else out.set_absorbed(i);
-        }
+        out.set_points(n, x.data(), y.data(), z.data(), sampled.data(), lobe.data());
     };
     c.pdf = [bsdf, wi](size_t n, const Vec3* d, double* out) {
         std::vector<BSDFQuery> recs;

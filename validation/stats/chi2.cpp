@@ -64,6 +64,33 @@ size_t batch_size(uint64_t seed, uint64_t chunk, uint64_t call) {
     return size_t(SampleBatchSize - hash_combine(hash_combine(seed, chunk), call) % SampleBatchSize);
 }
 
+// Counts a batch whose samples are all absorbed or countable (a finite point
+// in a cell, a finite weight >= 0), and returns true; else counts nothing
+// and returns false (the caller then finds the first failure). The test
+// runs as one branch-free pass over the columns.
+bool count_batch(const SampleColumns& batch, size_t n, const int* cells, ChunkHistogram& h) {
+    const double* x = batch.x.data();
+    const double* y = batch.y.data();
+    const double* z = batch.z.data();
+    const double* weight = batch.weight.data();
+    const uint8_t* absorbed = batch.absorbed.data();
+    constexpr double Largest = std::numeric_limits<double>::max();
+    bool all_countable = true;
+    uint64_t absorbed_count = 0;
+    for (size_t j = 0; j < n; ++j) {
+        // |v| <= Largest is false for inf and NaN.
+        const bool countable = cells[j] >= 0 && weight[j] >= 0 && weight[j] <= Largest && std::abs(x[j]) <= Largest &&
+                               std::abs(y[j]) <= Largest && std::abs(z[j]) <= Largest;
+        all_countable &= absorbed[j] != 0 || countable;
+        absorbed_count += absorbed[j] != 0;
+    }
+    if (!all_countable) return false;
+    h.absorbed += absorbed_count;
+    for (size_t j = 0; j < n; ++j)
+        if (!absorbed[j]) h.counts[cells[j]] += weight[j];
+    return true;
+}
+
 // A batch of samples binned: the domain locates all points at once
 // (Domain::cells_n, SIMD where it has a kernel), then each sample is checked
 // and counted in order, so the first failure reported is the same.
@@ -85,21 +112,10 @@ ChunkHistogram sample_chunk(const SampleBatchFunction& sample, const Domain& dom
         h.sampling_cpu_seconds += binning_start - sampling_start;
         // An absorbed sample's point is not read: its cell is not counted.
         domain.cells_n(n, {batch.x.data(), batch.y.data(), batch.z.data()}, config.res_x, config.res_y, cells.data());
-        for (size_t j = 0; j < n; ++j) {
-            if (batch.absorbed[j]) {
-                ++h.absorbed;
-                continue;
-            }
-            // The common case without building a verdict: a finite point in
-            // a cell (a NaN point has none), a finite weight >= 0.
-            const double weight = batch.weight[j];
-            const bool counted = cells[j] >= 0 && weight >= 0 && weight <= std::numeric_limits<double>::max() &&
-                                 std::isfinite(batch.x[j]) && std::isfinite(batch.y[j]) && std::isfinite(batch.z[j]);
-            if (!counted) {
-                h.failure = classify_sample(batch.get(j), domain, first + j, cells[j]);
-                if (h.failure) return h;
-            }
-            h.counts[cells[j]] += weight;
+        if (!count_batch(batch, n, cells.data(), h)) {
+            for (size_t j = 0; j < n && !h.failure; ++j)
+                if (!batch.absorbed[j]) h.failure = classify_sample(batch.get(j), domain, first + j, cells[j]);
+            return h;
         }
         h.binning_cpu_seconds += thread_cpu_seconds() - binning_start;
     }

@@ -11,10 +11,10 @@ namespace {
 // out[i] = warp(u[i]) for a formula of a 2D variate.
 template <class Warp>
 void warp_n(size_t n, const Point2f* u, Vector3f* out, Warp&& warp) {
+    if (n == 0) return;
+    const StridedLanes<float> u_x = strided(&u->x(), sizeof(Point2f)), u_y = strided(&u->y(), sizeof(Point2f));
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        const Vec2<Floats> v{gather<float>(first, count, [&](size_t i) { return u[i].x(); }),
-                             gather<float>(first, count, [&](size_t i) { return u[i].y(); })};
-        const Vec3<Floats> d = warp(v);
+        const Vec3<Floats> d = warp(Vec2<Floats>{u_x(first, count), u_y(first, count)});
         scatter(d.x, first, count, [&](size_t i, float x) { out[i].x() = x; });
         scatter(d.y, first, count, [&](size_t i, float y) { out[i].y() = y; });
         scatter(d.z, first, count, [&](size_t i, float z) { out[i].z() = z; });

@@ -303,9 +303,11 @@ Chi2Case make_warp_case(const WarpFunctions& w, uint64_t seed) {
     Chi2Case c;
     c.name = w.label;
     c.sample = [warp = w.sample](IndependentSampler& s, size_t n, stats::SampleColumns& out) {
-        std::vector<Point2f> u(n);
+        thread_local std::vector<Point2f> u;
+        thread_local std::vector<Vec3> points;
+        u.resize(n);
+        points.resize(n);
         draw_variates(s, n, nullptr, u.data());
-        std::vector<Vec3> points(n);
         warp(n, u.data(), points.data());
         for (size_t i = 0; i < n; ++i) out.set_point(i, points[i].x(), points[i].y(), points[i].z());
     };

@@ -138,7 +138,7 @@ struct CellProcess {
     AdaptiveIntegration cubature;
     std::optional<EdgeResolvingIntegration> edges;
     std::optional<std::string> failure;
-    std::vector<Chart> charts;
+    size_t first_chart = 0, charts = 0;  // its rule points' charts in the block's round
     std::vector<Evaluation> values;
     Eigen::Vector2d lo, hi;  // the cell
     bool may_resolve_edges = false;
@@ -178,33 +178,40 @@ void integrate_block(const PdfBatchFunction& pdf, const Domain& domain, const Ch
     // (and below one sample for nearly empty cells) leaves the statistic's
     // distribution unchanged.
     auto tolerance = [&](double expected) { return config.integration_fraction * std::sqrt(std::max(expected, 1.0)); };
+    std::vector<Eigen::Vector2d> params;
+    std::vector<Chart> charts;
     std::vector<Vec3> points;
     std::vector<double> densities;
     for (;;) {
-        points.clear();
+        params.clear();
         for (CellProcess& p : block) {
-            p.charts.clear();
-            auto ask = [&](const Eigen::Vector2d& q) {
-                p.charts.push_back(domain.chart(q));
-                if (p.charts.back().valid) points.push_back(p.charts.back().point);
-            };
+            p.first_chart = params.size();
             if (p.edges) {
                 if (!p.edges->done())
-                    for (const Eigen::Vector2d& q : p.edges->points()) ask(q);
-                continue;
+                    for (const Eigen::Vector2d& q : p.edges->points()) params.push_back(q);
+            } else {
+                for (const AdaptiveIntegration::Request& r : p.cubature.requests())
+                    for (int k = 0; k < RulePoints; ++k) params.push_back(rule_point(r.centre, r.half, k));
             }
-            for (const AdaptiveIntegration::Request& r : p.cubature.requests())
-                for (int k = 0; k < RulePoints; ++k) ask(rule_point(r.centre, r.half, k));
+            p.charts = params.size() - p.first_chart;
         }
         if (std::all_of(block.begin(), block.end(), [](const CellProcess& p) { return p.done(); })) return;
+        // The round's charts at once (SIMD where the domain has a kernel).
+        charts.resize(params.size());
+        domain.charts_n(params.size(), params.data(), charts.data());
+        points.clear();
+        for (const Chart& c : charts)
+            if (c.valid) points.push_back(c.point);
         densities.assign(points.size(), 0.0);
         if (!points.empty()) pdf(points.size(), points.data(), densities.data());
         size_t next = 0;
         for (CellProcess& p : block) {
             if (p.done()) continue;
             p.values.clear();
-            for (const Chart& c : p.charts)
+            for (size_t k = p.first_chart; k < p.first_chart + p.charts; ++k) {
+                const Chart& c = charts[k];
                 p.values.push_back(c.valid ? expected_count_density(c, densities[next++], n, p.failure) : Evaluation{0.0, 0});
+            }
             if (p.edges) {
                 p.edges->feed(p.values.data(), tolerance);
                 // A sliver of the light that a cubature point saw and every
@@ -245,7 +252,7 @@ std::vector<CellIntegral> integrate_cells(const PdfBatchFunction& pdf, const Dom
         const size_t first = b * CellsPerBlock, last = std::min(cells.size(), first + CellsPerBlock);
         for (size_t i = first; i < last; ++i) {
             const Eigen::Vector2d lo = cell_corner(config, cells[i], 0, 0), hi = cell_corner(config, cells[i], 1, 1);
-            block.push_back({AdaptiveIntegration(lo, hi, options), std::nullopt, std::nullopt, {}, {}, lo, hi, resolve_edges});
+            block.push_back({AdaptiveIntegration(lo, hi, options), std::nullopt, std::nullopt, 0, 0, {}, lo, hi, resolve_edges});
         }
         integrate_block(pdf, domain, config, block);
         const double cpu_per_cell = (thread_cpu_seconds() - cpu_start) / double(last - first);

@@ -18,6 +18,9 @@ constexpr double Pi = std::numbers::pi;
 
 bool in_unit_interval(double v) { return v >= 0.0 && v <= 1.0; }
 
+// The one-lane case of a *_chart formula.
+Chart one_chart(const ChartLanes<double>& c) { return {Vec3(c.point.x, c.point.y, c.point.z), c.jacobian, true}; }
+
 class AffineSquareDomain final : public Domain {
 public:
     AffineSquareDomain(double lo, double hi, std::string name) : lo_(lo), hi_(hi), name_(std::move(name)) {}
@@ -58,10 +61,9 @@ public:
 // p = (phi / 2 pi, (cos theta + 1) / 2); d omega = d(cos theta) dphi = 4 pi dp.
 class SphereDomain final : public Domain {
 public:
-    Chart chart(const Vec2& p) const override {
-        const double z = 2 * p.y() - 1, phi = 2 * Pi * p.x();
-        const double r = std::sqrt(std::max(0.0, 1 - z * z));
-        return {Vec3(r * std::cos(phi), r * std::sin(phi), z), 4 * Pi, true};
+    Chart chart(const Vec2& p) const override { return one_chart(sphere_chart(one_lane(p))); }
+    void charts_n(size_t n, const Vec2* params, Chart* out) const override {
+        WB_SIMD_CALL(sphere_charts, n, params, out);
     }
     std::optional<Vec2> to_param(const Vec3& x) const override { return param_or_nothing(sphere_param(one_lane(x))); }
     void cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const override {
@@ -90,14 +92,9 @@ public:
         frame_ = {one_lane(c_), one_lane(s_), one_lane(t_), k_};
     }
 
-    Chart chart(const Vec2& p) const override {
-        const double t = 2 * p.y() / (2 + k_);
-        const double one_minus_t = 1 - t;
-        const double u = std::clamp(k_ * t / one_minus_t, 0.0, 2.0);
-        const double sin_theta = std::sqrt(u * (2 - u)), phi = 2 * Pi * p.x();
-        const Vec3 d = sin_theta * (std::cos(phi) * s_ + std::sin(phi) * t_) + (1 - u) * c_;
-        const double du_dy = 2 / (2 + k_) * k_ / (one_minus_t * one_minus_t);
-        return {d, 2 * Pi * du_dy, true};
+    Chart chart(const Vec2& p) const override { return one_chart(warped_sphere_chart(one_lane(p), frame_)); }
+    void charts_n(size_t n, const Vec2* params, Chart* out) const override {
+        WB_SIMD_CALL(warped_sphere_charts, n, params, frame_, out);
     }
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(warped_sphere_param(one_lane(x), frame_));
@@ -134,17 +131,9 @@ public:
         param_chart_ = {a_.real(), a_.imag(), k_, sign_};
     }
 
-    Chart chart(const Vec2& p) const override {
-        const double t = p.y() / (1 + k_);
-        const double v = std::clamp(k_ * t / (1 - t), 0.0, 1.0);
-        const Complex w = std::polar(std::sqrt(v), 2 * Pi * p.x());
-        const Complex denominator = 1.0 + std::conj(a_) * w;
-        const Complex q = (w + a_) / denominator;
-        const double z = std::max(0.0, 1 - std::norm(q));
-        const double lateral = std::sqrt(1 + z);
-        const double dq_dw = (1 - std::norm(a_)) / std::norm(denominator);
-        const double dv_dy = k_ / ((1 + k_) * (1 - t) * (1 - t));
-        return {Vec3(q.real() * lateral, q.imag() * lateral, sign_ * z), 2 * Pi * dq_dw * dq_dw * dv_dy, true};
+    Chart chart(const Vec2& p) const override { return one_chart(hemisphere_chart(one_lane(p), param_chart_)); }
+    void charts_n(size_t n, const Vec2* params, Chart* out) const override {
+        WB_SIMD_CALL(hemisphere_charts, n, params, param_chart_, out);
     }
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(hemisphere_param(one_lane(x), param_chart_));
@@ -182,10 +171,9 @@ public:
           upper_chart_(hemisphere_half(*upper_).param_chart()),
           lower_chart_(hemisphere_half(*lower_).param_chart()) {}
 
-    Chart chart(const Vec2& p) const override {
-        Chart c = p.y() < 0.5 ? upper_->chart({p.x(), 2 * p.y()}) : lower_->chart({p.x(), 2 * p.y() - 1});
-        c.jacobian *= 2;
-        return c;
+    Chart chart(const Vec2& p) const override { return one_chart(split_sphere_chart(one_lane(p), upper_chart_, lower_chart_)); }
+    void charts_n(size_t n, const Vec2* params, Chart* out) const override {
+        WB_SIMD_CALL(split_sphere_charts, n, params, upper_chart_, lower_chart_, out);
     }
     std::optional<Vec2> to_param(const Vec3& x) const override {
         return param_or_nothing(split_sphere_param(one_lane(x), upper_chart_, lower_chart_));
@@ -202,6 +190,10 @@ private:
 };
 
 }  // namespace
+
+void Domain::charts_n(size_t n, const Vec2* params, Chart* out) const {
+    for (size_t i = 0; i < n; ++i) out[i] = chart(params[i]);
+}
 
 void Domain::cells_n(size_t n, const PointColumns& points, int res_x, int res_y, int* cells) const {
     for (size_t i = 0; i < n; ++i) {

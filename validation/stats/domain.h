@@ -43,6 +43,12 @@ class Domain {
 public:
     virtual ~Domain() = default;
     virtual Chart chart(const Vec2& p) const = 0;
+    // The charts of n parameters: chart() one after another, or a SIMD
+    // kernel of the same formula where a domain has one (the sphere, warped
+    // sphere, hemisphere and split sphere: the *_chart of validation/stats/
+    // *_param.h, whose one-lane case is their chart()). The integration of
+    // the expected counts asks for its rule points this way.
+    virtual void charts_n(size_t n, const Vec2* params, Chart* out) const;
     // Parameter of point x, or nothing when x is not in the domain.
     virtual std::optional<Vec2> to_param(const Vec3& x) const = 0;
     // The cells (cell_index) of n points on a res_x x res_y grid, -1 for a

@@ -39,7 +39,42 @@ void cells_of(size_t n, const stats::PointColumns& points, int res_x, int res_y,
     });
 }
 
+// The charts of n parameters by `chart` (a domain's *_chart on a group of lanes).
+template <class ChartFn>
+void charts_of(size_t n, const Eigen::Vector2d* params, stats::Chart* out, ChartFn&& chart) {
+    if (n == 0) return;
+    const StridedLanes<double> x = strided(&params->x(), sizeof(Eigen::Vector2d)), y = strided(&params->y(), sizeof(Eigen::Vector2d));
+    for_each_group(n, Doubles::size, [&](size_t first, size_t count) {
+        const stats::ChartLanes<Doubles> c = chart(Vec2<Doubles>{x(first, count), y(first, count)});
+        scatter(c.point.x, first, count, [&](size_t i, double v) { out[i].point.x() = v; });
+        scatter(c.point.y, first, count, [&](size_t i, double v) { out[i].point.y() = v; });
+        scatter(c.point.z, first, count, [&](size_t i, double v) { out[i].point.z() = v; });
+        scatter(c.jacobian, first, count, [&](size_t i, double v) {
+            out[i].jacobian = v;
+            out[i].valid = true;
+        });
+    });
+}
+
 }  // namespace
+
+void sphere_charts(size_t n, const Eigen::Vector2d* params, stats::Chart* out) {
+    charts_of(n, params, out, [](const Vec2<Doubles>& p) { return stats::sphere_chart(p); });
+}
+
+void warped_sphere_charts(size_t n, const Eigen::Vector2d* params, const stats::WarpedSphereFrame& frame, stats::Chart* out) {
+    charts_of(n, params, out, [&](const Vec2<Doubles>& p) { return stats::warped_sphere_chart(p, frame); });
+}
+
+void hemisphere_charts(size_t n, const Eigen::Vector2d* params, const stats::HemisphereChart<double>& chart, stats::Chart* out) {
+    const stats::HemisphereChart<Doubles> lanes{Doubles(chart.a_re), Doubles(chart.a_im), Doubles(chart.k), Doubles(chart.sign)};
+    charts_of(n, params, out, [&](const Vec2<Doubles>& p) { return stats::hemisphere_chart(p, lanes); });
+}
+
+void split_sphere_charts(size_t n, const Eigen::Vector2d* params, const stats::HemisphereChart<double>& upper,
+                         const stats::HemisphereChart<double>& lower, stats::Chart* out) {
+    charts_of(n, params, out, [&](const Vec2<Doubles>& p) { return stats::split_sphere_chart(p, upper, lower); });
+}
 
 void sphere_cells(size_t n, const stats::PointColumns& points, int res_x, int res_y, int* cells) {
     cells_of(n, points, res_x, res_y, cells, [](const Vec3<Doubles>& x) { return stats::sphere_param(x); });

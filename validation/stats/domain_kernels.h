@@ -16,6 +16,16 @@
 
 #include <cstddef>
 
+// The charts (Domain::chart) of n parameters, from the domain's *_chart formula.
+WB_SIMD_DECLARE(void, sphere_charts, (size_t n, const Eigen::Vector2d* params, wb::stats::Chart* out))
+WB_SIMD_DECLARE(void, warped_sphere_charts,
+                (size_t n, const Eigen::Vector2d* params, const wb::stats::WarpedSphereFrame& frame, wb::stats::Chart* out))
+WB_SIMD_DECLARE(void, hemisphere_charts,
+                (size_t n, const Eigen::Vector2d* params, const wb::stats::HemisphereChart<double>& chart, wb::stats::Chart* out))
+WB_SIMD_DECLARE(void, split_sphere_charts,
+                (size_t n, const Eigen::Vector2d* params, const wb::stats::HemisphereChart<double>& upper,
+                 const wb::stats::HemisphereChart<double>& lower, wb::stats::Chart* out))
+
 WB_SIMD_DECLARE(void, sphere_cells, (size_t n, const wb::stats::PointColumns& points, int res_x, int res_y, int* cells))
 WB_SIMD_DECLARE(void, disk_cells, (size_t n, const wb::stats::PointColumns& points, int res_x, int res_y, int* cells))
 WB_SIMD_DECLARE(void, warped_sphere_cells,

@@ -1,6 +1,8 @@
 // The sphere domain's parameter of a point, written once over the lane type
 // D (double, or a batch of doubles: renderer/core/simd.h), so that binning a
-// million samples in batches and SphereDomain::to_param give the same bits.
+// million samples in batches and SphereDomain::to_param give the same bits;
+// and its chart, whose sin and cos are glibc's for one lane and xsimd's in
+// a batch (last bits apart).
 #pragma once
 
 #include "renderer/core/simd.h"
@@ -31,10 +33,19 @@ simd::Vec3<D> lanes_of(const simd::Vec3<double>& v) {
 
 // The one-lane case, for a domain's to_param.
 inline simd::Vec3<double> one_lane(const Eigen::Vector3d& x) { return {x.x(), x.y(), x.z()}; }
+inline simd::Vec2<double> one_lane(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
 inline std::optional<Eigen::Vector2d> param_or_nothing(const ParamLanes<double>& p) {
     if (!p.valid) return std::nullopt;
     return Eigen::Vector2d(p.p.x, p.p.y);
 }
+
+// A chart's point for a parameter, and |det d point / d p| there (Chart in
+// domain.h, for lanes).
+template <class D>
+struct ChartLanes {
+    simd::Vec3<D> point;
+    D jacobian;
+};
 
 // The unit direction x / |x|, valid when |x| = 1 within UnitLengthTolerance.
 template <class D>
@@ -53,6 +64,14 @@ ParamLanes<D> sphere_param(const simd::Vec3<D>& x) {
     out.p.x = simd::min(wrapped_azimuth(x.y, x.x) * D(0.5 / std::numbers::pi), D(1.0));
     out.p.y = simd::clamp((x.z / length + D(1.0)) * D(0.5), D(0.0), D(1.0));
     return out;
+}
+
+// Its inverse: z = 2 p.y - 1, phi = 2 pi p.x; J = 4 pi.
+template <class D>
+ChartLanes<D> sphere_chart(const simd::Vec2<D>& p) {
+    const D z = D(2.0) * p.y - D(1.0), phi = D(2 * std::numbers::pi) * p.x;
+    const D r = simd::sqrt(simd::max(D(0.0), D(1.0) - z * z));
+    return {{r * simd::cos(phi), r * simd::sin(phi), z}, D(4 * std::numbers::pi)};
 }
 
 }  // namespace wb::stats

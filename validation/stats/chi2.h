@@ -17,6 +17,7 @@
 #include "renderer/core/sampler.h"
 #include "validation/stats/domain.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -57,20 +58,22 @@ struct SampleColumns {
     void set_absorbed(size_t i) { set(i, Sample::absorbed_sample()); }
     Sample get(size_t i) const;
     // Samples [0, n) from float columns: the point (x, y, z) of weight 1 drawn
-    // by component[i] where sampled[i], else absorbed. Branch-free through raw
-    // pointers, so that it runs in SIMD lanes.
+    // by component[i] where sampled[i], else absorbed (whose point and weight
+    // nothing reads). One plain loop per column, so that each runs in SIMD lanes.
     template <class Component>
     void set_points(size_t n, const float* px, const float* py, const float* pz, const uint8_t* sampled,
                     const Component* by_component) {
-        double *ox = x.data(), *oy = y.data(), *oz = z.data(), *ow = weight.data();
-        uint8_t* oa = absorbed.data();
-        int* oc = component.data();
-        for (size_t i = 0; i < n; ++i) {
-            const bool s = sampled[i] != 0;
-            ox[i] = s ? px[i] : 0.0, oy[i] = s ? py[i] : 0.0, oz[i] = s ? pz[i] : 0.0, ow[i] = s ? 1.0 : 0.0;
-            oa[i] = !s;
-            oc[i] = s ? int(by_component[i]) : 0;
-        }
+        convert(n, px, x.data()), convert(n, py, y.data()), convert(n, pz, z.data());
+        std::fill_n(weight.data(), n, 1.0);
+        uint8_t* a = absorbed.data();
+        for (size_t i = 0; i < n; ++i) a[i] = sampled[i] == 0;
+        int* c = component.data();
+        for (size_t i = 0; i < n; ++i) c[i] = int(by_component[i]) * int(sampled[i] != 0);
+    }
+
+private:
+    static void convert(size_t n, const float* from, double* to) {
+        for (size_t i = 0; i < n; ++i) to[i] = from[i];
     }
 };
 

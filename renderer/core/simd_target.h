@@ -119,7 +119,7 @@ class StridedLanes {
     using Index = xsimd::batch<xsimd::as_integer_t<T>, Arch>;
     static constexpr size_t N = xsimd::batch<T, Arch>::size;
 
-  public:
+public:
     // The index is computed in registers: built in memory lane by lane, it
     // would stall like gather() does.
     StridedLanes(const T* base, size_t stride_bytes)
@@ -133,7 +133,7 @@ class StridedLanes {
         return gather<T>(first, count, [&](size_t i) { return *at(i); });
     }
 
-  private:
+private:
     alignas(64) static constexpr xsimd::as_integer_t<T> lane_numbers[16] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
     const T* at(size_t i) const { return reinterpret_cast<const T*>(base_ + i * stride_); }
     const char* base_;

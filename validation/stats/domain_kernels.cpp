@@ -22,9 +22,11 @@ struct PointLanes {
 // row floor(p * res) (p >= 0: the truncation), clamped to the last one for
 // p = 1, in doubles (exact for any grid), converted in one pass.
 void store_cells(const stats::ParamLanes<Doubles>& p, int res_x, int res_y, size_t first, size_t count, int* cells) {
-    const Doubles column = min(floor(p.p.x * Doubles(double(res_x))), Doubles(double(res_x - 1)));
-    const Doubles row = min(floor(p.p.y * Doubles(double(res_y))), Doubles(double(res_y - 1)));
-    // An invalid lane's parameter may be NaN, which has no int.
+    // An invalid lane's parameter may be NaN, which has no int (and SSE2's
+    // floor goes through one): such lanes are rounded as 0, then dropped.
+    const Doubles x = select(p.valid, p.p.x, Doubles(0.0)), y = select(p.valid, p.p.y, Doubles(0.0));
+    const Doubles column = min(floor(x * Doubles(double(res_x))), Doubles(double(res_x - 1)));
+    const Doubles row = min(floor(y * Doubles(double(res_y))), Doubles(double(res_y - 1)));
     alignas(64) double cell[Doubles::size];
     select(p.valid, row * Doubles(double(res_x)) + column, Doubles(-1.0)).store_aligned(cell);
     for (size_t k = 0; k < count; ++k) cells[first + k] = static_cast<int>(cell[k]);

@@ -10,6 +10,26 @@
 
 namespace wb {
 
+// The generator's two formulas over a word type: uint64_t for one state, or
+// a SIMD batch of 64-bit lanes for several (pcg32_kernels.cpp), so that the
+// batched columns are the one-at-a-time sequence by construction.
+namespace pcg32_formula {
+// One LCG step, or k steps at once with (multiplier, plus) = (a^k, c (a^(k-1) + ... + 1)).
+template <class Word>
+Word step(const Word& state, uint64_t multiplier, uint64_t plus) {
+    return state * multiplier + plus;
+}
+
+// XSH-RR: the state's high bits xorshifted, then rotated right by its top
+// five (O'Neill 2014, section 6.3.1); the 32-bit result in the low half.
+template <class Word>
+Word output(const Word& old) {
+    const Word xorshifted = (((old >> 18) ^ old) >> 27) & Word(0xffffffffu);
+    const Word rot = old >> 59;
+    return ((xorshifted >> rot) | (xorshifted << ((Word(0) - rot) & Word(31)))) & Word(0xffffffffu);
+}
+}  // namespace pcg32_formula
+
 class PCG32 {
 public:
     static constexpr uint64_t DefaultState = 0x853c49e6748fea9bULL;
@@ -30,32 +50,16 @@ public:
 
     uint32_t next_uint() {
         const uint64_t old = state_;
-        state_ = old * Multiplier + inc_;
+        state_ = pcg32_formula::step(old, Multiplier, inc_);
         return output(old);
     }
 
-    // The next n outputs, exactly as n calls of next_uint() give them, from
-    // four states at a time: s_{k+4} = a^4 s_k + c (a + 1)(a^2 + 1), the
-    // LCG four steps on, so that the four multiply chains overlap instead of
-    // each step waiting for the one before (the checks draw 3 * 10^6
-    // variates per chi2 test).
-    void next_uints(size_t n, uint32_t* out) {
-        constexpr size_t Chains = 4;
-        uint64_t states[Chains], jump_mult = 1, jump_plus = 0;
-        for (size_t k = 0; k < Chains; ++k) {
-            states[k] = k == 0 ? state_ : states[k - 1] * Multiplier + inc_;
-            jump_plus = jump_plus * Multiplier + inc_;
-            jump_mult *= Multiplier;
-        }
-        size_t i = 0;
-        for (; i + Chains <= n; i += Chains)
-            for (size_t k = 0; k < Chains; ++k) {
-                out[i + k] = output(states[k]);
-                states[k] = states[k] * jump_mult + jump_plus;
-            }
-        state_ = states[0];  // the state after i outputs
-        for (; i < n; ++i) out[i] = next_uint();
-    }
+    // next_float() for n samples of `columns` variates each, as columns:
+    // out[c][s] is output number columns * s + c of the sequence. The state
+    // moves on by n * columns outputs, as after that many next_float() calls.
+    // In SIMD lanes (pcg32_kernels.cpp): each lane runs its own copy of the
+    // LCG, columns * lanes steps ahead per group, so no lane waits for another.
+    void next_float_columns(size_t n, size_t columns, float* const* out);
 
     // Uniform integer in [0, bound) without modulo bias (rejects the low tail).
     uint32_t next_uint(uint32_t bound) {
@@ -84,31 +88,31 @@ public:
         return d - 1.0;
     }
 
-    // Jumps `delta` steps ahead in O(log delta) (Brown 1994, "Random Number
-    // Generation with Arbitrary Stride").
-    void advance(uint64_t delta) {
-        uint64_t cur_mult = Multiplier, cur_plus = inc_, acc_mult = 1, acc_plus = 0;
+    // The LCG `delta` steps at once: state -> multiplier * state + plus, in
+    // O(log delta) (Brown 1994, "Random Number Generation with Arbitrary Stride").
+    struct Jump {
+        uint64_t multiplier, plus;
+    };
+    Jump jump(uint64_t delta) const {
+        uint64_t cur_mult = Multiplier, cur_plus = inc_;
+        Jump acc{1, 0};
         while (delta > 0) {
-            if (delta & 1) {
-                acc_mult *= cur_mult;
-                acc_plus = acc_plus * cur_mult + cur_plus;
-            }
+            if (delta & 1) acc = {acc.multiplier * cur_mult, acc.plus * cur_mult + cur_plus};
             cur_plus = (cur_mult + 1) * cur_plus;
             cur_mult *= cur_mult;
             delta >>= 1;
         }
-        state_ = acc_mult * state_ + acc_plus;
+        return acc;
+    }
+    void advance(uint64_t delta) {
+        const Jump j = jump(delta);
+        state_ = pcg32_formula::step(state_, j.multiplier, j.plus);
     }
 
     bool operator==(const PCG32&) const = default;
 
 private:
-    // XSH-RR: the state's high bits xorshifted, then rotated by its top five.
-    static uint32_t output(uint64_t old) {
-        const auto xorshifted = static_cast<uint32_t>(((old >> 18u) ^ old) >> 27u);
-        const auto rot = static_cast<uint32_t>(old >> 59u);
-        return (xorshifted >> rot) | (xorshifted << ((~rot + 1u) & 31u));
-    }
+    static uint32_t output(uint64_t old) { return static_cast<uint32_t>(pcg32_formula::output(old)); }
 
     uint64_t state_, inc_;
 };

@@ -37,16 +37,12 @@ public:
         const float u = next_1d();
         return {u, next_1d()};
     }
-    // The next n next_1d() values, in order (PCG32::next_uints).
-    void next_1d_n(size_t n, float* out) {
-        constexpr size_t Block = 256;
-        uint32_t bits[Block];
-        for (size_t first = 0; first < n; first += Block) {
-            const size_t m = std::min(Block, n - first);
-            rng_.next_uints(m, bits);
-            for (size_t i = 0; i < m; ++i) out[first + i] = std::min(PCG32::to_float(bits[i]), OneMinusEpsilon);
-        }
-    }
+    // The next n next_1d() values, in order.
+    void next_1d_n(size_t n, float* out) { next_1d_columns(n, 1, &out); }
+    // The next n * columns next_1d() values as columns: out[c][s] is value
+    // columns * s + c (PCG32::next_float_columns; its floats never exceed
+    // OneMinusEpsilon = 1 - 2^-23, so next_1d's clamp changes none of them).
+    void next_1d_columns(size_t n, size_t columns, float* const* out) { rng_.next_float_columns(n, columns, out); }
 
     PCG32& rng() { return rng_; }
 

@@ -11,7 +11,9 @@ namespace {
 
 Isa best_available() {
     const auto a = xsimd::available_architectures();
-    if (a.avx512f) return Isa::Avx512;
+    // The AVX-512 kernels are compiled for F, CD, DQ, BW and VL (WB_SIMD_FLAGS_avx512
+    // in CMakeLists.txt): a CPU with F alone (Xeon Phi) runs the AVX2 ones.
+    if (a.avx512f && a.avx512cd && a.avx512dq && a.avx512bw && __builtin_cpu_supports("avx512vl")) return Isa::Avx512;
     if (a.avx2) return Isa::Avx2;
     if (a.sse4_2) return Isa::Sse42;
     return Isa::Sse2;

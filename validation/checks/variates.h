@@ -12,33 +12,20 @@
 
 namespace wb::checks {
 
-// The sampler's next per_sample * n numbers, sample after sample.
-inline const float* variate_stream(IndependentSampler& sampler, size_t n, size_t per_sample) {
-    thread_local std::vector<float> stream;
-    stream.resize(per_sample * n);
-    sampler.next_1d_n(stream.size(), stream.data());
-    return stream.data();
-}
-
-// Variates of n samples; u_lobe may be null for routines without one (warps).
-inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, Point2f* u) {
-    const size_t per_sample = u_lobe ? 3 : 2;
-    const float* v = variate_stream(sampler, n, per_sample);
-    for (size_t i = 0; i < n; ++i, v += per_sample) {
-        if (u_lobe) u_lobe[i] = v[0];
-        u[i] = {v[per_sample - 2], v[per_sample - 1]};
-    }
-}
-
-// The same numbers as columns: u_lobe (may be null), u_x, u_y.
+// The variates of n samples as columns: u_lobe (may be null), u_x, u_y.
 inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, float* u_x, float* u_y) {
-    const size_t per_sample = u_lobe ? 3 : 2;
-    const float* v = variate_stream(sampler, n, per_sample);
-    for (size_t i = 0; i < n; ++i, v += per_sample) {
-        if (u_lobe) u_lobe[i] = v[0];
-        u_x[i] = v[per_sample - 2];
-        u_y[i] = v[per_sample - 1];
-    }
+    float* with_lobe[] = {u_lobe, u_x, u_y};
+    sampler.next_1d_columns(n, u_lobe ? 3 : 2, u_lobe ? with_lobe : with_lobe + 1);
+}
+
+// The same numbers with u as points; u_lobe may be null for routines
+// without one (warps).
+inline void draw_variates(IndependentSampler& sampler, size_t n, float* u_lobe, Point2f* u) {
+    thread_local std::vector<float> u_x, u_y;
+    u_x.resize(n);
+    u_y.resize(n);
+    draw_variates(sampler, n, u_lobe, u_x.data(), u_y.data());
+    for (size_t i = 0; i < n; ++i) u[i] = {u_x[i], u_y[i]};
 }
 
 }  // namespace wb::checks

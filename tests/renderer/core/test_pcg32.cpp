@@ -1,5 +1,6 @@
 #include "renderer/core/pcg32.h"
 #include "renderer/core/sampler.h"
+#include "renderer/core/simd_isa.h"
 
 #include <gtest/gtest.h>
 
@@ -24,14 +25,25 @@ TEST(PCG32, AdvanceJumpsLikeRepeatedSteps) {
     EXPECT_EQ(a.next_uint(), b.next_uint());
 }
 
-TEST(PCG32, BlocksOfOutputsAreTheOneAtATimeSequence) {
-    // Every length around the four chains' stride, and the state after it.
-    for (size_t n : {0, 1, 3, 4, 5, 8, 11, 1000}) {
-        PCG32 one(9, 5), block(9, 5);
-        std::vector<uint32_t> out(n);
-        block.next_uints(n, out.data());
-        for (size_t i = 0; i < n; ++i) ASSERT_EQ(out[i], one.next_uint()) << "output " << i << " of " << n;
-        EXPECT_EQ(block, one) << n;
+TEST(PCG32, FloatColumnsAreTheOneAtATimeSequenceOnEveryInstructionSet) {
+    // Every length around the lanes' group sizes (4 to 16), every column
+    // count the checks use and one past the kernel's (the scalar fallback),
+    // and the state after them.
+    for (simd::Isa isa : simd::available_isas()) {
+        simd::ScopedIsa scoped(isa);
+        for (size_t columns : {1, 2, 3, 4, 5})
+            for (size_t n : {0, 1, 3, 4, 7, 8, 15, 16, 17, 33, 1000}) {
+                PCG32 one(9, 5), batch(9, 5);
+                std::vector<std::vector<float>> out(columns, std::vector<float>(n));
+                std::vector<float*> pointers;
+                for (auto& column : out) pointers.push_back(column.data());
+                batch.next_float_columns(n, columns, pointers.data());
+                for (size_t s = 0; s < n; ++s)
+                    for (size_t c = 0; c < columns; ++c)
+                        ASSERT_EQ(out[c][s], one.next_float())
+                            << simd::to_string(isa) << ": sample " << s << " column " << c << " of " << n << "x" << columns;
+                EXPECT_EQ(batch, one) << simd::to_string(isa) << " " << n << "x" << columns;
+            }
     }
 }
 

@@ -43,6 +43,9 @@ using xsimd::acos;
 using xsimd::atan2;
 using xsimd::cbrt;
 using xsimd::cos;
+// floor of a batch: SSE2's goes through an integer conversion, undefined for
+// NaN and huge lanes (UBSan): kernels give it finite values.
+using xsimd::floor;
 using xsimd::hypot;
 using xsimd::log;
 using xsimd::log1p;

@@ -72,19 +72,16 @@ Vector3f EnvmapEmitter::uv_to_direction(const Point2f& uv) {
 }
 
 Color3f EnvmapEmitter::lookup(const Point2f& uv) const {
-    // Column x's sample at u = (x + 1/2) / W (periodic), row y's at
-    // v = y / (H - 1) (clamped): x = u W - 1/2, y = v (H - 1), then bilinear.
-    const int W = texels_.width, H = texels_.height;
-    const float u = uv.x() - std::floor(uv.x()), v = std::clamp(uv.y(), 0.0f, 1.0f);
-    const float px = u * float(W) - 0.5f, py = v * float(H - 1);
-    const float fx = std::floor(px), fy = std::floor(py);
-    const float wx = px - fx, wy = py - fy;
-    // fx is in [-1, W - 1] (u in [0, 1]): column -1 is the last one.
-    const int x0 = fx < 0 ? W - 1 : std::min(int(fx), W - 1), x1 = x0 + 1 == W ? 0 : x0 + 1;
-    const int y0 = std::clamp(int(fy), 0, H - 1), y1 = std::min(y0 + 1, H - 1);
-    const Color3f top = (1 - wx) * texels_.at(x0, y0) + wx * texels_.at(x1, y0);
-    const Color3f bottom = (1 - wx) * texels_.at(x0, y1) + wx * texels_.at(x1, y1);
-    return scale_ * ((1 - wy) * top + wy * bottom);
+    const auto texel = [&](float x, float y) {
+        const Color3f& c = texels_.at(int(x), int(y));
+        return simd::Vec3<float>{c[0], c[1], c[2]};
+    };
+    const auto L = envmap_formula::bilinear_lookup(simd::one_lane(uv), texels_.width, texels_.height, scale_, texel);
+    return {L.x, L.y, L.z};
+}
+
+void EnvmapEmitter::lookup_n(size_t n, const Point2f* uv, Color3f* out) const {
+    WB_SIMD_CALL(envmap_radiance_n, n, uv, texels_.rgb.data()->data(), texels_.width, texels_.height, scale_, out);
 }
 
 Color3f EnvmapEmitter::eval(const EmitterQuery& q) const {
@@ -92,29 +89,37 @@ Color3f EnvmapEmitter::eval(const EmitterQuery& q) const {
 }
 
 void EnvmapEmitter::sample_cell_points(size_t n, const Point2f* u, Point2f* s) const { distribution_.sample_n(n, u, s, nullptr); }
-float EnvmapEmitter::cell_density(const Point2f& s) const { return distribution_.pdf(s); }
+void EnvmapEmitter::cell_densities(size_t n, const Point2f* s, float* out) const { distribution_.pdf_n(n, s, out); }
 float EnvmapEmitter::solid_angle_density(float density, float sin_theta) const {
     return density / (2.0f * Pi * Pi * sin_theta);
 }
 
-float EnvmapEmitter::density_at(const Point2f& uv, float sin_theta) const {
-    // Back to the distribution's square: remove the half texel, wrap to [0, 1).
-    float s = uv.x() - half_texel();
-    s -= std::floor(s);
-    return solid_angle_density(cell_density({std::min(s, OneMinusEpsilon), uv.y()}), sin_theta);
+// Back to the distribution's square: remove the half texel, wrap to [0, 1).
+Point2f EnvmapEmitter::square_point(const Point2f& uv) const {
+    float x = uv.x() - half_texel();
+    x -= std::floor(x);
+    return {std::min(x, OneMinusEpsilon), uv.y()};
 }
 
-// The density and radiance are those of the direction returned, as a ray
-// along it finds them (pdf(), eval()): the round trip through the
-// direction can move a point on a cell's edge into its neighbour, and the
-// integrators' MIS weight sees only the direction. The direction's uv is
-// found once for both (envmap_formula::sampled_direction).
-EmitterSample EnvmapEmitter::finish_sample(EmitterQuery& q, const Point2f& uv, float sin_theta) const {
+void EnvmapEmitter::densities_at(size_t n, const Point2f* uv, const float* sin_theta, float* out) const {
+    thread_local std::vector<Point2f> s;
+    s.resize(n);
+    for (size_t i = 0; i < n; ++i) s[i] = square_point(uv[i]);
+    cell_densities(n, s.data(), out);
+    for (size_t i = 0; i < n; ++i) out[i] = solid_angle_density(out[i], sin_theta[i]);
+}
+
+float EnvmapEmitter::density_at(const Point2f& uv, float sin_theta) const {
+    const Point2f s = square_point(uv);
+    float density;
+    cell_densities(1, &s, &density);
+    return solid_angle_density(density, sin_theta);
+}
+
+EmitterSample EnvmapEmitter::finish_sample(EmitterQuery& q, const Color3f& radiance, float pdf) const {
     q.distance = Infinity;
-    if (!(distribution_.total() > 0)) return {};
-    const float pdf = density_at(uv, sin_theta);
-    if (!(pdf > 0)) return {};
-    return {lookup(uv) / pdf, pdf};
+    if (!(distribution_.total() > 0) || !(pdf > 0)) return {};
+    return {radiance / pdf, pdf};
 }
 
 EmitterSample EnvmapEmitter::sample(EmitterQuery& q, const Point2f& u) const {
@@ -123,20 +128,24 @@ EmitterSample EnvmapEmitter::sample(EmitterQuery& q, const Point2f& u) const {
     const auto d = envmap_formula::sampled_direction(simd::one_lane(s), sample_u_offset(), to_world_linear_,
                                                      from_world_linear_);
     q.wi = simd::eigen_vector(d.wi);
-    return finish_sample(q, simd::eigen_point(d.at.uv), d.at.sin_theta);
+    const Point2f uv = simd::eigen_point(d.at.uv);
+    return finish_sample(q, lookup(uv), density_at(uv, d.at.sin_theta));
 }
 
 void EnvmapEmitter::sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const {
     thread_local std::vector<Point2f> s, uv;
     thread_local std::vector<Vector3f> wi;
-    thread_local std::vector<float> sin_theta;
-    s.resize(n), uv.resize(n), wi.resize(n), sin_theta.resize(n);
+    thread_local std::vector<float> sin_theta, pdf;
+    thread_local std::vector<Color3f> radiance;
+    s.resize(n), uv.resize(n), wi.resize(n), sin_theta.resize(n), pdf.resize(n), radiance.resize(n);
     sample_cell_points(n, u, s.data());
     WB_SIMD_CALL(envmap_sampled_directions_n, n, s.data(), sample_u_offset(), to_world_linear_.data(),
                  from_world_linear_.data(), wi.data(), uv.data(), sin_theta.data());
+    lookup_n(n, uv.data(), radiance.data());
+    densities_at(n, uv.data(), sin_theta.data(), pdf.data());
     for (size_t i = 0; i < n; ++i) {
         q[i].wi = wi[i];
-        out[i] = finish_sample(q[i], uv[i], sin_theta[i]);
+        out[i] = finish_sample(q[i], radiance[i], pdf[i]);
     }
 }
 
@@ -152,7 +161,7 @@ void EnvmapEmitter::pdf_n(size_t n, const EmitterQuery* q, float* out) const {
     wi.resize(n), uv.resize(n), sin_theta.resize(n);
     for (size_t i = 0; i < n; ++i) wi[i] = q[i].wi;
     WB_SIMD_CALL(envmap_image_points_n, n, wi.data(), from_world_linear_.data(), uv.data(), sin_theta.data());
-    for (size_t i = 0; i < n; ++i) out[i] = density_at(uv[i], sin_theta[i]);
+    densities_at(n, uv.data(), sin_theta.data(), out);
 }
 
 // What an environment delivers through a disk of the scene's radius

@@ -44,8 +44,9 @@ public:
     Color3f eval(const EmitterQuery& q) const override;
     EmitterSample sample(EmitterQuery& q, const Point2f& u) const override;
     float pdf(const EmitterQuery& q) const override;
-    // The mapping's arithmetic in SIMD batches (envmap_formulas.h), the
-    // table lookups one query at a time.
+    // The mapping's arithmetic, the radiance lookup and the density in SIMD
+    // batches (envmap_formulas.h), the distribution's searches one query at
+    // a time.
     void sample_n(size_t n, EmitterQuery* q, const Point2f* u, EmitterSample* out) const override;
     void pdf_n(size_t n, const EmitterQuery* q, float* out) const override;
     bool is_environment() const override { return true; }
@@ -57,6 +58,8 @@ public:
     static Vector3f uv_to_direction(const Point2f& uv);
     // Mitsuba's bilinear lookup (times scale) at uv.
     Color3f lookup(const Point2f& uv) const;
+    // lookup() of n points in SIMD batches (the same bits).
+    void lookup_n(size_t n, const Point2f* uv, Color3f* out) const;
 
     // The sampling cells lie between the lookup's samples: W columns that
     // start half a texel into the image (u = (x + 1/2) / W), H - 1 rows
@@ -76,8 +79,8 @@ protected:
     // The steps the emitter zoo (renderer/emitters/zoo) replaces one at a time.
     // The distribution's points for the variates u on its unit square.
     virtual void sample_cell_points(size_t n, const Point2f* u, Point2f* s) const;
-    // The distribution's density at the point s (its unit square).
-    virtual float cell_density(const Point2f& s) const;
+    // The distribution's density at the n points s (its unit square).
+    virtual void cell_densities(size_t n, const Point2f* s, float* out) const;
     // The offset in u between the distribution's square and the image's uv
     // as sample() applies it (half a texel; pdf() always removes that).
     virtual float sample_u_offset() const { return half_texel(); }
@@ -87,10 +90,14 @@ protected:
     float half_texel() const { return 0.5f / float(texels_.width); }
 
 private:
-    // The solid-angle density at a point of the image and the sin theta there.
+    // The solid-angle densities at n points of the image and the sin theta there.
+    void densities_at(size_t n, const Point2f* uv, const float* sin_theta, float* out) const;
     float density_at(const Point2f& uv, float sin_theta) const;
-    // The sample at the direction q.wi that lands at uv (sin theta there).
-    EmitterSample finish_sample(EmitterQuery& q, const Point2f& uv, float sin_theta) const;
+    // The distribution's point of a point of the image.
+    Point2f square_point(const Point2f& uv) const;
+    // The sample at the direction q.wi that lands at uv (sin theta and the
+    // lookup's radiance and the density there).
+    EmitterSample finish_sample(EmitterQuery& q, const Color3f& radiance, float pdf) const;
 
     EnvmapTexels texels_;
     float scale_;

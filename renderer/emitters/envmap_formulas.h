@@ -80,4 +80,23 @@ SampledDirection<F> sampled_direction(const Vec2<F>& s, float u_offset, const Li
     return {wi, image_point(from_world, wi)};
 }
 
+// Mitsuba's bilinear lookup, times scale: column x's texel sits at
+// u = (x + 1/2) / W (periodic), row y's at v = y / (H - 1) (clamped), so
+// x = u W - 1/2 and y = v (H - 1) between them. texel(x, y) is the RGB of
+// the texel at the lanes' integral x and y.
+template <class F, class Texel>
+Vec3<F> bilinear_lookup(const Vec2<F>& uv, int width, int height, float scale, Texel&& texel) {
+    const F columns = F(float(width)), last_column = F(float(width - 1)), last_row = F(float(height - 1));
+    const F u = uv.x - simd::floor(uv.x), v = simd::clamp(uv.y, F(0.0f), F(1.0f));
+    const F px = u * columns - F(0.5f), py = v * last_row;
+    const F fx = simd::floor(px), fy = simd::floor(py);
+    const F wx = px - fx, wy = py - fy;
+    // fx is in [-1, W - 1] (u in [0, 1]): column -1 is the last one.
+    const F x0 = simd::select(fx < F(0.0f), last_column, simd::min(fx, last_column));
+    const F x1 = simd::select(x0 + F(1.0f) == columns, F(0.0f), x0 + F(1.0f));
+    const F y0 = simd::clamp(fy, F(0.0f), last_row), y1 = simd::min(y0 + F(1.0f), last_row);
+    const auto lerp = [](const F& t, const Vec3<F>& a, const Vec3<F>& b) { return (F(1.0f) - t) * a + t * b; };
+    return F(scale) * lerp(wy, lerp(wx, texel(x0, y0), texel(x1, y0)), lerp(wx, texel(x0, y1), texel(x1, y1)));
+}
+
 }  // namespace wb::envmap_formula

@@ -46,4 +46,23 @@ void envmap_image_points_n(size_t n, const Vector3f* wi, const float* from_world
     });
 }
 
+void envmap_radiance_n(size_t n, const Point2f* uv, const float* rgb, int width, int height, float scale, Color3f* out) {
+    using Ints = xsimd::batch<int32_t, Arch>;
+    const auto u = strided(&uv[0].x(), sizeof(Point2f)), v = strided(&uv[0].y(), sizeof(Point2f));
+    const auto texel = [&](const Floats& x, const Floats& y) {
+        const Ints first = (xsimd::batch_cast<int32_t>(y) * Ints(width) + xsimd::batch_cast<int32_t>(x)) * Ints(3);
+        return Vec3<Floats>{Floats::gather(rgb, first), Floats::gather(rgb + 1, first), Floats::gather(rgb + 2, first)};
+    };
+    for_each_group(n, Floats::size, [&](size_t first, size_t count) {
+        // A NaN uv (from a NaN direction) is looked up at 0: floor and the
+        // index conversion are undefined for it.
+        const auto finite = [](const Floats& x) { return xsimd::select(xsimd::abs(x) < Floats(1e30f), x, Floats(0.0f)); };
+        const Vec3<Floats> L =
+            envmap_formula::bilinear_lookup(Vec2<Floats>{finite(u(first, count)), finite(v(first, count))}, width, height, scale, texel);
+        scatter(L.x, first, count, [&](size_t i, float c) { out[i][0] = c; });
+        scatter(L.y, first, count, [&](size_t i, float c) { out[i][1] = c; });
+        scatter(L.z, first, count, [&](size_t i, float c) { out[i][2] = c; });
+    });
+}
+
 }  // namespace wb::simd::WB_SIMD_ISA

@@ -1,5 +1,6 @@
 #include "renderer/warps/piecewise_constant_2d.h"
 
+#include "renderer/core/one_lane.h"
 #include "renderer/warps/warp_formulas.h"
 #include "renderer/warps/warp_kernels.h"
 
@@ -80,8 +81,8 @@ PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, 
     density_scale_ = total_ > 0 ? float(double(width) * double(height) / total_) : 0.0f;
 }
 
-int PiecewiseConstant2D::column_of(float x) const { return std::clamp(int(x * float(width_)), 0, width_ - 1); }
-int PiecewiseConstant2D::row_of(float y) const { return std::clamp(int(y * float(height_)), 0, height_ - 1); }
+int PiecewiseConstant2D::column_of(float x) const { return int(formula::piecewise_constant_cell(x, width_)); }
+int PiecewiseConstant2D::row_of(float y) const { return int(formula::piecewise_constant_cell(y, height_)); }
 
 float PiecewiseConstant2D::keep_in_cell(float x, int index, int count) const {
     const auto cell = [&](float v) { return std::clamp(int(v * float(count)), 0, count - 1); };
@@ -140,8 +141,16 @@ Point2f PiecewiseConstant2D::sample(const Point2f& u, float* pdf) const {
 }
 
 float PiecewiseConstant2D::pdf(const Point2f& p) const {
-    if (!(p.x() >= 0 && p.x() <= 1 && p.y() >= 0 && p.y() <= 1)) return 0.0f;
-    return formula::piecewise_constant_density(weight(column_of(p.x()), row_of(p.y())), density_scale_);
+    const auto weight_at = [&](float column, float row) { return weight(int(column), int(row)); };
+    return formula::piecewise_constant_pdf(simd::one_lane(p), width_, height_, density_scale_, weight_at);
+}
+
+void PiecewiseConstant2D::pdf_n(size_t n, const Point2f* p, float* out) const {
+    if (n == 1) {  // the renderer's one query: no batch to fill
+        out[0] = pdf(p[0]);
+        return;
+    }
+    WB_SIMD_CALL(piecewise_constant_pdf_n, n, p, weights_.data(), width_, height_, density_scale_, out);
 }
 
 Point2f PiecewiseConstant2D::invert(const Point2f& p) const {

@@ -38,6 +38,8 @@ public:
     void sample_n(size_t n, const Point2f* u, Point2f* out, float* pdf) const;
     // Density at p with respect to area on [0, 1]^2: weight * width * height / total.
     float pdf(const Point2f& p) const;
+    // pdf() of n points in SIMD batches (the same bits).
+    void pdf_n(size_t n, const Point2f* p, float* out) const;
     // The variate that sample() maps to p (the inverse of both CDFs).
     Point2f invert(const Point2f& p) const;
 

@@ -61,4 +61,21 @@ void piecewise_constant_2d_n(size_t n, const warp::PiecewiseLookup* in, float in
     });
 }
 
+void piecewise_constant_pdf_n(size_t n, const Point2f* p, const float* weights, int width, int height, float density_scale,
+                              float* out) {
+    using Ints = xsimd::batch<int32_t, Arch>;
+    const StridedLanes<float> p_x = strided(&p->x(), sizeof(Point2f)), p_y = strided(&p->y(), sizeof(Point2f));
+    const auto weight = [&](const Floats& column, const Floats& row) {
+        return Floats::gather(weights, xsimd::batch_cast<int32_t>(row) * Ints(width) + xsimd::batch_cast<int32_t>(column));
+    };
+    for_each_group(n, Floats::size, [&](size_t first, size_t count) {
+        const Floats density = warp::formula::piecewise_constant_pdf(Vec2<Floats>{p_x(first, count), p_y(first, count)}, width,
+                                                                     height, density_scale, weight);
+        if (count == Floats::size)
+            density.store_unaligned(out + first);
+        else
+            scatter(density, first, count, [&](size_t i, float d) { out[i] = d; });
+    });
+}
+
 }  // namespace wb::simd::WB_SIMD_ISA

@@ -27,3 +27,7 @@ struct PiecewiseLookup {
 WB_SIMD_DECLARE(void, piecewise_constant_2d_n,
                 (size_t n, const wb::warp::PiecewiseLookup* in, float inv_width, float inv_height, float density_scale,
                  wb::Point2f* out, float* pdf))
+// PiecewiseConstant2D::pdf (warp_formulas.h) at n points, of the
+// width x height weights (row by row) and the density scale.
+WB_SIMD_DECLARE(void, piecewise_constant_pdf_n,
+                (size_t n, const wb::Point2f* p, const float* weights, int width, int height, float density_scale, float* out))

@@ -14,10 +14,12 @@ public:
 
 protected:
     // BUG: the weight itself, i.e. normalised by the cell count, not the weight sum.
-    float cell_density(const Point2f& s) const override {
+    void cell_densities(size_t n, const Point2f* s, float* out) const override {
         const warp::PiecewiseConstant2D& d = distribution();
-        if (!(s.x() >= 0 && s.x() <= 1 && s.y() >= 0 && s.y() <= 1)) return 0.0f;
-        return d.weight(d.column_of(s.x()), d.row_of(s.y()));
+        for (size_t i = 0; i < n; ++i) {
+            const bool inside = s[i].x() >= 0 && s[i].x() <= 1 && s[i].y() >= 0 && s[i].y() <= 1;
+            out[i] = inside ? d.weight(d.column_of(s[i].x()), d.row_of(s[i].y())) : 0.0f;
+        }
     }
 
     std::string to_string() const override { return "zoo/envmap_pdf_texel_count"; }

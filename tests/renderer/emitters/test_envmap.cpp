@@ -2,6 +2,8 @@
 // written by scripts/mitsuba-envmap-probes): the direction <-> texel
 // mapping, the orientation, the bilinear lookup, the padding of tiny images,
 // scale and to_world; and its sampling's own consistency.
+#include "renderer/core/sampler.h"
+#include "renderer/core/simd_isa.h"
 #include "renderer/emitters/envmap.h"
 #include "renderer/scene/scene.h"
 
@@ -97,6 +99,27 @@ TEST(EnvmapEmitter, SampleWeightIsEvalOverPdfAndPdfIntegratesToOne) {
         inverse_pdf_sum += 1.0 / s.pdf;
     }
     EXPECT_NEAR(inverse_pdf_sum / n, 4 * Pi, 0.01 * 4 * Pi);
+}
+
+TEST(EnvmapEmitter, BatchedLookupsAreTheOneAtATimeLookups) {
+    const auto scene = envmap_scene("quadrants.exr", 2.5f, "");
+    const auto& e = dynamic_cast<const EnvmapEmitter&>(*scene->emitters()[0]);
+    // Texel centres, the seam (u = 0 and 1, column -1), the poles' rows,
+    // u outside [0, 1) (periodic) and v outside (clamped), then random points.
+    std::vector<Point2f> uv = {{0, 0}, {1, 1}, {0, 0.5f}, {1, 0.5f}, {0.999999f, 0.3f}, {-0.25f, 0.7f},
+                               {1.75f, 0.2f}, {0.5f, -0.1f}, {0.5f, 1.1f}, {0.125f, 0.25f}, {0.375f, 1}};
+    Sampler sampler(1, 3);
+    sampler.start_stream(0);
+    while (uv.size() < 1003) uv.push_back(sampler.next_2d());  // a short last group at every width
+    for (const simd::Isa isa : simd::available_isas()) {
+        const simd::ScopedIsa forced(isa);
+        std::vector<Color3f> batch(uv.size());
+        e.lookup_n(uv.size(), uv.data(), batch.data());
+        for (size_t i = 0; i < uv.size(); ++i)
+            ASSERT_TRUE((batch[i] == e.lookup(uv[i])).all())
+                << simd::to_string(isa) << " uv " << uv[i].transpose() << ": " << batch[i].transpose() << " vs "
+                << e.lookup(uv[i]).transpose();
+    }
 }
 
 TEST(EnvmapEmitter, BadInputIsAnInputError) {

@@ -4,10 +4,12 @@
 // and invert() undoes sample(). The statistical tests are the warp checks
 // (tests/validation/checks/test_warp_checks.cpp).
 #include "renderer/core/pcg32.h"
+#include "renderer/core/simd_isa.h"
 #include "renderer/warps/piecewise_constant_2d.h"
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <stdexcept>
 
 namespace wb::warp {
@@ -62,6 +64,24 @@ TEST(PiecewiseConstant2D, BatchesEqualOneAtATimeAndInvertRoundTrips) {
         const Point2f back = d.invert(one);
         EXPECT_NEAR(back.x(), u[i].x(), 2e-4f) << i;
         EXPECT_NEAR(back.y(), u[i].y(), 2e-4f) << i;
+    }
+}
+
+TEST(PiecewiseConstant2D, BatchedDensitiesAreTheOneAtATimeDensitiesOnEveryInstructionSet) {
+    const PiecewiseConstant2D d = zero_rows();
+    // Cell edges (x = k/3, y = k/4), the square's sides, outside it, NaN,
+    // then random points over [-0.1, 1.1]^2.
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Point2f> p = {{0, 0}, {1, 1}, {1.0f / 3, 0.25f}, {2.0f / 3, 0.75f}, {1, 0.5f}, {0.5f, 1},
+                              {-1e-7f, 0.5f}, {0.5f, 1.0000001f}, {nan, 0.5f}, {0.5f, nan}, {3e9f, -3e9f}};
+    PCG32 rng(5, 2);
+    while (p.size() < 1003) p.push_back({1.2f * rng.next_float() - 0.1f, 1.2f * rng.next_float() - 0.1f});
+    for (const simd::Isa isa : simd::available_isas()) {
+        const simd::ScopedIsa forced(isa);
+        std::vector<float> batch(p.size());
+        d.pdf_n(p.size(), p.data(), batch.data());
+        for (size_t i = 0; i < p.size(); ++i)
+            ASSERT_EQ(batch[i], d.pdf(p[i])) << simd::to_string(isa) << " point " << p[i].transpose();
     }
 }
 

@@ -109,6 +109,25 @@ xsimd::batch<T, Arch> gather(size_t first, size_t count, Get&& get) {
     return xsimd::batch<T, Arch>::load_aligned(values);
 }
 
+// Lane k is base[index[k]], by the hardware's gather instruction where
+// there is one: xsimd 8.1's batch::gather passes its AVX2 and AVX-512
+// gathers one template argument too many and so always takes its generic
+// lane-by-lane copy (9 % of an environment map's test).
+template <class T>
+xsimd::batch<T, Arch> gather_at(const T* base, const xsimd::batch<xsimd::as_integer_t<T>, Arch>& index) {
+    constexpr bool avx512 = std::is_same_v<Arch, xsimd::avx512f>, avx2 = std::is_same_v<Arch, xsimd::avx2>;
+    if constexpr (avx512 && std::is_same_v<T, float>)
+        return _mm512_i32gather_ps(index, base, sizeof(float));
+    else if constexpr (avx512 && std::is_same_v<T, double>)
+        return _mm512_i64gather_pd(index, base, sizeof(double));
+    else if constexpr (avx2 && std::is_same_v<T, float>)
+        return _mm256_i32gather_ps(base, index, sizeof(float));
+    else if constexpr (avx2 && std::is_same_v<T, double>)
+        return _mm256_i64gather_pd(base, index, sizeof(double));
+    else
+        return xsimd::batch<T, Arch>::gather(base, index);
+}
+
 // gather() from memory: lane k is the T at byte (first + k) * stride of
 // `base` (a field of an array of structures, or a plain array). A full group
 // is one load (stride sizeof(T)) or one hardware gather; the scalar loads
@@ -129,7 +148,7 @@ public:
 
     xsimd::batch<T, Arch> operator()(size_t first, size_t count) const {
         if (count == N && stride_ == sizeof(T)) return xsimd::batch<T, Arch>::load_unaligned(at(first));
-        if (count == N && stride_ % sizeof(T) == 0) return xsimd::batch<T, Arch>::gather(at(first), index_);
+        if (count == N && stride_ % sizeof(T) == 0) return gather_at(at(first), index_);
         return gather<T>(first, count, [&](size_t i) { return *at(i); });
     }
 

@@ -51,7 +51,7 @@ void envmap_radiance_n(size_t n, const Point2f* uv, const float* rgb, int width,
     const auto u = strided(&uv[0].x(), sizeof(Point2f)), v = strided(&uv[0].y(), sizeof(Point2f));
     const auto texel = [&](const Floats& x, const Floats& y) {
         const Ints first = (xsimd::batch_cast<int32_t>(y) * Ints(width) + xsimd::batch_cast<int32_t>(x)) * Ints(3);
-        return Vec3<Floats>{Floats::gather(rgb, first), Floats::gather(rgb + 1, first), Floats::gather(rgb + 2, first)};
+        return Vec3<Floats>{gather_at(rgb, first), gather_at(rgb + 1, first), gather_at(rgb + 2, first)};
     };
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         // A NaN uv (from a NaN direction) is looked up at 0: floor and the

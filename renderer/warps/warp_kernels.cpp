@@ -66,7 +66,7 @@ void piecewise_constant_pdf_n(size_t n, const Point2f* p, const float* weights, 
     using Ints = xsimd::batch<int32_t, Arch>;
     const StridedLanes<float> p_x = strided(&p->x(), sizeof(Point2f)), p_y = strided(&p->y(), sizeof(Point2f));
     const auto weight = [&](const Floats& column, const Floats& row) {
-        return Floats::gather(weights, xsimd::batch_cast<int32_t>(row) * Ints(width) + xsimd::batch_cast<int32_t>(column));
+        return gather_at(weights, Ints(xsimd::batch_cast<int32_t>(row) * Ints(width) + xsimd::batch_cast<int32_t>(column)));
     };
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         const Floats density = warp::formula::piecewise_constant_pdf(Vec2<Floats>{p_x(first, count), p_y(first, count)}, width,

@@ -1,31 +1,57 @@
 #include "renderer/emitters/shape_sampling.h"
 
 #include "renderer/core/one_lane.h"
+#include "renderer/emitters/area_direction_formulas.h"
+#include "renderer/emitters/mesh_area_kernels.h"
 #include "renderer/emitters/sphere_cone_formulas.h"
 #include "renderer/emitters/sphere_cone_kernels.h"
+#include "renderer/shapes/mesh.h"
 #include "renderer/shapes/sphere.h"
 
 #include <algorithm>
+#include <typeinfo>
+#include <vector>
 
 namespace wb {
 namespace {
 
-// Area density -> solid-angle density at q.ref.
+// Area density -> solid-angle density at q.ref (area_direction_formulas.h, one lane).
 float area_to_solid_angle(const EmitterQuery& q, float pdf_area) {
-    const float cos_light = std::abs(q.n.dot(q.wi));
-    if (cos_light <= 0.0f || !(q.distance > 0.0f)) return 0.0f;
-    return pdf_area * q.distance * q.distance / cos_light;
+    return area_direction::solid_angle_density(pdf_area, q.distance, simd::one_lane(q.n), simd::one_lane(q.wi));
 }
 
+// A point by area and the direction toward it (area_direction_formulas.h,
+// one lane). At distance 0 only q.distance is set.
 float sample_area(const Shape& shape, EmitterQuery& q, const Point2f& u) {
     const PositionSample s = shape.sample_position(u);
-    const Vector3f to_light = s.p - q.ref;
-    q.distance = to_light.norm();
+    const auto d = area_direction::toward(simd::one_lane(q.ref), simd::one_lane(s.p), simd::one_lane(s.n), s.pdf);
+    q.distance = d.distance;
     if (!(q.distance > 0.0f)) return 0.0f;
-    q.wi = to_light / q.distance;
+    q.wi = simd::eigen_vector(d.wi);
     q.p = s.p;
     q.n = s.n;
-    return area_to_solid_angle(q, s.pdf);
+    return d.pdf;
+}
+
+// The mesh whose area sampling may run the batched kernels: this very class
+// (not a variant overriding sample_position, the zoo's triangle choice,
+// whose own code must be what is tested), flat-shaded (a sample's normal is
+// its triangle's).
+const TriangleMesh* batchable_mesh(const Shape& shape) {
+    const auto* mesh = dynamic_cast<const TriangleMesh*>(&shape);
+    if (!mesh || typeid(*mesh) != typeid(TriangleMesh) || mesh->has_vertex_normals()) return nullptr;
+    return mesh;
+}
+
+// The mesh's n samples from one ref: each query's triangle by the cdf
+// search, then the kernels (mesh_area_kernels.h).
+void sample_mesh_n(const TriangleMesh& mesh, size_t n, EmitterQuery* q, const Point2f* u, float* pdf) {
+    thread_local std::vector<uint32_t> prim;
+    prim.resize(n);
+    for (size_t i = 0; i < n; ++i) prim[i] = mesh.triangle_of(u[i].x());
+    const mesh_area::MeshArrays arrays{mesh.area_cdf().data(), mesh.data().triangles.data(), mesh.data().positions.data(),
+                                       mesh.face_normals().data(), mesh.area_density()};
+    WB_SIMD_CALL(mesh_area_samples_n, n, arrays, u, prim.data(), q, pdf);
 }
 
 // Where ref is for the sphere's rule: its squared distance to the centre
@@ -73,7 +99,7 @@ float sample_cone(const sphere_cone::Cone& cone, EmitterQuery& q, const Point2f&
 }  // namespace
 
 ShapeDirectionSampler::ShapeDirectionSampler(const Shape& shape)
-    : shape_(shape), sphere_(dynamic_cast<const Sphere*>(&shape)) {}
+    : shape_(shape), sphere_(dynamic_cast<const Sphere*>(&shape)), mesh_(batchable_mesh(shape)) {}
 
 float ShapeDirectionSampler::sample(EmitterQuery& q, const Point2f& u) const {
     if (sphere_)
@@ -83,9 +109,12 @@ float ShapeDirectionSampler::sample(EmitterQuery& q, const Point2f& u) const {
 
 void ShapeDirectionSampler::sample_n(size_t n, EmitterQuery* q, const Point2f* u, float* pdf) const {
     // One cone for the whole batch when its queries share one reference
-    // point (the checks' case); otherwise one sample() per query.
+    // point (the checks' case), or a flat mesh's area sampling in batches;
+    // otherwise one sample() per query.
     auto one_ref = [&] { return std::all_of(q, q + n, [&](const EmitterQuery& e) { return e.ref == q[0].ref; }); };
-    const auto cone = sphere_ && n > 1 && one_ref() ? visible_cone(*sphere_, q[0].ref) : std::nullopt;
+    const bool batch = n > 1 && (sphere_ || mesh_) && one_ref();
+    if (batch && mesh_) return sample_mesh_n(*mesh_, n, q, u, pdf);
+    const auto cone = batch && sphere_ ? visible_cone(*sphere_, q[0].ref) : std::nullopt;
     if (!cone) {
         for (size_t i = 0; i < n; ++i) pdf[i] = sample(q[i], u[i]);
         return;

@@ -11,6 +11,7 @@ namespace wb {
 
 class Shape;
 class Sphere;
+class TriangleMesh;
 
 class ShapeDirectionSampler {
 public:
@@ -24,9 +25,10 @@ public:
     // of q.wi, or 0 when the sample is unusable (ref on the sampled point,
     // or the point seen exactly edge-on).
     float sample(EmitterQuery& q, const Point2f& u) const;
-    // The same for n queries, densities in pdf: a sphere's cone in SIMD
-    // batches (sphere_cone_formulas.h) when the queries share their ref,
-    // else one sample() per query.
+    // The same for n queries, densities in pdf: when the queries share
+    // their ref, a sphere's cone (sphere_cone_formulas.h) or a flat
+    // TriangleMesh's area sampling (mesh_area_formulas.h, not a subclass's:
+    // the zoo's) in SIMD batches; else one sample() per query.
     void sample_n(size_t n, EmitterQuery* q, const Point2f* u, float* pdf) const;
     // The density sample() gives q.wi, q.p being where q.wi meets the shape
     // first.
@@ -41,6 +43,7 @@ public:
 private:
     const Shape& shape_;
     const Sphere* sphere_;  // the shape when it is a sphere, else null
+    const TriangleMesh* mesh_;  // the shape when its area sampling runs in batches, else null
 };
 
 }  // namespace wb

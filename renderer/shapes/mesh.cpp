@@ -1,15 +1,18 @@
 #include "renderer/shapes/mesh.h"
 
-#include "renderer/warps/warps.h"
+#include "renderer/core/one_lane.h"
+#include "renderer/shapes/mesh_area_formulas.h"
+#include "renderer/warps/warp_formulas.h"
 
 #include <algorithm>
 
 namespace wb {
 namespace {
 
-template <typename T>
-T interpolate(const std::vector<T>& values, const std::array<uint32_t, 3>& tri, float b1, float b2) {
-    return (1.0f - b1 - b2) * values[tri[0]] + b1 * values[tri[1]] + b2 * values[tri[2]];
+// A vertex attribute (position, normal) at barycentric (b1, b2) of a triangle.
+Vector3f interpolate(const std::vector<Vector3f>& values, const std::array<uint32_t, 3>& tri, float b1, float b2) {
+    using simd::one_lane;
+    return simd::eigen_vector(mesh_area::interpolate(one_lane(values[tri[0]]), one_lane(values[tri[1]]), one_lane(values[tri[2]]), b1, b2));
 }
 
 void validate(const MeshData& data, const std::string& name, const SourceLocation& where) {
@@ -93,22 +96,21 @@ Normal3f TriangleMesh::shading_normal(uint32_t prim, float b1, float b2) const {
     return flip_normals_ ? Normal3f(-n) : n;
 }
 
+uint32_t TriangleMesh::triangle_of(float u) const {
+    const auto it = std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u);
+    return static_cast<uint32_t>(std::min<std::ptrdiff_t>(it - area_cdf_.begin(), area_cdf_.size() - 1));
+}
+
 PositionSample TriangleMesh::sample_position(const Point2f& u) const {
     // Pick a triangle with probability proportional to its area, then reuse
-    // the rescaled variate inside it.
-    const auto it = std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u.x());
-    const auto prim = static_cast<uint32_t>(std::min<std::ptrdiff_t>(it - area_cdf_.begin(), area_cdf_.size() - 1));
-    const float lo = prim == 0 ? 0.0f : area_cdf_[prim - 1];
-    const float width = area_cdf_[prim] - lo;
-    const float u1 = std::clamp(width > 0.0f ? (u.x() - lo) / width : 0.0f, 0.0f, OneMinusEpsilon);
-
-    const Point2f b = warp::square_to_uniform_triangle(Point2f(u1, u.y()));
-    const float b1 = b.x(), b2 = b.y();
-    const auto& tri = data_.triangles[prim];
+    // the rescaled variate inside it (the one-lane case of mesh_area_formulas.h).
+    const uint32_t prim = triangle_of(u.x());
+    const float u1 = mesh_area::rescaled(u.x(), cdf_below(prim), area_cdf_[prim]);
+    const simd::Vec2<float> b = warp::formula::square_to_uniform_triangle(simd::Vec2<float>{u1, u.y()});
     PositionSample s;
-    s.p = interpolate(data_.positions, tri, b1, b2);
-    s.n = shading_normal(prim, b1, b2);
-    s.pdf = 1.0f / total_area_;
+    s.p = interpolate(data_.positions, data_.triangles[prim], b.x, b.y);
+    s.n = shading_normal(prim, b.x, b.y);
+    s.pdf = area_density();
     return s;
 }
 

@@ -44,6 +44,15 @@ public:
     float triangle_area(std::size_t i) const;
     // Cumulative triangle areas normalised to 1 (the last entry is 1).
     const std::vector<float>& area_cdf() const { return area_cdf_; }
+    // The cdf below triangle i (0 for the first).
+    float cdf_below(uint32_t i) const { return i == 0 ? 0.0f : area_cdf_[i - 1]; }
+    // The triangle whose interval [cdf_below(i), area_cdf()[i]) holds u (the
+    // last for u >= 1).
+    uint32_t triangle_of(float u) const;
+    // The density of sample_position per unit area, 1 / area().
+    float area_density() const { return 1.0f / total_area_; }
+    // One unit normal per triangle (flipped if asked): a hit's geometric normal.
+    const std::vector<Normal3f>& face_normals() const { return face_normals_; }
 
 private:
     Normal3f face_normal(uint32_t prim) const { return face_normals_[prim]; }

@@ -47,6 +47,14 @@ Vec3<F> square_to_cosine_hemisphere(const Vec2<F>& u) {
     return {d.x, d.y, simd::safe_sqrt(F(1.0f) - (d.x * d.x + d.y * d.y))};
 }
 
+// pbrt-v3, sec. 13.6.5: b0 = 1 - sqrt(u0) has density 2 (1 - b0); b1 is
+// then uniform on [0, 1 - b0]. The barycentric (b0, b1) of a uniform point.
+template <class F>
+Vec2<F> square_to_uniform_triangle(const Vec2<F>& u) {
+    const F su = simd::sqrt(u.x);
+    return {F(1.0f) - su, u.y * su};
+}
+
 // Within interval `index` (of `count`, each 1 / count wide) of a piecewise-
 // constant density whose CDF rises from cdf_lo to cdf_hi across it, the
 // point where the CDF reaches u: the CDF is linear there, so

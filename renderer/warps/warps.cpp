@@ -109,10 +109,7 @@ Point2f uniform_spherical_cap_to_square(const Vector3f& v, float cos_theta_max) 
 }
 
 Point2f square_to_uniform_triangle(const Point2f& u) {
-    // pbrt-v3, sec. 13.6.5: b0 = 1 - sqrt(u0) has density 2 (1 - b0); b1 is
-    // then uniform on [0, 1 - b0].
-    const float su = std::sqrt(u.x());
-    return {1.0f - su, u.y() * su};
+    return simd::eigen_point(formula::square_to_uniform_triangle(simd::one_lane(u)));
 }
 float square_to_uniform_triangle_pdf(const Point2f& p) {
     return p.x() >= 0.0f && p.y() >= 0.0f && p.x() + p.y() <= 1.0f ? 2.0f : 0.0f;

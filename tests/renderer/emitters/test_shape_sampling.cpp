@@ -2,7 +2,9 @@
 #include "renderer/core/simd_isa.h"
 #include "renderer/emitters/area.h"
 #include "renderer/emitters/shape_sampling.h"
+#include "renderer/emitters/zoo/zoo.h"
 #include "renderer/shapes/accel.h"
+#include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
 
 #include <gtest/gtest.h>
@@ -73,6 +75,86 @@ TEST(ShapeSampling, BatchedSphereSamplesAreTheOneAtATimeSamples) {
             }
         }
     }
+}
+
+// The emitter checks' pyramid (four faces of areas differing by ~3) and a
+// tilted cube, flat-shaded.
+MeshData pyramid_data() {
+    MeshData m;
+    m.positions = {{-0.5f, -0.5f, 0}, {0.5f, -0.5f, 0}, {0.5f, 0.5f, 0}, {-0.5f, 0.5f, 0}, {0.25f, 0.15f, 0.2f}};
+    m.triangles = {{0, 1, 4}, {1, 2, 4}, {2, 3, 4}, {3, 0, 4}};
+    return m;
+}
+MeshOptions tilted() {
+    MeshOptions options;
+    options.to_world = Transform::rotate(Vector3f(1, 2, 3), 37.0f) * Transform::scale(Vector3f::Constant(0.5f));
+    return options;
+}
+
+// n queries from ref, in a batch (at the instruction set in force) and one
+// at a time: every field bit for bit.
+void expect_batch_is_one_at_a_time(const Emitter& emitter, const Point3f& ref, const std::vector<Point2f>& u,
+                                   const std::string& what) {
+    const size_t n = u.size();
+    std::vector<EmitterQuery> q(n, EmitterQuery(ref));
+    std::vector<EmitterSample> s(n);
+    emitter.sample_n(n, q.data(), u.data(), s.data());
+    for (size_t i = 0; i < n; ++i) {
+        EmitterQuery one(ref);
+        const EmitterSample expected = emitter.sample(one, u[i]);
+        ASSERT_EQ(s[i].pdf, expected.pdf) << what << " sample " << i;
+        ASSERT_TRUE((s[i].weight == expected.weight).all()) << what << " sample " << i;
+        ASSERT_TRUE(q[i].wi == one.wi && q[i].p == one.p && q[i].n == one.n) << what << " sample " << i;
+        ASSERT_EQ(q[i].distance, one.distance) << what << " sample " << i;
+    }
+}
+
+std::vector<Point2f> variates(size_t n) {
+    std::vector<Point2f> u(n);
+    Sampler sampler(1, 11);
+    sampler.start_stream(0);
+    for (Point2f& v : u) v = sampler.next_2d();
+    // The ends of the cdf and of the triangle's square.
+    u[0] = Point2f(0, 0), u[1] = Point2f(OneMinusEpsilon, OneMinusEpsilon), u[2] = Point2f(0.5f, 0);
+    return u;
+}
+
+// A flat mesh's area sampling in batches (mesh_area_kernels.cpp, every
+// width the CPU has) is its one-query sample bit for bit: only +, -, *, /
+// and sqrt, in the scalar code's order.
+TEST(ShapeSampling, BatchedMeshSamplesAreTheOneAtATimeSamples) {
+    const std::vector<Point2f> u = variates(1003);  // a short last group at every width
+    const TriangleMesh pyramid(pyramid_data(), MeshOptions{}, "pyramid", SourceLocation{});
+    const TriangleMesh cube(make_cube(), tilted(), "cube", SourceLocation{});
+    for (const TriangleMesh* mesh : {&pyramid, &cube}) {
+        const AreaEmitter emitter(*mesh, Color3f(1, 2, 4));
+        for (const Point3f& ref : {Point3f(6, 7, 8), Point3f(0.1f, 0.2f, -0.15f), Point3f(0.4f, -0.9f, 0.3f)})
+            for (const simd::Isa isa : simd::available_isas()) {
+                const simd::ScopedIsa forced(isa);
+                expect_batch_is_one_at_a_time(emitter, ref, u, mesh->to_string() + " " + simd::to_string(isa));
+            }
+    }
+}
+
+// The zoo's triangle choice overrides sample_position: a batch of its light
+// runs that override (one query at a time), so the defect stays visible.
+TEST(ShapeSampling, BatchedZooMeshSamplesRunItsOwnTriangleChoice) {
+    const std::vector<Point2f> u = variates(1003);
+    const auto buggy = emitter_zoo::mesh_uniform_triangle_choice().make_shape(pyramid_data(), MeshOptions{});
+    const TriangleMesh correct(pyramid_data(), MeshOptions{}, "pyramid", SourceLocation{});
+    const AreaEmitter buggy_light(*buggy, Color3f(1, 2, 4)), correct_light(correct, Color3f(1, 2, 4));
+    const Point3f ref(6, 7, 8);
+    for (const simd::Isa isa : simd::available_isas()) {
+        const simd::ScopedIsa forced(isa);
+        expect_batch_is_one_at_a_time(buggy_light, ref, u, simd::to_string(isa));
+    }
+    std::vector<EmitterQuery> a(u.size(), EmitterQuery(ref)), b(u.size(), EmitterQuery(ref));
+    std::vector<EmitterSample> s(u.size());
+    buggy_light.sample_n(u.size(), a.data(), u.data(), s.data());
+    correct_light.sample_n(u.size(), b.data(), u.data(), s.data());
+    size_t moved = 0;
+    for (size_t i = 0; i < u.size(); ++i) moved += a[i].p != b[i].p;
+    EXPECT_GT(moved, u.size() / 4);  // the uniform choice moves most points
 }
 
 }  // namespace

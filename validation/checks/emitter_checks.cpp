@@ -91,12 +91,33 @@ std::unique_ptr<TriangleMesh> make_mesh(const std::string& kind, const emitter_z
 // elsewhere, the rim's entry point is the same surface. A sphere sampled
 // from where its samples are the first surface along their rays needs no
 // ray at all (ShapeDirectionSampler::samples_first_surface: the ray was
-// half of its chi2 test's time).
+// half of its chi2 test's time). Nor does the correct cube's or pyramid's
+// sample where their convexity decides (convex_sight_verdict).
 constexpr float HiddenSlack = 1e-4f, SameFacing = 0.999f;
 
-bool needs_shadow_ray(const EmitterSetup& setup, const EmitterQuery& q) {
+// What the ray would decide for a convex mesh's sample (null: unknown). A
+// first surface is found at t = distance (well within the slack) with the
+// sample's own normal: not hidden. Behind another face, the ray meets a
+// face facing ref before the sample: at t below the slack, or within it on
+// a face whose normal differs from the sample's by more than SameFacing
+// allows when every two faces do (the cube's: cosine 0): hidden.
+std::optional<bool> convex_sight_verdict(const ConvexMeshSight& convex, const EmitterQuery& q) {
+    switch (convex.sight(q.ref, q.p, q.n)) {
+    case ConvexMeshSight::Sight::FirstSurface: return false;
+    case ConvexMeshSight::Sight::BehindOtherFace:
+        if (convex.largest_cosine_between_faces() < SameFacing) return true;
+        return std::nullopt;
+    case ConvexMeshSight::Sight::Unknown: return std::nullopt;
+    }
+    return std::nullopt;
+}
+
+// hidden() without a ray where the setup proves it (null: cast the ray).
+std::optional<bool> hidden_without_ray(const EmitterSetup& setup, const EmitterQuery& q) {
     if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
-    return !(setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref));
+    if (setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref)) return false;
+    if (setup.convex_sight) return convex_sight_verdict(*setup.convex_sight, q);
+    return std::nullopt;
 }
 
 Ray3f shadow_ray(const EmitterQuery& q) { return Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + HiddenSlack)); }
@@ -109,13 +130,13 @@ bool hidden_by(const EmitterQuery& q, const Intersection* its) {
 }
 
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
-    if (!needs_shadow_ray(setup, q)) return false;
+    if (const auto known = hidden_without_ray(setup, q)) return *known;
     Intersection its;
     return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
 }
 
-// hidden() of the samples with a density, their rays cast together
-// (Accel::intersect_n); the others are left 0.
+// hidden() of the samples with a density, the rays geometry does not
+// decide cast together (Accel::intersect_n); the others are left 0.
 void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const EmitterSample* s, uint8_t* out) {
     thread_local std::vector<size_t> cast;
     thread_local std::vector<Ray3f> rays;
@@ -124,7 +145,10 @@ void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const 
     rays.clear();
     for (size_t i = 0; i < n; ++i) {
         out[i] = 0;
-        if (s[i].pdf > 0 && needs_shadow_ray(setup, q[i])) {
+        if (!(s[i].pdf > 0)) continue;
+        if (const auto known = hidden_without_ray(setup, q[i])) {
+            out[i] = *known;
+        } else {
             cast.push_back(i);
             rays.push_back(shadow_ray(q[i]));
         }
@@ -410,6 +434,8 @@ std::shared_ptr<EmitterSetup> make_emitter_setup(const std::string& kind, const 
         }
         s->accel = std::make_unique<Accel>(std::vector<const Shape*>{s->shape.get()});
         s->one_sided = true;
+        if (const auto* mesh = dynamic_cast<const TriangleMesh*>(s->shape.get()); mesh && !bug)
+            s->convex_sight = ConvexMeshSight::of(*mesh);
     }
     return s;
 }

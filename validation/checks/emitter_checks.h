@@ -10,6 +10,7 @@
 #include "renderer/emitters/envmap.h"
 #include "renderer/emitters/shape_sampling.h"
 #include "renderer/shapes/accel.h"
+#include "renderer/shapes/convex_mesh.h"
 #include "validation/checks/bsdf_checks.h"
 #include "validation/checks/chi2_case.h"
 
@@ -79,6 +80,11 @@ struct EmitterSetup {
     // its samples are the first surface along their rays
     // (ShapeDirectionSampler::samples_first_surface), hidden() casts no ray.
     std::optional<ShapeDirectionSampler> correct_sampling;
+    // The correct cube's and pyramid's (no zoo entry's: its mesh or its
+    // sampling may be the bug): what their convexity proves about a
+    // sample's sight (renderer/shapes/convex_mesh.h), so that hidden()
+    // casts no ray where geometry decides.
+    std::optional<ConvexMeshSight> convex_sight;
     // The light's edges in world space (polygon sides, the disk's rim as a
     // polygon): what the workbench draws as its outline.
     std::vector<std::pair<Point3f, Point3f>> edges;

@@ -43,6 +43,9 @@ std::optional<ConvexMeshSight> ConvexMeshSight::of(const TriangleMesh& mesh) {
         for (const Point3f& v : m.positions)
             if (plane.height(v) > tolerance) return std::nullopt;
         sight.planes_.push_back(plane);
+        const bool new_face = std::none_of(sight.faces_.begin(), sight.faces_.end(),
+                                           [&](const Plane& f) { return f.n.dot(plane.n) >= 1.0f - Coplanar; });
+        if (new_face) sight.faces_.push_back(plane);
     }
     for (size_t i = 0; i < sight.planes_.size(); ++i)
         for (size_t j = i + 1; j < sight.planes_.size(); ++j) {
@@ -52,17 +55,27 @@ std::optional<ConvexMeshSight> ConvexMeshSight::of(const TriangleMesh& mesh) {
     sight.closed_ = true;
     for (const auto& [key, triangles] : triangles_of_edges(m)) {
         sight.closed_ = sight.closed_ && triangles.size() == 2;
-        const bool diagonal = triangles.size() == 2 &&
-                              sight.planes_[triangles[0]].n.dot(sight.planes_[triangles[1]].n) >= 1.0f - Coplanar;
-        if (diagonal) continue;  // between two triangles of one face: either one's normal is the sample's
+        if (triangles.size() != 1) continue;
         const Point3f a(key[0], key[1], key[2]), b(key[3], key[4], key[5]);
-        sight.creases_.push_back({a, (b - a).normalized()});
+        sight.borders_.push_back({a, (b - a).normalized()});
     }
     return sight;
 }
 
+// A crease between p's face F and a face G: p in H at distance delta from
+// it has height h_G(p) = -delta sin(angle between the planes) >= -delta, so
+// every p within `band` of one has h_G(p) >= -band (and so do a few more,
+// near a vertex or a flat crease: they get the ray too). F itself (p's
+// height ~1e-7 on it) is the one face such a p should have; the triangles
+// of one face share its plane (a cube face's diagonal is no crease: either
+// normal is the sample's). A border edge (an open mesh's) by its distance.
 bool ConvexMeshSight::near_crease(const Point3f& p, float band) const {
-    return std::any_of(creases_.begin(), creases_.end(), [&](const Line& l) { return l.distance(p) <= band; });
+    int faces_near = 0;
+    for (const Plane& g : faces_) faces_near += g.height(p) >= -band;
+    if (faces_near != 1) return true;
+    for (const Line& l : borders_)
+        if (l.squared_distance(p) <= band * band) return true;
+    return false;
 }
 
 // Every triangle's plane supports the hull H of the vertices (H lies on
@@ -71,7 +84,7 @@ bool ConvexMeshSight::near_crease(const Point3f& p, float band) const {
 // - p facing ref, n . (ref - p) > 0: n . (x - p) = (1 - s) n . (ref - p) > 0,
 //   x is strictly in front of a supporting plane of H, so outside H and off
 //   the mesh.
-// - ref strictly behind every triangle's plane (inside H, or below an open
+// - ref strictly behind every face's plane (inside H, or below an open
 //   mesh such as the pyramid without its base): for each triangle G,
 //   h_G(x) = (1 - s) h_G(ref) + s h_G(p) < 0 since h_G(ref) < 0 and
 //   h_G(p) <= 0 (p in H): x is on no triangle.
@@ -92,7 +105,7 @@ ConvexMeshSight::Sight ConvexMeshSight::sight(const Point3f& ref, const Point3f&
     const float distance = to_ref.norm(), facing = n.dot(to_ref);
     if (!(std::abs(facing) > 1e-3f * distance) || near_crease(p, 1e-5f * (diagonal_ + distance))) return Sight::Unknown;
     if (facing > 0.0f) return Sight::FirstSurface;
-    const bool outside = std::any_of(planes_.begin(), planes_.end(), [&](const Plane& g) { return !(g.height(ref) < 0.0f); });
+    const bool outside = std::any_of(faces_.begin(), faces_.end(), [&](const Plane& g) { return !(g.height(ref) < 0.0f); });
     if (!outside) return Sight::FirstSurface;
     return closed_ && facing < 0.0f ? Sight::BehindOtherFace : Sight::Unknown;
 }

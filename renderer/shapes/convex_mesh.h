@@ -32,7 +32,7 @@ public:
     // edge between faces that are not coplanar, or a border), within
     // 1e-5 (diagonal + |ref - p|), where a ray decides the tie between the
     // two faces by rounding (a sample exactly on a cube's corner was found
-    // on the face beside it), and seen within 1e-3 of edge-on.
+    // on the face beside it), and seen within 1e-3 of edge-on (cosine).
     Sight sight(const Point3f& ref, const Point3f& p, const Normal3f& n) const;
 
     // Every edge (by its end points' positions) is shared by exactly two
@@ -52,12 +52,13 @@ private:
     struct Line {
         Point3f a;
         Vector3f unit;  // along the edge
-        float distance(const Point3f& x) const { return (x - a).cross(unit).norm(); }
+        float squared_distance(const Point3f& x) const { return (x - a).cross(unit).squaredNorm(); }
     };
     bool near_crease(const Point3f& p, float band) const;
 
-    std::vector<Plane> planes_;  // one per triangle
-    std::vector<Line> creases_;
+    std::vector<Plane> planes_;   // one per triangle
+    std::vector<Plane> faces_;    // one per plane (coplanar triangles: the first one's)
+    std::vector<Line> borders_;   // edges of one triangle only (an open mesh's rim)
     float diagonal_ = 0.0f;
     bool closed_ = false;
     float largest_cosine_ = -1.0f;

@@ -96,9 +96,21 @@ Normal3f TriangleMesh::shading_normal(uint32_t prim, float b1, float b2) const {
     return flip_normals_ ? Normal3f(-n) : n;
 }
 
+// upper_bound's index: the first entry above u. In a short cdf, counted
+// without branches as the entries that are not (the cdf is sorted, so they
+// come first; a NaN u counts all, as upper_bound returns the end): the
+// binary search's unpredictable branches were a sixth of a cube light's
+// chi2 test.
 uint32_t TriangleMesh::triangle_of(float u) const {
-    const auto it = std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u);
-    return static_cast<uint32_t>(std::min<std::ptrdiff_t>(it - area_cdf_.begin(), area_cdf_.size() - 1));
+    constexpr size_t Short = 32;
+    size_t above;
+    if (area_cdf_.size() <= Short) {
+        above = 0;
+        for (const float c : area_cdf_) above += !(u < c);
+    } else {
+        above = size_t(std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u) - area_cdf_.begin());
+    }
+    return static_cast<uint32_t>(std::min(above, area_cdf_.size() - 1));
 }
 
 PositionSample TriangleMesh::sample_position(const Point2f& u) const {

@@ -45,36 +45,51 @@ TEST(ShapeSampling, SphereSamplesAreTheFirstSurfaceWhereClaimed) {
     EXPECT_GT(hidden_samples(sphere, shell, 2000), 500);  // the far half, behind the near one
 }
 
+// How far a batch's samples may be from the one-query samples: 0, bit for
+// bit, or the last bits that xsimd's sin/cos change (the sphere's cone).
+struct BatchTolerance {
+    float direction = 0, point = 0, normal = 0, relative_distance = 0;
+};
+
+// n queries from ref, in a batch (at the instruction set in force) and one
+// at a time: the same density, and every other field within `tolerance`
+// (the weight exactly, but where a tolerated sample is edge-on: its sign
+// test there rounds).
+void expect_batch_is_one_at_a_time(const Emitter& emitter, const Point3f& ref, const std::vector<Point2f>& u,
+                                   const std::string& what, const BatchTolerance& tolerance = {}) {
+    const size_t n = u.size();
+    std::vector<EmitterQuery> q(n, EmitterQuery(ref));
+    std::vector<EmitterSample> s(n);
+    emitter.sample_n(n, q.data(), u.data(), s.data());
+    for (size_t i = 0; i < n; ++i) {
+        EmitterQuery one(ref);
+        const EmitterSample expected = emitter.sample(one, u[i]);
+        ASSERT_EQ(s[i].pdf, expected.pdf) << what << " sample " << i;
+        ASSERT_LE((q[i].wi - one.wi).norm(), tolerance.direction) << what << " sample " << i;
+        ASSERT_LE((q[i].p - one.p).norm(), tolerance.point) << what << " sample " << i;
+        ASSERT_LE((q[i].n - one.n).norm(), tolerance.normal) << what << " sample " << i;
+        ASSERT_LE(std::abs(q[i].distance - one.distance), tolerance.relative_distance * one.distance) << what << " sample " << i;
+        if (tolerance.direction == 0 || std::abs(one.n.dot(one.wi)) > 1e-3f)
+            ASSERT_TRUE((s[i].weight == expected.weight).all()) << what << " sample " << i;
+    }
+}
+
 // The batched sample (the cone in SIMD at every width the CPU has) is the
 // one-query sample lane for lane, to the last bits that xsimd's sin/cos
 // change: the same density, directions and points within 1e-6, the same
-// weight wherever the sample is not edge-on (its sign test there rounds).
+// weight wherever the sample is not edge-on.
 TEST(ShapeSampling, BatchedSphereSamplesAreTheOneAtATimeSamples) {
     const Sphere sphere(Point3f(0.1f, -0.2f, 0.3f), 0.5f, false);
     const AreaEmitter emitter(sphere, Color3f(1, 2, 4));
-    constexpr size_t N = 1003;  // a short last group at every width
-    std::vector<Point2f> u(N);
+    std::vector<Point2f> u(1003);  // a short last group at every width
     Sampler sampler(1, 9);
     sampler.start_stream(0);
     for (Point2f& v : u) v = sampler.next_2d();
-    for (const Point3f& ref : {Point3f(6, 7, 8), Point3f(0.4f, 0.2f, 0.8f)}) {
+    for (const Point3f& ref : {Point3f(6, 7, 8), Point3f(0.4f, 0.2f, 0.8f)})
         for (const simd::Isa isa : simd::available_isas()) {
             const simd::ScopedIsa forced(isa);
-            std::vector<EmitterQuery> q(N, EmitterQuery(ref));
-            std::vector<EmitterSample> s(N);
-            emitter.sample_n(N, q.data(), u.data(), s.data());
-            for (size_t i = 0; i < N; ++i) {
-                EmitterQuery one(ref);
-                const EmitterSample expected = emitter.sample(one, u[i]);
-                ASSERT_EQ(s[i].pdf, expected.pdf) << simd::to_string(isa) << " sample " << i;
-                EXPECT_LT((q[i].wi - one.wi).norm(), 1e-6f) << simd::to_string(isa) << " sample " << i;
-                EXPECT_LT((q[i].p - one.p).norm(), 1e-6f) << simd::to_string(isa) << " sample " << i;
-                EXPECT_LT((q[i].n - one.n).norm(), 2e-6f) << simd::to_string(isa) << " sample " << i;
-                EXPECT_NEAR(q[i].distance, one.distance, 1e-6f * one.distance);
-                if (std::abs(one.n.dot(one.wi)) > 1e-3f) EXPECT_TRUE((s[i].weight == expected.weight).all()) << "sample " << i;
-            }
+            expect_batch_is_one_at_a_time(emitter, ref, u, simd::to_string(isa), {1e-6f, 1e-6f, 2e-6f, 1e-6f});
         }
-    }
 }
 
 // The emitter checks' pyramid (four faces of areas differing by ~3) and a
@@ -89,24 +104,6 @@ MeshOptions tilted() {
     MeshOptions options;
     options.to_world = Transform::rotate(Vector3f(1, 2, 3), 37.0f) * Transform::scale(Vector3f::Constant(0.5f));
     return options;
-}
-
-// n queries from ref, in a batch (at the instruction set in force) and one
-// at a time: every field bit for bit.
-void expect_batch_is_one_at_a_time(const Emitter& emitter, const Point3f& ref, const std::vector<Point2f>& u,
-                                   const std::string& what) {
-    const size_t n = u.size();
-    std::vector<EmitterQuery> q(n, EmitterQuery(ref));
-    std::vector<EmitterSample> s(n);
-    emitter.sample_n(n, q.data(), u.data(), s.data());
-    for (size_t i = 0; i < n; ++i) {
-        EmitterQuery one(ref);
-        const EmitterSample expected = emitter.sample(one, u[i]);
-        ASSERT_EQ(s[i].pdf, expected.pdf) << what << " sample " << i;
-        ASSERT_TRUE((s[i].weight == expected.weight).all()) << what << " sample " << i;
-        ASSERT_TRUE(q[i].wi == one.wi && q[i].p == one.p && q[i].n == one.n) << what << " sample " << i;
-        ASSERT_EQ(q[i].distance, one.distance) << what << " sample " << i;
-    }
 }
 
 std::vector<Point2f> variates(size_t n) {

@@ -41,6 +41,21 @@ MicrofacetParams RoughBSDF::microfacet_params() const {
 
 bool RoughBSDF::batches(const std::type_info& own_class) const { return typeid(*this) == own_class; }
 
+SampleInputs RoughBSDF::direction_inputs(const Vector3f& wi, const VariateColumns& u) {
+    SampleInputs in;
+    in.wi = wi;
+    in.u_lobe = u.u_lobe;
+    in.u_x = u.x;
+    in.u_y = u.y;
+    return in;
+}
+
+SampleArrays RoughBSDF::direction_outputs(const SampledDirections& out) {
+    SampleArrays columns{};
+    columns.wo_x = out.x, columns.wo_y = out.y, columns.wo_z = out.z, columns.sampled = out.sampled;
+    return columns;
+}
+
 std::string RoughBSDF::parameters() const {
     const std::string alpha = dist_.isotropic() ? fmt::format("alpha={}", dist_.alpha_u())
                                                 : fmt::format("alpha_u={}, alpha_v={}", dist_.alpha_u(), dist_.alpha_v());

@@ -35,6 +35,10 @@ protected:
     // (not a variant overriding the one-sample hooks, the zoo's defects,
     // whose own code must be what is tested).
     bool batches(const std::type_info& own_class) const;
+    // A sample kernel's inputs and outputs for sample_directions_n: the one
+    // wi, the variates and the directions as columns, no weights.
+    static SampleInputs direction_inputs(const Vector3f& wi, const VariateColumns& u);
+    static SampleArrays direction_outputs(const SampledDirections& out);
 
     // The arrays a sample kernel writes for n queries.
     // Kept per thread and grown, never shrunk: built per call (value-initialised

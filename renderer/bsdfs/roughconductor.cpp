@@ -87,13 +87,7 @@ void RoughConductor::sample_n(size_t n, BSDFQuery* recs, const float* u_lobe, co
 
 void RoughConductor::sample_directions_n(const Vector3f& wi, size_t n, const VariateColumns& u, const SampledDirections& out) const {
     if (!batches(typeid(RoughConductor))) return BSDF::sample_directions_n(wi, n, u, out);
-    SampleInputs in;
-    in.wi = wi;
-    in.u_x = u.x;
-    in.u_y = u.y;
-    SampleArrays columns{};
-    columns.wo_x = out.x, columns.wo_y = out.y, columns.wo_z = out.z, columns.sampled = out.sampled;
-    WB_SIMD_CALL(rough_conductor_sample_n, n, in, microfacet_params(), columns);
+    WB_SIMD_CALL(rough_conductor_sample_n, n, direction_inputs(wi, u), microfacet_params(), direction_outputs(out));
     std::fill(out.lobe, out.lobe + n, Lobe::GlossyReflection);
 }
 

@@ -220,15 +220,9 @@ void RoughDielectric::sample_directions_n(const Vector3f& wi, size_t n, const Va
     if (!normals) return BSDF::sample_directions_n(wi, n, u, out);
     thread_local std::vector<uint8_t> reflected;
     reflected.resize(n);
-    SampleInputs in;
-    in.wi = wi;
-    in.u_lobe = u.u_lobe;
-    in.u_x = u.x;
-    in.u_y = u.y;
-    SampleArrays columns{};
-    columns.wo_x = out.x, columns.wo_y = out.y, columns.wo_z = out.z, columns.sampled = out.sampled;
+    SampleArrays columns = direction_outputs(out);
     columns.reflected = reflected.data();
-    WB_SIMD_CALL(rough_dielectric_sample_n, n, in, microfacet_params(), *normals, eta_, columns);
+    WB_SIMD_CALL(rough_dielectric_sample_n, n, direction_inputs(wi, u), microfacet_params(), *normals, eta_, columns);
     for (size_t i = 0; i < n; ++i) out.lobe[i] = reflected[i] ? Lobe::GlossyReflection : Lobe::GlossyTransmission;
 }
 

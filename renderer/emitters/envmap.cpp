@@ -116,6 +116,11 @@ float EnvmapEmitter::density_at(const Point2f& uv, float sin_theta) const {
     return solid_angle_density(density, sin_theta);
 }
 
+// The density and radiance are those of the direction returned, as a ray
+// along it finds them (pdf(), eval()): the round trip through the
+// direction can move a point on a cell's edge into its neighbour, and the
+// integrators' MIS weight sees only the direction. The direction's uv is
+// found once for both (envmap_formula::sampled_direction).
 EmitterSample EnvmapEmitter::finish_sample(EmitterQuery& q, const Color3f& radiance, float pdf) const {
     q.distance = Infinity;
     if (!(distribution_.total() > 0) || !(pdf > 0)) return {};

@@ -95,8 +95,8 @@ private:
     float density_at(const Point2f& uv, float sin_theta) const;
     // The distribution's point of a point of the image.
     Point2f square_point(const Point2f& uv) const;
-    // The sample at the direction q.wi that lands at uv (sin theta and the
-    // lookup's radiance and the density there).
+    // The sample along q.wi from the lookup's radiance and the density where
+    // that direction lands on the image.
     EmitterSample finish_sample(EmitterQuery& q, const Color3f& radiance, float pdf) const;
 
     EnvmapTexels texels_;

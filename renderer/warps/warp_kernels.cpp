@@ -64,6 +64,7 @@ void piecewise_constant_2d_n(size_t n, const warp::PiecewiseLookup* in, float in
 void piecewise_constant_pdf_n(size_t n, const Point2f* p, const float* weights, int width, int height, float density_scale,
                               float* out) {
     using Ints = xsimd::batch<int32_t, Arch>;
+    if (n == 0) return;
     const StridedLanes<float> p_x = strided(&p->x(), sizeof(Point2f)), p_y = strided(&p->y(), sizeof(Point2f));
     const auto weight = [&](const Floats& column, const Floats& row) {
         return gather_at(weights, Ints(xsimd::batch_cast<int32_t>(row) * Ints(width) + xsimd::batch_cast<int32_t>(column)));

@@ -38,18 +38,19 @@ std::optional<ConvexMeshSight> ConvexMeshSight::of(const TriangleMesh& mesh) {
     ConvexMeshSight sight;
     sight.diagonal_ = mesh.bbox().extents().norm();
     const float tolerance = 1e-6f * sight.diagonal_;
+    std::vector<Plane> planes;  // one per triangle
     for (size_t i = 0; i < m.triangles.size(); ++i) {
         const Plane plane{mesh.face_normals()[i], m.positions[m.triangles[i][0]]};
         for (const Point3f& v : m.positions)
             if (plane.height(v) > tolerance) return std::nullopt;
-        sight.planes_.push_back(plane);
+        planes.push_back(plane);
         const bool new_face = std::none_of(sight.faces_.begin(), sight.faces_.end(),
                                            [&](const Plane& f) { return f.n.dot(plane.n) >= 1.0f - Coplanar; });
         if (new_face) sight.faces_.push_back(plane);
     }
-    for (size_t i = 0; i < sight.planes_.size(); ++i)
-        for (size_t j = i + 1; j < sight.planes_.size(); ++j) {
-            const float c = sight.planes_[i].n.dot(sight.planes_[j].n);
+    for (size_t i = 0; i < planes.size(); ++i)
+        for (size_t j = i + 1; j < planes.size(); ++j) {
+            const float c = planes[i].n.dot(planes[j].n);
             if (c < 1.0f - Coplanar) sight.largest_cosine_ = std::max(sight.largest_cosine_, c);
         }
     sight.closed_ = true;

@@ -56,7 +56,6 @@ private:
     };
     bool near_crease(const Point3f& p, float band) const;
 
-    std::vector<Plane> planes_;   // one per triangle
     std::vector<Plane> faces_;    // one per plane (coplanar triangles: the first one's)
     std::vector<Line> borders_;   // edges of one triangle only (an open mesh's rim)
     float diagonal_ = 0.0f;

@@ -85,7 +85,7 @@ int PiecewiseConstant2D::column_of(float x) const { return int(formula::piecewis
 int PiecewiseConstant2D::row_of(float y) const { return int(formula::piecewise_constant_cell(y, height_)); }
 
 float PiecewiseConstant2D::keep_in_cell(float x, int index, int count) const {
-    const auto cell = [&](float v) { return std::clamp(int(v * float(count)), 0, count - 1); };
+    const auto cell = [&](float v) { return int(formula::piecewise_constant_cell(v, count)); };
     while (cell(x) > index) x = std::nextafter(x, 0.0f);
     while (cell(x) < index) x = std::nextafter(x, 1.0f);
     return x;

@@ -67,7 +67,7 @@ size_t batch_size(uint64_t seed, uint64_t chunk, uint64_t call) {
 // Counts a batch whose samples are all absorbed or countable (a finite point
 // in a cell, a finite weight >= 0), and returns true; else counts nothing
 // and returns false (the caller then finds the first failure). The test
-// runs as one branch-free pass over the columns.
+// is one pass over the columns before anything is counted.
 bool count_batch(const SampleColumns& batch, size_t n, const int* cells, ChunkHistogram& h) {
     const double* x = batch.x.data();
     const double* y = batch.y.data();

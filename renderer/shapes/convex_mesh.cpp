@@ -1,5 +1,8 @@
 #include "renderer/shapes/convex_mesh.h"
 
+#include "renderer/core/one_lane.h"
+#include "renderer/shapes/convex_sight_kernels.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,47 +39,33 @@ std::optional<ConvexMeshSight> ConvexMeshSight::of(const TriangleMesh& mesh) {
     if (mesh.has_vertex_normals() || mesh.triangle_count() > MaxTriangles) return std::nullopt;
     const MeshData& m = mesh.data();
     ConvexMeshSight sight;
-    sight.diagonal_ = mesh.bbox().extents().norm();
-    const float tolerance = 1e-6f * sight.diagonal_;
-    std::vector<Plane> planes;  // one per triangle
+    convex_sight::Hull& hull = sight.hull_;
+    hull.diagonal = mesh.bbox().extents().norm();
+    const float tolerance = 1e-6f * hull.diagonal;
+    std::vector<convex_sight::Plane> planes;  // one per triangle
     for (size_t i = 0; i < m.triangles.size(); ++i) {
-        const Plane plane{mesh.face_normals()[i], m.positions[m.triangles[i][0]]};
+        const convex_sight::Plane plane{simd::one_lane(mesh.face_normals()[i]), simd::one_lane(m.positions[m.triangles[i][0]])};
         for (const Point3f& v : m.positions)
-            if (plane.height(v) > tolerance) return std::nullopt;
+            if (convex_sight::height(plane, simd::one_lane(v)) > tolerance) return std::nullopt;
         planes.push_back(plane);
-        const bool new_face = std::none_of(sight.faces_.begin(), sight.faces_.end(),
-                                           [&](const Plane& f) { return f.n.dot(plane.n) >= 1.0f - Coplanar; });
-        if (new_face) sight.faces_.push_back(plane);
+        const bool new_face = std::none_of(hull.faces.begin(), hull.faces.end(), [&](const convex_sight::Plane& f) {
+            return simd::dot(f.n, plane.n) >= 1.0f - Coplanar;
+        });
+        if (new_face) hull.faces.push_back(plane);
     }
     for (size_t i = 0; i < planes.size(); ++i)
         for (size_t j = i + 1; j < planes.size(); ++j) {
-            const float c = planes[i].n.dot(planes[j].n);
+            const float c = simd::dot(planes[i].n, planes[j].n);
             if (c < 1.0f - Coplanar) sight.largest_cosine_ = std::max(sight.largest_cosine_, c);
         }
-    sight.closed_ = true;
+    hull.closed = true;
     for (const auto& [key, triangles] : triangles_of_edges(m)) {
-        sight.closed_ = sight.closed_ && triangles.size() == 2;
+        hull.closed = hull.closed && triangles.size() == 2;
         if (triangles.size() != 1) continue;
         const Point3f a(key[0], key[1], key[2]), b(key[3], key[4], key[5]);
-        sight.borders_.push_back({a, (b - a).normalized()});
+        hull.borders.push_back({simd::one_lane(a), simd::one_lane((b - a).normalized())});
     }
     return sight;
-}
-
-// A crease between p's face F and a face G: p in H at distance delta from
-// it has height h_G(p) = -delta sin(angle between the planes) >= -delta, so
-// every p within `band` of one has h_G(p) >= -band (and so do a few more,
-// near a vertex or a flat crease: they get the ray too). F itself (p's
-// height ~1e-7 on it) is the one face such a p should have; the triangles
-// of one face share its plane (a cube face's diagonal is no crease: either
-// normal is the sample's). A border edge (an open mesh's) by its distance.
-bool ConvexMeshSight::near_crease(const Point3f& p, float band) const {
-    int faces_near = 0;
-    for (const Plane& g : faces_) faces_near += g.height(p) >= -band;
-    if (faces_near != 1) return true;
-    for (const Line& l : borders_)
-        if (l.squared_distance(p) <= band * band) return true;
-    return false;
 }
 
 // Every triangle's plane supports the hull H of the vertices (H lies on
@@ -102,13 +91,15 @@ bool ConvexMeshSight::near_crease(const Point3f& p, float band) const {
 // ~1e-4 of a cube's; tests/renderer/shapes/test_convex_mesh.cpp casts the
 // rays anyway, 0 of 10^6 differ).
 ConvexMeshSight::Sight ConvexMeshSight::sight(const Point3f& ref, const Point3f& p, const Normal3f& n) const {
-    const Vector3f to_ref = ref - p;
-    const float distance = to_ref.norm(), facing = n.dot(to_ref);
-    if (!(std::abs(facing) > 1e-3f * distance) || near_crease(p, 1e-5f * (diagonal_ + distance))) return Sight::Unknown;
-    if (facing > 0.0f) return Sight::FirstSurface;
-    const bool outside = std::any_of(faces_.begin(), faces_.end(), [&](const Plane& g) { return !(g.height(ref) < 0.0f); });
-    if (!outside) return Sight::FirstSurface;
-    return closed_ && facing < 0.0f ? Sight::BehindOtherFace : Sight::Unknown;
+    const auto from = simd::one_lane(ref);
+    const auto v = convex_sight::sight(hull_, from, convex_sight::outside(hull_, from), simd::one_lane(p), simd::one_lane(n));
+    return v.first_surface ? Sight::FirstSurface : v.behind_other_face ? Sight::BehindOtherFace : Sight::Unknown;
+}
+
+void ConvexMeshSight::sights_n(size_t n, const Point3f& ref, const Point3f* p, const Normal3f* normal, size_t stride,
+                               Sight* out) const {
+    const bool ref_outside = convex_sight::outside(hull_, simd::one_lane(ref));
+    WB_SIMD_CALL(convex_sights_n, n, hull_, ref, ref_outside, p, normal, stride, out);
 }
 
 }  // namespace wb

@@ -5,6 +5,7 @@
 // (validation/checks/emitter_checks.cpp); the renderer does not.
 #pragma once
 
+#include "renderer/shapes/convex_sight_formulas.h"
 #include "renderer/shapes/mesh.h"
 
 #include <optional>
@@ -22,11 +23,7 @@ public:
     static constexpr size_t MaxTriangles = 64;
     static std::optional<ConvexMeshSight> of(const TriangleMesh& mesh);
 
-    enum class Sight {
-        FirstSurface,     // no point of the mesh on the ray from ref before p
-        BehindOtherFace,  // a triangle facing ref crosses the ray before p
-        Unknown,          // nothing proved: cast the ray
-    };
+    using Sight = convex_sight::Sight;
     // The sight of point p, on a triangle of the mesh with unit normal n,
     // from ref (convex_mesh.cpp has the proof). Unknown near a crease (an
     // edge between faces that are not coplanar, or a border), within
@@ -34,32 +31,21 @@ public:
     // two faces by rounding (a sample exactly on a cube's corner was found
     // on the face beside it), and seen within 1e-3 of edge-on (cosine).
     Sight sight(const Point3f& ref, const Point3f& p, const Normal3f& n) const;
+    // sight() of n points from one ref, in SIMD batches: point i and its
+    // normal at byte i * stride of p and of normal (fields of an array of
+    // structures).
+    void sights_n(size_t n, const Point3f& ref, const Point3f* p, const Normal3f* normal, size_t stride, Sight* out) const;
 
     // Every edge (by its end points' positions) is shared by exactly two
     // triangles: the mesh is the whole boundary of its convex hull.
-    bool closed() const { return closed_; }
+    bool closed() const { return hull_.closed; }
     // The largest cosine between the normals of two triangles that are not
     // coplanar (normals within 1e-5 in cosine count as one face); -1 for a
     // single face.
     float largest_cosine_between_faces() const { return largest_cosine_; }
 
 private:
-    struct Plane {
-        Normal3f n;
-        Point3f a;  // a vertex of the triangle
-        float height(const Point3f& x) const { return n.dot(x - a); }
-    };
-    struct Line {
-        Point3f a;
-        Vector3f unit;  // along the edge
-        float squared_distance(const Point3f& x) const { return (x - a).cross(unit).squaredNorm(); }
-    };
-    bool near_crease(const Point3f& p, float band) const;
-
-    std::vector<Plane> faces_;    // one per plane (coplanar triangles: the first one's)
-    std::vector<Line> borders_;   // edges of one triangle only (an open mesh's rim)
-    float diagonal_ = 0.0f;
-    bool closed_ = false;
+    convex_sight::Hull hull_;
     float largest_cosine_ = -1.0f;
 };
 

@@ -101,8 +101,8 @@ constexpr float HiddenSlack = 1e-4f, SameFacing = 0.999f;
 // face facing ref before the sample: at t below the slack, or within it on
 // a face whose normal differs from the sample's by more than SameFacing
 // allows when every two faces do (the cube's: cosine 0): hidden.
-std::optional<bool> convex_sight_verdict(const ConvexMeshSight& convex, const EmitterQuery& q) {
-    switch (convex.sight(q.ref, q.p, q.n)) {
+std::optional<bool> convex_sight_verdict(const ConvexMeshSight& convex, ConvexMeshSight::Sight sight) {
+    switch (sight) {
     case ConvexMeshSight::Sight::FirstSurface: return false;
     case ConvexMeshSight::Sight::BehindOtherFace:
         if (convex.largest_cosine_between_faces() < SameFacing) return true;
@@ -112,11 +112,14 @@ std::optional<bool> convex_sight_verdict(const ConvexMeshSight& convex, const Em
     return std::nullopt;
 }
 
-// hidden() without a ray where the setup proves it (null: cast the ray).
-std::optional<bool> hidden_without_ray(const EmitterSetup& setup, const EmitterQuery& q) {
+// hidden() without a ray where the setup proves it (null: cast the ray);
+// `sight` is the convex sight of q's point when the setup has one.
+std::optional<bool> hidden_without_ray(const EmitterSetup& setup, const EmitterQuery& q,
+                                       std::optional<ConvexMeshSight::Sight> sight = std::nullopt) {
     if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
     if (setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref)) return false;
-    if (setup.convex_sight) return convex_sight_verdict(*setup.convex_sight, q);
+    if (setup.convex_sight)
+        return convex_sight_verdict(*setup.convex_sight, sight ? *sight : setup.convex_sight->sight(q.ref, q.p, q.n));
     return std::nullopt;
 }
 
@@ -135,18 +138,26 @@ bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
     return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
 }
 
-// hidden() of the samples with a density, the rays geometry does not
-// decide cast together (Accel::intersect_n); the others are left 0.
-void hidden_n(const EmitterSetup& setup, size_t n, const EmitterQuery* q, const EmitterSample* s, uint8_t* out) {
+// hidden() of the samples with a density, every query's ref being `ref`:
+// a convex mesh's sights in one SIMD pass, the rays they do not decide cast
+// together (Accel::intersect_n); the others are left 0.
+void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const EmitterQuery* q, const EmitterSample* s,
+              uint8_t* out) {
     thread_local std::vector<size_t> cast;
     thread_local std::vector<Ray3f> rays;
     thread_local std::vector<Intersection> found;
+    thread_local std::vector<ConvexMeshSight::Sight> sights;
+    if (setup.convex_sight) {
+        sights.resize(n);
+        setup.convex_sight->sights_n(n, ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), sights.data());
+    }
     cast.clear();
     rays.clear();
     for (size_t i = 0; i < n; ++i) {
         out[i] = 0;
         if (!(s[i].pdf > 0)) continue;
-        if (const auto known = hidden_without_ray(setup, q[i])) {
+        const auto sight = setup.convex_sight ? std::optional(sights[i]) : std::nullopt;
+        if (const auto known = hidden_without_ray(setup, q[i], sight)) {
             out[i] = *known;
         } else {
             cast.push_back(i);
@@ -235,7 +246,7 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         draw_variates(sampler, n, nullptr, u.data());
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
-        hidden_n(*setup, n, q.data(), s.data(), hidden.data());
+        hidden_n(*setup, o, n, q.data(), s.data(), hidden.data());
         for (size_t i = 0; i < n; ++i) {
             if (s[i].pdf > 0 && !hidden[i]) out.set_point(i, q[i].wi.x(), q[i].wi.y(), q[i].wi.z());
             else out.set_absorbed(i);
@@ -244,11 +255,14 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
 }
 
 // Its pdf: a plugin's batched pdf_n for a light that answers any direction,
-// an environment's pdf_n, else what a ray from o finds, one direction at a time.
+// an environment's pdf_n, else what a ray from o finds, one direction at a
+// time.
 stats::PdfBatchFunction batched_pdf(const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
     const bool environment = !setup->direction_queries && setup->emitter->is_environment();
     if (!setup->batches && !environment)
-        return stats::batched([setup, o](const Vec3& d) { return emitter_solid_angle_pdf(*setup, o, d.cast<float>().normalized()); });
+        return [setup, o](size_t n, const Vec3* d, double* out) {
+            for (size_t i = 0; i < n; ++i) out[i] = emitter_solid_angle_pdf(*setup, o, d[i].cast<float>().normalized());
+        };
     return [setup, o, environment](size_t n, const Vec3* d, double* out) {
         std::vector<EmitterQuery> q(n);
         for (size_t i = 0; i < n; ++i) {

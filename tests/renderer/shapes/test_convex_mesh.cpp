@@ -1,6 +1,7 @@
 // ConvexMeshSight: what convexity proves about a sample's shadow ray, against
 // the ray itself.
 #include "renderer/core/sampler.h"
+#include "renderer/core/simd_isa.h"
 #include "renderer/emitters/area.h"
 #include "renderer/shapes/accel.h"
 #include "renderer/shapes/convex_mesh.h"
@@ -153,6 +154,46 @@ TEST(ConvexMesh, PyramidSightIsWhatTheShadowRayFinds) {
     EXPECT_EQ(beside.behind, 0);
     EXPECT_GT(beside.unknown, 1000);
     EXPECT_GT(beside.first_surface, 10000);
+}
+
+// sights_n() in SIMD batches gives sight() lane for lane on every
+// instruction set: the cube's and the pyramid's samples from outside, inside
+// and beside, a corner and a point a hair from an edge (Unknown), in batches
+// whose last group is short, read from an array of queries.
+TEST(ConvexMesh, BatchedSightsAreTheOneAtATimeSightsOnEveryInstructionSet) {
+    const auto cube = tilted_cube();
+    const auto open = pyramid();
+    const Point3f centre(0.1f, -0.2f, 0.3f);
+    struct Case {
+        const TriangleMesh* shape;
+        Point3f ref;
+    };
+    const std::vector<Case> cases = {{cube.get(), centre + Vector3f(6, 12, 16)}, {cube.get(), centre + Vector3f(0.6f, 0.5f, 0.4f)},
+                                     {cube.get(), centre + Vector3f(0.1f, 0.2f, -0.15f)}, {open.get(), Point3f(0.2f, -0.3f, -0.8f)},
+                                     {open.get(), Point3f(-1.9f, -0.7f, 0.05f)}};
+    for (const Case& c : cases) {
+        const auto convex = ConvexMeshSight::of(*c.shape);
+        ASSERT_TRUE(convex);
+        const AreaEmitter emitter(*c.shape, Color3f(1, 1, 1));
+        Sampler sampler(1, 9);
+        sampler.start_stream(0);
+        std::vector<EmitterQuery> q(1003, EmitterQuery(c.ref));
+        for (EmitterQuery& e : q) emitter.sample(e, sampler.next_2d());
+        q[7].p = c.shape->data().positions[0];  // a corner
+        q[8].p = 0.5f * (c.shape->data().positions[0] + c.shape->data().positions[1]) + Vector3f::Constant(1e-7f);
+        std::vector<Sight> expected;
+        for (const EmitterQuery& e : q) expected.push_back(convex->sight(c.ref, e.p, e.n));
+        EXPECT_EQ(expected[7], Sight::Unknown);
+        for (const simd::Isa isa : simd::available_isas()) {
+            const simd::ScopedIsa forced(isa);
+            for (const size_t n : {size_t(0), size_t(1), size_t(17), q.size()}) {
+                std::vector<Sight> batch(n, Sight::Unknown);
+                convex->sights_n(n, c.ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), batch.data());
+                for (size_t i = 0; i < n; ++i)
+                    ASSERT_EQ(batch[i], expected[i]) << simd::to_string(isa) << " sample " << i << " of " << n;
+            }
+        }
+    }
 }
 
 }  // namespace

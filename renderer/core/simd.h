@@ -19,6 +19,8 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <type_traits>
 #include <utility>
 
@@ -88,6 +90,25 @@ xsimd::batch<T, A> expm1(const xsimd::batch<T, A>& x) {
     return detail::with_finite_argument(x, [](const xsimd::batch<T, A>& v) { return xsimd::expm1(v); });
 }
 
+// std::nextafter. For a batch: xsimd 8.1's steps the bits up toward larger
+// y and down otherwise, the wrong way for negative numbers, and to NaN from
+// +0 downward; here the bits step away from zero or toward it by the sign
+// of x, from zero to the smallest denormal of y's side, and x == y or a NaN
+// give what std::nextafter gives (y, NaN).
+inline float nextafter(float x, float y) { return std::nextafter(x, y); }
+template <class A>
+xsimd::batch<float, A> nextafter(const xsimd::batch<float, A>& x, const xsimd::batch<float, A>& y) {
+    using B = xsimd::batch<float, A>;
+    using Bits = xsimd::batch<int32_t, A>;
+    const Bits bits = xsimd::bitwise_cast<Bits>(x);
+    const B away = xsimd::bitwise_cast<B>(bits + Bits(1)), toward_zero = xsimd::bitwise_cast<B>(bits - Bits(1));
+    const auto up = y > x;
+    const B stepped = xsimd::select(x > B(0.0f), xsimd::select(up, away, toward_zero), xsimd::select(up, toward_zero, away));
+    const B denormal(std::numeric_limits<float>::denorm_min());
+    const B from_zero = xsimd::select(x == B(0.0f), xsimd::select(up, denormal, -denormal), stepped);
+    return xsimd::select(x != x || y != y, x + y, xsimd::select(x == y, y, from_zero));
+}
+
 // std::min / std::max exactly (NaN and signed-zero behaviour included):
 // min(a, b) = b < a ? b : a, max(a, b) = a < b ? b : a.
 template <class F>
@@ -100,7 +121,9 @@ F max(const F& a, const F& b) {
 }
 template <class F>
 F clamp(const F& x, const F& lo, const F& hi) {
-    return min(max(x, lo), hi);  // std::clamp for lo <= hi and non-NaN x
+    // Qualified: unqualified, argument-dependent lookup picks xsimd::min and
+    // max for a batch (more specialised), whose max(NaN, lo) is lo.
+    return simd::min(simd::max(x, lo), hi);  // std::clamp for lo <= hi and non-NaN x
 }
 // The scalar type of a lane type (float for batch<float, A>).
 template <class F>
@@ -187,7 +210,7 @@ Vec3<F> normalized(const Vec3<F>& v) {
 // sqrt that treats tiny negative round-off as zero (math.h's safe_sqrt).
 template <class F>
 F safe_sqrt(const F& x) {
-    return sqrt(max(x, F(0)));
+    return simd::sqrt(simd::max(x, F(0)));  // qualified: see clamp
 }
 
 // ---- float lanes through a formula in double ---------------------------------

@@ -124,6 +124,10 @@ xsimd::batch<T, Arch> gather_at(const T* base, const xsimd::batch<xsimd::as_inte
         return _mm256_i32gather_ps(base, index, sizeof(float));
     else if constexpr (avx2 && std::is_same_v<T, double>)
         return _mm256_i64gather_pd(base, index, sizeof(double));
+    else if constexpr (avx512 && std::is_same_v<T, int32_t>)
+        return _mm512_i32gather_epi32(index, base, sizeof(int32_t));
+    else if constexpr (avx2 && std::is_same_v<T, int32_t>)
+        return _mm256_i32gather_epi32(base, index, sizeof(int32_t));
     else
         return xsimd::batch<T, Arch>::gather(base, index);
 }

@@ -1,7 +1,7 @@
 #include "renderer/warps/piecewise_constant_2d.h"
 
 #include "renderer/core/one_lane.h"
-#include "renderer/warps/warp_formulas.h"
+#include "renderer/warps/piecewise_constant_formulas.h"
 #include "renderer/warps/warp_kernels.h"
 
 #include <fmt/format.h>
@@ -28,21 +28,18 @@ void build_cdf(const float* w, size_t stride, int count, float* cdf) {
     cdf[count] = 1.0f;
 }
 
+// One lane of the formulas' table reads: base[row * row_length + i].
+float read_entry(const float* base, float row, int row_length, float i) {
+    return base[size_t(row) * size_t(row_length) + size_t(i)];
+}
+float read_entry(const int* base, float row, int row_length, float i) {
+    return float(base[size_t(row) * size_t(row_length) + size_t(i)]);
+}
+
 }  // namespace
 
 int find_interval(const float* cdf, int count, float u) {
-    // The last entry e with !(u < e), as std::upper_bound's position minus
-    // one, halving without branches: upper_bound's unpredictable jumps were
-    // a fifth of an environment map's chi2 test. The entries before `first`
-    // all satisfy it (cdf[0] = 0 <= u, else i = 0 is clamped anyway).
-    const float* first = cdf;
-    for (size_t length = size_t(count) + 1; length > 1;) {
-        const size_t half = length / 2;
-        first = !(u < first[half]) ? first + half : first;
-        length -= half;
-    }
-    const int i = int(first - cdf) - (u < cdf[0] ? 1 : 0);
-    return std::clamp(i, 0, count - 1);
+    return int(formula::find_interval(u, count, [&](float i) { return read_entry(cdf, 0, 0, i); }));
 }
 
 void build_guide(const float* cdf, int count, int* guide) {
@@ -50,11 +47,8 @@ void build_guide(const float* cdf, int count, int* guide) {
 }
 
 int find_guided(const float* cdf, int count, const int* guide, float u) {
-    if (!(u >= 0.0f && u < 1.0f)) return find_interval(cdf, count, u);
-    int i = guide[std::min(int(u * float(count)), count - 1)];
-    while (i > 0 && u < cdf[i]) --i;
-    while (i + 1 < count && !(u < cdf[i + 1])) ++i;
-    return i;
+    return int(formula::find_guided(u, count, [&](float i) { return read_entry(cdf, 0, 0, i); },
+                                    [&](float b) { return read_entry(guide, 0, 0, b); }));
 }
 
 PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, int height)
@@ -84,60 +78,27 @@ PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, 
 int PiecewiseConstant2D::column_of(float x) const { return int(formula::piecewise_constant_cell(x, width_)); }
 int PiecewiseConstant2D::row_of(float y) const { return int(formula::piecewise_constant_cell(y, height_)); }
 
-float PiecewiseConstant2D::keep_in_cell(float x, int index, int count) const {
-    const auto cell = [&](float v) { return int(formula::piecewise_constant_cell(v, count)); };
-    while (cell(x) > index) x = std::nextafter(x, 0.0f);
-    while (cell(x) < index) x = std::nextafter(x, 1.0f);
-    return x;
-}
-
-PiecewiseLookup PiecewiseConstant2D::lookup(const Point2f& u) const {
-    PiecewiseLookup l;
-    l.u = u;
-    l.row = find_guided(marginal_.data(), height_, marginal_guide_.data(), u.y());
-    l.row_lo = marginal_[size_t(l.row)];
-    l.row_hi = marginal_[size_t(l.row) + 1];
-    const float* cdf = row_cdf(l.row);
-    l.column = find_guided(cdf, width_, conditional_guide_.data() + size_t(l.row) * size_t(width_), u.x());
-    l.column_lo = cdf[l.column];
-    l.column_hi = cdf[l.column + 1];
-    l.weight = weight(l.column, l.row);
-    return l;
-}
-
-Point2f PiecewiseConstant2D::kept_in_cell(const Point2f& p, const PiecewiseLookup& l) const {
-    return {keep_in_cell(p.x(), l.column, width_), keep_in_cell(p.y(), l.row, height_)};
+PiecewiseTables PiecewiseConstant2D::tables() const {
+    return {marginal_.data(), marginal_guide_.data(), conditional_.data(), conditional_guide_.data(), weights_.data(),
+            width_, height_, density_scale_};
 }
 
 void PiecewiseConstant2D::sample_n(size_t n, const Point2f* u, Point2f* out, float* pdf) const {
-    // The table searches, one sample at a time (a binary search per lane
-    // has no SIMD form worth its shuffles); then the arithmetic in batches.
-    if (n == 1) {
-        float density_of_one;
-        out[0] = sample(u[0], pdf ? pdf : &density_of_one);
+    if (n == 1) {  // the renderer's one sample: no batch to fill
+        out[0] = sample(u[0], pdf);
         return;
     }
-    thread_local std::vector<PiecewiseLookup> lookups;
     thread_local std::vector<float> density;
-    lookups.resize(n);
-    density.resize(n);
-    for (size_t i = 0; i < n; ++i) lookups[i] = lookup(u[i]);
-    float* pdf_out = pdf ? pdf : density.data();
-    WB_SIMD_CALL(piecewise_constant_2d_n, n, lookups.data(), 1.0f / float(width_), 1.0f / float(height_), density_scale_,
-                 out, pdf_out);
-    for (size_t i = 0; i < n; ++i) {
-        out[i] = kept_in_cell(out[i], lookups[i]);
-        if (!(total_ > 0)) pdf_out[i] = 0;
-    }
+    density.resize(pdf ? 0 : n);
+    WB_SIMD_CALL(piecewise_constant_2d_n, n, tables(), u, out, pdf ? pdf : density.data());
 }
 
-// The renderer's one sample: the one-lane formulas.
+// The renderer's one sample: the formulas at one lane.
 Point2f PiecewiseConstant2D::sample(const Point2f& u, float* pdf) const {
-    const PiecewiseLookup l = lookup(u);
-    const Point2f p{formula::piecewise_constant_point(l.u.x(), l.column_lo, l.column_hi, float(l.column), 1.0f / float(width_)),
-                    formula::piecewise_constant_point(l.u.y(), l.row_lo, l.row_hi, float(l.row), 1.0f / float(height_))};
-    if (pdf) *pdf = total_ > 0 ? formula::piecewise_constant_density(l.weight, density_scale_) : 0.0f;
-    return kept_in_cell(p, l);
+    const auto read = [](const auto* base, float row, int row_length, float i) { return read_entry(base, row, row_length, i); };
+    const auto s = formula::piecewise_constant_sample(simd::one_lane(u), tables(), read);
+    if (pdf) *pdf = s.pdf;
+    return {s.p.x, s.p.y};
 }
 
 float PiecewiseConstant2D::pdf(const Point2f& p) const {

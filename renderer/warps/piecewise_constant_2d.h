@@ -13,7 +13,7 @@
 
 namespace wb::warp {
 
-struct PiecewiseLookup;
+struct PiecewiseTables;
 
 class PiecewiseConstant2D {
 public:
@@ -33,8 +33,8 @@ public:
     // The point for the variate u in [0, 1)^2, inside the cell the variate
     // chose (never rounded onto a neighbour), and its density.
     Point2f sample(const Point2f& u, float* pdf = nullptr) const;
-    // The same for n variates, the per-sample formulas in SIMD batches
-    // (warp_formulas.h), the table searches one lane at a time.
+    // The same for n variates, in SIMD batches (piecewise_constant_formulas.h:
+    // the same bits).
     void sample_n(size_t n, const Point2f* u, Point2f* out, float* pdf) const;
     // Density at p with respect to area on [0, 1]^2: weight * width * height / total.
     float pdf(const Point2f& p) const;
@@ -58,17 +58,13 @@ private:
     std::vector<int> conditional_guide_;  // per row, width entries
 
     const float* row_cdf(int row) const { return conditional_.data() + size_t(row) * size_t(width_ + 1); }
-    // The table entries around u (the CDFs' intervals it falls in).
-    PiecewiseLookup lookup(const Point2f& u) const;
-    // The formulas' point p kept inside the cell l chose.
-    Point2f kept_in_cell(const Point2f& p, const PiecewiseLookup& l) const;
-    // A point inside cell `index` of `count` for the offset the CDF gives,
-    // nudged back into the cell if rounding put it on the next one.
-    float keep_in_cell(float x, int index, int count) const;
+    // What the formulas read (piecewise_constant_formulas.h).
+    PiecewiseTables tables() const;
 };
 
 // The interval of a CDF (count + 1 entries from 0 to 1) that u falls in: the
-// last entry <= u, so that empty intervals (zero weights) are never chosen.
+// last entry <= u, so that empty intervals (zero weights) are never chosen
+// (formula::find_interval at one lane).
 int find_interval(const float* cdf, int count, float u);
 
 // The guide table of a CDF (Chen and Asau 1974; Devroye 1986, sec. III.2.4):

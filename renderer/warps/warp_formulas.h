@@ -55,39 +55,4 @@ Vec2<F> square_to_uniform_triangle(const Vec2<F>& u) {
     return {F(1.0f) - su, u.y * su};
 }
 
-// Within interval `index` (of `count`, each 1 / count wide) of a piecewise-
-// constant density whose CDF rises from cdf_lo to cdf_hi across it, the
-// point where the CDF reaches u: the CDF is linear there, so
-// x = (index + (u - cdf_lo) / (cdf_hi - cdf_lo)) / count (pbrt-v3, eq. 13.5).
-template <class F>
-F piecewise_constant_point(const F& u, const F& cdf_lo, const F& cdf_hi, const F& index, float inv_count) {
-    const F t = (u - cdf_lo) / (cdf_hi - cdf_lo);
-    return (index + t) * F(inv_count);
-}
-
-// Its density on the unit square: the cell's weight over the mean weight,
-// weight * (width * height / total).
-template <class F>
-F piecewise_constant_density(const F& weight, float density_scale) {
-    return weight * F(density_scale);
-}
-
-// The cell of x in [0, 1] among `count` cells of width 1 / count, as an
-// integral lane value: floor(x count), the last cell's right edge (x = 1)
-// kept in it.
-template <class F>
-F piecewise_constant_cell(const F& x, int count) {
-    return simd::clamp(simd::floor(x * F(float(count))), F(0.0f), F(float(count - 1)));
-}
-
-// The density at p: its cell's (weight(column, row)) inside [0, 1]^2, 0
-// outside (and for NaN, whose cell is looked up at 0).
-template <class F, class Weight>
-F piecewise_constant_pdf(const Vec2<F>& p, int width, int height, float density_scale, Weight&& weight) {
-    const auto inside = p.x >= F(0.0f) && p.x <= F(1.0f) && p.y >= F(0.0f) && p.y <= F(1.0f);
-    const F x = simd::select(inside, p.x, F(0.0f)), y = simd::select(inside, p.y, F(0.0f));
-    const F w = weight(piecewise_constant_cell(x, width), piecewise_constant_cell(y, height));
-    return simd::select(inside, piecewise_constant_density(w, density_scale), F(0.0f));
-}
-
 }  // namespace wb::warp::formula

@@ -2,6 +2,7 @@
 #include "renderer/core/simd_target.h"
 #include "renderer/warps/beckmann_visible_formulas.h"
 #include "renderer/warps/microfacet_formulas.h"
+#include "renderer/warps/piecewise_constant_formulas.h"
 #include "renderer/warps/warp_formulas.h"
 #include "renderer/warps/warp_kernels.h"
 
@@ -44,20 +45,23 @@ void microfacet_visible_sample_n(size_t n, const Point2f* u, const Vector3f& wi,
     });
 }
 
-void piecewise_constant_2d_n(size_t n, const warp::PiecewiseLookup* in, float inv_width, float inv_height,
-                             float density_scale, Point2f* out, float* pdf) {
+void piecewise_constant_2d_n(size_t n, const warp::PiecewiseTables& tables, const Point2f* u, Point2f* out, float* pdf) {
+    using Ints = xsimd::batch<int32_t, Arch>;
+    if (n == 0) return;
+    const auto read = [](const auto* base, const Floats& row, int row_length, const Floats& i) {
+        const Ints at = xsimd::batch_cast<int32_t>(row) * Ints(row_length) + xsimd::batch_cast<int32_t>(i);
+        if constexpr (std::is_same_v<std::decay_t<decltype(*base)>, int>) return xsimd::batch_cast<float>(gather_at(base, at));
+        else return gather_at(base, at);
+    };
+    const StridedLanes<float> u_x = strided(&u->x(), sizeof(Point2f)), u_y = strided(&u->y(), sizeof(Point2f));
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        auto lane = [&](auto field) { return gather<float>(first, count, [&](size_t i) { return field(in[i]); }); };
-        const Floats v = warp::formula::piecewise_constant_point(
-            lane([](const auto& l) { return l.u.y(); }), lane([](const auto& l) { return l.row_lo; }),
-            lane([](const auto& l) { return l.row_hi; }), lane([](const auto& l) { return float(l.row); }), inv_height);
-        const Floats x = warp::formula::piecewise_constant_point(
-            lane([](const auto& l) { return l.u.x(); }), lane([](const auto& l) { return l.column_lo; }),
-            lane([](const auto& l) { return l.column_hi; }), lane([](const auto& l) { return float(l.column); }), inv_width);
-        const Floats p = warp::formula::piecewise_constant_density(lane([](const auto& l) { return l.weight; }), density_scale);
-        scatter(x, first, count, [&](size_t i, float value) { out[i].x() = value; });
-        scatter(v, first, count, [&](size_t i, float value) { out[i].y() = value; });
-        scatter(p, first, count, [&](size_t i, float value) { pdf[i] = value; });
+        const auto s = warp::formula::piecewise_constant_sample(Vec2<Floats>{u_x(first, count), u_y(first, count)}, tables, read);
+        scatter(s.p.x, first, count, [&](size_t i, float x) { out[i].x() = x; });
+        scatter(s.p.y, first, count, [&](size_t i, float y) { out[i].y() = y; });
+        if (count == Floats::size)
+            s.pdf.store_unaligned(pdf + first);
+        else
+            scatter(s.pdf, first, count, [&](size_t i, float d) { pdf[i] = d; });
     });
 }
 

@@ -13,21 +13,23 @@ WB_SIMD_DECLARE(void, microfacet_sample_n, (size_t n, const wb::Point2f* u, floa
 // beckmann_visible_formulas.h) of alpha for the direction wi.
 WB_SIMD_DECLARE(void, microfacet_visible_sample_n,
                 (size_t n, const wb::Point2f* u, const wb::Vector3f& wi, float alpha, bool beckmann, wb::Vector3f* out))
-// PiecewiseConstant2D::sample_n's arithmetic (warp_formulas.h), the table
-// entries already looked up: for each sample the variate, the CDF values
-// around it and the interval index, in rows then columns; writes the point
-// before the cell-keeping fix-up and the density of the cell's weight.
+// A PiecewiseConstant2D's tables, as its kernels read them.
 namespace wb::warp {
-struct PiecewiseLookup {
-    wb::Point2f u;
-    float row_lo, row_hi, column_lo, column_hi, weight;
-    int row, column;
+struct PiecewiseTables {
+    const float* marginal;          // height + 1 entries
+    const int* marginal_guide;      // height
+    const float* conditional;       // per row, width + 1
+    const int* conditional_guide;   // per row, width
+    const float* weights;           // row by row
+    int width, height;
+    float density_scale;
 };
 }  // namespace wb::warp
+// PiecewiseConstant2D::sample (piecewise_constant_formulas.h) of n variates:
+// the points and their densities.
 WB_SIMD_DECLARE(void, piecewise_constant_2d_n,
-                (size_t n, const wb::warp::PiecewiseLookup* in, float inv_width, float inv_height, float density_scale,
-                 wb::Point2f* out, float* pdf))
-// PiecewiseConstant2D::pdf (warp_formulas.h) at n points, of the
+                (size_t n, const wb::warp::PiecewiseTables& tables, const wb::Point2f* u, wb::Point2f* out, float* pdf))
+// PiecewiseConstant2D::pdf (piecewise_constant_formulas.h) at n points, of the
 // width x height weights (row by row) and the density scale.
 WB_SIMD_DECLARE(void, piecewise_constant_pdf_n,
                 (size_t n, const wb::Point2f* p, const float* weights, int width, int height, float density_scale, float* out))

@@ -45,23 +45,45 @@ TEST(PiecewiseConstant2D, SamplesNeverLandInAnEmptyCell) {
         }
 }
 
-TEST(PiecewiseConstant2D, BatchesEqualOneAtATimeAndInvertRoundTrips) {
+// sample_n's SIMD lanes give sample()'s bits on every instruction set:
+// random variates, every CDF step and the floats either side of it (where
+// the guided walk moves and the point may need keeping in its cell), the
+// square's corners, and variates outside [0, 1) (the binary search's
+// lanes) and NaN; and invert() undoes sample().
+TEST(PiecewiseConstant2D, BatchesAreOneAtATimeOnEveryInstructionSetAndInvertRoundTrips) {
     std::vector<float> w(7 * 5);
     for (size_t i = 0; i < w.size(); ++i) w[i] = float((i * 37) % 11);
     w[17] = 1e4f;
     const PiecewiseConstant2D d(w, 7, 5);
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Point2f> u = {{0, 0}, {OneMinusEpsilon, OneMinusEpsilon}, {0, OneMinusEpsilon}, {-0.25f, 0.5f},
+                              {0.5f, 1.0f}, {1.5f, -1e-7f}, {nan, 0.5f}, {0.5f, nan}};
+    std::vector<float> steps;
+    for (int k = 0; k <= 200; ++k) {
+        float pdf = 0;
+        const Point2f corner = d.sample({float(k % 20) / 20, float(k / 20) / 10}, &pdf);
+        for (float c : {d.invert(corner).x(), d.invert(corner).y()})
+            for (float e : {std::nextafter(c, 0.0f), c, std::nextafter(c, 1.0f)}) steps.push_back(e);
+    }
+    for (size_t k = 0; k + 1 < steps.size(); k += 2) u.push_back({steps[k], steps[k + 1]});
     PCG32 rng(3, 1);
-    std::vector<Point2f> u(1000), batch(u.size());
-    std::vector<float> pdf(u.size());
-    for (auto& v : u) v = {rng.next_float(), rng.next_float()};
-    d.sample_n(u.size(), u.data(), batch.data(), pdf.data());
-    for (size_t i = 0; i < u.size(); ++i) {
-        float one_pdf = 0;
-        const Point2f one = d.sample(u[i], &one_pdf);
-        EXPECT_NEAR(one.x(), batch[i].x(), 1e-6f);
-        EXPECT_NEAR(one.y(), batch[i].y(), 1e-6f);
-        EXPECT_EQ(one_pdf, pdf[i]);
-        const Point2f back = d.invert(one);
+    while (u.size() < 3001) u.push_back({rng.next_float(), rng.next_float()});
+    for (const simd::Isa isa : simd::available_isas()) {
+        const simd::ScopedIsa forced(isa);
+        std::vector<Point2f> batch(u.size());
+        std::vector<float> pdf(u.size());
+        d.sample_n(u.size(), u.data(), batch.data(), pdf.data());
+        for (size_t i = 0; i < u.size(); ++i) {
+            float one_pdf = 0;
+            const Point2f one = d.sample(u[i], &one_pdf);
+            const auto same = [](float a, float b) { return a == b || (a != a && b != b); };
+            ASSERT_TRUE(same(one.x(), batch[i].x()) && same(one.y(), batch[i].y()) && same(one_pdf, pdf[i]))
+                << simd::to_string(isa) << " u " << u[i].transpose() << ": one " << one.transpose() << " pdf " << one_pdf
+                << ", batch " << batch[i].transpose() << " pdf " << pdf[i];
+        }
+    }
+    for (size_t i = 8; i < u.size(); ++i) {
+        const Point2f back = d.invert(d.sample(u[i]));
         EXPECT_NEAR(back.x(), u[i].x(), 2e-4f) << i;
         EXPECT_NEAR(back.y(), u[i].y(), 2e-4f) << i;
     }
@@ -99,7 +121,7 @@ TEST(PiecewiseConstant2D, AllZeroReportsPdfZeroAndBadWeightsAreRefused) {
 
 // The guide table's walk finds find_interval's interval for every u: at
 // and around every CDF entry (one float either side), in empty intervals
-// (zero weights) and inside a spike's jump, and at random.
+// (zero weights) and inside a spike's jump, at random, and outside [0, 1).
 TEST(PiecewiseConstant2D, GuidedSearchIsTheBinarySearch) {
     const std::vector<std::vector<float>> cdfs = {
         {0.0f, 1.0f},
@@ -117,6 +139,7 @@ TEST(PiecewiseConstant2D, GuidedSearchIsTheBinarySearch) {
                 if (u >= 0.0f && u < 1.0f) us.push_back(u);
         for (int k = 0; k < count; ++k) us.push_back(float(k) / float(count));
         for (int k = 0; k < 10000; ++k) us.push_back(rng.next_float());
+        for (float u : {-0.5f, -0.0f, 1.0f, 1.5f, std::numeric_limits<float>::quiet_NaN()}) us.push_back(u);
         for (float u : us) ASSERT_EQ(find_guided(cdf.data(), count, guide.data(), u), find_interval(cdf.data(), count, u)) << u;
     }
 }

@@ -1,10 +1,14 @@
 // The SIMD kernels against the one-lane formulas they share (renderer/core/simd.h).
+#include "renderer/core/simd.h"
 #include "renderer/core/simd_isa.h"
 #include "renderer/warps/warps.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -67,6 +71,36 @@ TEST(Simd, VisibleNormalBatchesAreTheScalarFormulas) {
                                         },
                                         2e-6f);
         }
+}
+
+// The lane helpers a formula calls give, lane by lane, what the one-lane
+// overloads give (std::nextafter, std::clamp with NaN passed through,
+// safe_sqrt's NaN), at SSE2's width: every x86-64 CPU runs it, so the test
+// runs everywhere. Argument-dependent lookup once sent clamp's min and max
+// to xsimd's, whose max(NaN, 0) is 0: a NaN lane became cell 0 and its
+// keep-in-cell walk never ended.
+TEST(Simd, LaneHelpersAreTheOneLaneFunctions) {
+    using Lanes = xsimd::batch<float, xsimd::sse2>;
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const float tiny = std::numeric_limits<float>::denorm_min(), big = std::numeric_limits<float>::max();
+    const std::vector<float> values = {0.0f, -0.0f, tiny, -tiny, 0.5f, -0.5f, 1.0f, -1.0f, 3e9f, big, -big, inf, -inf, nan};
+    const auto bits = [](float f) {
+        uint32_t b;
+        std::memcpy(&b, &f, sizeof b);
+        return b;
+    };
+    const auto same = [&](float a, float b) { return bits(a) == bits(b) || (a != a && b != b); };
+    for (float x : values)
+        for (float y : values) {
+            const float lane = simd::nextafter(Lanes(x), Lanes(y)).get(0);
+            EXPECT_TRUE(same(lane, simd::nextafter(x, y))) << "nextafter(" << x << ", " << y << "): " << lane;
+        }
+    for (float x : values) {
+        const float clamped = simd::clamp(Lanes(x), Lanes(0.0f), Lanes(6.0f)).get(0);
+        EXPECT_TRUE(same(clamped, simd::clamp(x, 0.0f, 6.0f))) << "clamp(" << x << "): " << clamped;
+        const float root = simd::safe_sqrt(Lanes(x)).get(0);
+        EXPECT_TRUE(same(root, simd::safe_sqrt(x))) << "safe_sqrt(" << x << "): " << root;
+    }
 }
 
 TEST(Simd, ActiveIsaHasLanes) { EXPECT_GE(simd::float_lanes(simd::active_isa()), 4); }

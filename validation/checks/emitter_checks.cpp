@@ -112,12 +112,18 @@ std::optional<bool> convex_sight_verdict(const ConvexMeshSight& convex, ConvexMe
     return std::nullopt;
 }
 
-// hidden() without a ray where the setup proves it (null: cast the ray);
-// `sight` is the convex sight of q's point when the setup has one.
-std::optional<bool> hidden_without_ray(const EmitterSetup& setup, const EmitterQuery& q,
+// Nothing hides a sample from ref: a flat light, no scene to hide it, or
+// the sphere's rule from where its samples are the first surface.
+bool never_hidden_from(const EmitterSetup& setup, const Point3f& ref) {
+    return setup.flat || !setup.accel || (setup.correct_sampling && setup.correct_sampling->samples_first_surface(ref));
+}
+
+// hidden() without a ray where geometry proves it (null: cast the ray), once
+// never_hidden_from(q.ref) is false; `sight` is the convex sight of q's
+// point when the setup has one.
+std::optional<bool> hidden_by_geometry(const EmitterSetup& setup, const EmitterQuery& q,
                                        std::optional<ConvexMeshSight::Sight> sight = std::nullopt) {
-    if (setup.flat || !setup.accel || !std::isfinite(q.distance)) return false;
-    if (setup.correct_sampling && setup.correct_sampling->samples_first_surface(q.ref)) return false;
+    if (!std::isfinite(q.distance)) return false;
     if (setup.convex_sight)
         return convex_sight_verdict(*setup.convex_sight, sight ? *sight : setup.convex_sight->sight(q.ref, q.p, q.n));
     return std::nullopt;
@@ -133,7 +139,8 @@ bool hidden_by(const EmitterQuery& q, const Intersection* its) {
 }
 
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
-    if (const auto known = hidden_without_ray(setup, q)) return *known;
+    if (never_hidden_from(setup, q.ref)) return false;
+    if (const auto known = hidden_by_geometry(setup, q)) return *known;
     Intersection its;
     return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
 }
@@ -147,6 +154,10 @@ void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const Emi
     thread_local std::vector<Ray3f> rays;
     thread_local std::vector<Intersection> found;
     thread_local std::vector<ConvexMeshSight::Sight> sights;
+    if (never_hidden_from(setup, ref)) {
+        std::fill(out, out + n, uint8_t(0));
+        return;
+    }
     if (setup.convex_sight) {
         sights.resize(n);
         setup.convex_sight->sights_n(n, ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), sights.data());
@@ -157,7 +168,7 @@ void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const Emi
         out[i] = 0;
         if (!(s[i].pdf > 0)) continue;
         const auto sight = setup.convex_sight ? std::optional(sights[i]) : std::nullopt;
-        if (const auto known = hidden_without_ray(setup, q[i], sight)) {
+        if (const auto known = hidden_by_geometry(setup, q[i], sight)) {
             out[i] = *known;
         } else {
             cast.push_back(i);
@@ -254,11 +265,27 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
     };
 }
 
+// emitter_solid_angle_pdf of n directions from `ref` for a light found by
+// rays (found_query's accel case): the rays cast together
+// (Accel::intersect_n), then each hit's density.
+void ray_traced_pdfs(const EmitterSetup& setup, const Point3f& ref, size_t n, const Vec3* d, double* out) {
+    thread_local std::vector<Ray3f> rays;
+    thread_local std::vector<Intersection> found;
+    rays.resize(n);
+    found.resize(n);
+    for (size_t i = 0; i < n; ++i) rays[i] = Ray3f(ref, d[i].cast<float>().normalized(), 0.0f, Infinity);
+    setup.accel->intersect_n(n, rays.data(), found.data());
+    for (size_t i = 0; i < n; ++i)
+        out[i] = found[i].shape ? double(setup.emitter->pdf(EmitterQuery(ref, rays[i].d, found[i]))) : 0.0;
+}
+
 // Its pdf: a plugin's batched pdf_n for a light that answers any direction,
 // an environment's pdf_n, else what a ray from o finds, one direction at a
 // time.
 stats::PdfBatchFunction batched_pdf(const std::shared_ptr<const EmitterSetup>& setup, const Point3f& o) {
     const bool environment = !setup->direction_queries && setup->emitter->is_environment();
+    if (!setup->batches && !environment && !setup->direction_queries && setup->accel)
+        return [setup, o](size_t n, const Vec3* d, double* out) { ray_traced_pdfs(*setup, o, n, d, out); };
     if (!setup->batches && !environment)
         return [setup, o](size_t n, const Vec3* d, double* out) {
             for (size_t i = 0; i < n; ++i) out[i] = emitter_solid_angle_pdf(*setup, o, d[i].cast<float>().normalized());

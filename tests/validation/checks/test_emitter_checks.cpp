@@ -1,4 +1,6 @@
+#include "renderer/core/pcg32.h"
 #include "renderer/emitters/zoo/zoo.h"
+#include "renderer/warps/warps.h"
 #include "run_chi2_case.h"
 #include "validation/checks/emitter_checks.h"
 #include "validation/checks/bsdf_tasks.h"
@@ -106,6 +108,41 @@ TEST(EmitterChecks, HiddenCubeFacesAreAbsorbed) {
     // From afar about half of the cube's area faces away.
     EXPECT_GT(absorbed, 1400);
     EXPECT_LT(absorbed, 2600);
+}
+
+// The chi2 case's pdf, whose rays are cast in packets (Accel::intersect_n),
+// is emitter_solid_angle_pdf's one ray at a time: zero on the same
+// directions, and elsewhere equal but for the packet kernel's last-bit
+// rounding of the hit distance (measured below 2e-6 relative), for every
+// shaped light from each of its reference points, on directions toward the
+// light (the case's own samples) and at random.
+TEST(EmitterChecks, BatchedPdfIsTheOneRayPdf) {
+    for (const std::string kind : {"sphere", "rectangle", "disk", "mesh", "cube"}) {
+        const auto setup = make_emitter_setup(kind);
+        for (const ReferencePoint& ref : setup->references) {
+            const Chi2Case c = make_emitter_case(setup, ref, 1);
+            IndependentSampler sampler(1, 5);
+            sampler.start_stream(0);
+            stats::SampleColumns samples(2000);
+            c.sample(sampler, samples.size(), samples);
+            std::vector<stats::Vec3> d;
+            for (size_t i = 0; i < samples.size(); ++i)
+                if (!samples.absorbed[i]) d.push_back(samples.get(i).point);
+            PCG32 rng(11, 3);
+            for (int k = 0; k < 1000; ++k)
+                d.push_back(warp::square_to_uniform_sphere({rng.next_float(), rng.next_float()}).cast<double>());
+            std::vector<double> batch(d.size());
+            c.pdf(d.size(), d.data(), batch.data());
+            int nonzero = 0;
+            for (size_t i = 0; i < d.size(); ++i) {
+                const double one = emitter_solid_angle_pdf(*setup, ref.p, d[i].cast<float>().normalized());
+                ASSERT_EQ(one > 0, batch[i] > 0) << kind << " " << ref.name << " direction " << d[i].transpose();
+                ASSERT_NEAR(batch[i], one, 2e-6 * one) << kind << " " << ref.name << " direction " << d[i].transpose();
+                nonzero += one > 0;
+            }
+            if (!ref.behind) EXPECT_GT(nonzero, 500) << kind << " " << ref.name;
+        }
+    }
 }
 
 // Each zoo entry fails the check it names, and only passes the other.

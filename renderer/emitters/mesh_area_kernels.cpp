@@ -14,18 +14,25 @@ void mesh_area_samples_n(size_t n, const mesh_area::MeshArrays& mesh, const Poin
     const Point3f& o = q[0].ref;
     const Vec3<Floats> ref{Floats(o.x()), Floats(o.y()), Floats(o.z())};
     const auto ux = strided(&u[0].x(), sizeof(Point2f)), uy = strided(&u[0].y(), sizeof(Point2f));
+    using Ints = xsimd::batch<int32_t, Arch>;
+    const StridedLanes<int32_t> prims = strided(reinterpret_cast<const int32_t*>(prim));
+    const float* cdf = mesh.cdf;
+    const auto* corners = reinterpret_cast<const int32_t*>(mesh.triangles);
+    const float* positions = mesh.positions[0].data();
+    const float* normals = mesh.face_normals[0].data();
+    // The three coordinates of the vectors at `index` of a float3 array.
+    auto vectors_at = [](const float* xyz, const Ints& index) {
+        const Ints at = index * Ints(3);
+        return Vec3<Floats>{gather_at(xyz, at), gather_at(xyz, at + Ints(1)), gather_at(xyz, at + Ints(2))};
+    };
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
-        auto lanes = [&](auto&& get) { return gather<float>(first, count, get); };
         // Per lane: its triangle's interval of the cdf (TriangleMesh::cdf_below), corners and normal.
-        const Floats lo = lanes([&](size_t i) { return prim[i] == 0 ? 0.0f : mesh.cdf[prim[i] - 1]; });
-        const Floats hi = lanes([&](size_t i) { return mesh.cdf[prim[i]]; });
-        auto of_triangle = [&](auto&& vector_of) {
-            return Vec3<Floats>{lanes([&](size_t i) { return vector_of(prim[i]).x(); }),
-                                lanes([&](size_t i) { return vector_of(prim[i]).y(); }),
-                                lanes([&](size_t i) { return vector_of(prim[i]).z(); })};
-        };
-        auto corner = [&](int k) { return of_triangle([&](uint32_t t) -> const Point3f& { return mesh.positions[mesh.triangles[t][k]]; }); };
-        const Vec3<Floats> normal = of_triangle([&](uint32_t t) -> const Normal3f& { return mesh.face_normals[t]; });
+        const Ints t = prims(first, count);
+        const Floats lo = xsimd::select(xsimd::batch_cast<float>(t) == Floats(0.0f), Floats(0.0f),
+                                        gather_at(cdf, xsimd::max(t - Ints(1), Ints(0))));
+        const Floats hi = gather_at(cdf, t);
+        auto corner = [&](int k) { return vectors_at(positions, gather_at(corners, t * Ints(3) + Ints(k))); };
+        const Vec3<Floats> normal = vectors_at(normals, t);
 
         const Floats u1 = mesh_area::rescaled(ux(first, count), lo, hi);
         const Vec2<Floats> b = warp::formula::square_to_uniform_triangle(Vec2<Floats>{u1, uy(first, count)});
@@ -34,11 +41,14 @@ void mesh_area_samples_n(size_t n, const mesh_area::MeshArrays& mesh, const Poin
 
         scatter(d.distance, first, count, [&](size_t i, float x) { q[i].distance = x; });
         scatter(d.pdf, first, count, [&](size_t i, float x) { pdf[i] = x; });
-        // At distance 0 the one-query sample leaves wi, p and n as they were.
+        // At distance 0 the one-query sample leaves wi, p and n as they were
+        // (no lane at 0: every lane is written).
+        const bool every_distance_positive = xsimd::all(d.distance > Floats(0.0f));
         auto put = [&](const Vec3<Floats>& v, Vector3f EmitterQuery::*field) {
-            scatter(v.x, first, count, [&](size_t i, float x) { if (q[i].distance > 0.0f) (q[i].*field).x() = x; });
-            scatter(v.y, first, count, [&](size_t i, float y) { if (q[i].distance > 0.0f) (q[i].*field).y() = y; });
-            scatter(v.z, first, count, [&](size_t i, float z) { if (q[i].distance > 0.0f) (q[i].*field).z() = z; });
+            auto keeps = [&](size_t i) { return every_distance_positive || q[i].distance > 0.0f; };
+            scatter(v.x, first, count, [&](size_t i, float x) { if (keeps(i)) (q[i].*field).x() = x; });
+            scatter(v.y, first, count, [&](size_t i, float y) { if (keeps(i)) (q[i].*field).y() = y; });
+            scatter(v.z, first, count, [&](size_t i, float z) { if (keeps(i)) (q[i].*field).z() = z; });
         };
         put(d.wi, &EmitterQuery::wi);
         put(p, &EmitterQuery::p);

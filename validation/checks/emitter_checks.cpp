@@ -119,14 +119,17 @@ bool never_hidden_from(const EmitterSetup& setup, const Point3f& ref) {
 }
 
 // hidden() without a ray where geometry proves it (null: cast the ray), once
-// never_hidden_from(q.ref) is false; `sight` is the convex sight of q's
-// point when the setup has one.
-std::optional<bool> hidden_by_geometry(const EmitterSetup& setup, const EmitterQuery& q,
+// never_hidden_from(q.ref) is false; `convex` is the setup's convex sight
+// (or null) and `sight` that of q's point when it is known.
+std::optional<bool> hidden_by_geometry(const ConvexMeshSight* convex, const EmitterQuery& q,
                                        std::optional<ConvexMeshSight::Sight> sight = std::nullopt) {
     if (!std::isfinite(q.distance)) return false;
-    if (setup.convex_sight)
-        return convex_sight_verdict(*setup.convex_sight, sight ? *sight : setup.convex_sight->sight(q.ref, q.p, q.n));
+    if (convex) return convex_sight_verdict(*convex, sight ? *sight : convex->sight(q.ref, q.p, q.n));
     return std::nullopt;
+}
+
+const ConvexMeshSight* convex_sight_of(const EmitterSetup& setup) {
+    return setup.convex_sight ? &*setup.convex_sight : nullptr;
 }
 
 Ray3f shadow_ray(const EmitterQuery& q) { return Ray3f(q.ref, q.wi, 0.0f, q.distance * (1.0f + HiddenSlack)); }
@@ -140,7 +143,7 @@ bool hidden_by(const EmitterQuery& q, const Intersection* its) {
 
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
     if (never_hidden_from(setup, q.ref)) return false;
-    if (const auto known = hidden_by_geometry(setup, q)) return *known;
+    if (const auto known = hidden_by_geometry(convex_sight_of(setup), q)) return *known;
     Intersection its;
     return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
 }
@@ -158,17 +161,18 @@ void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const Emi
         std::fill(out, out + n, uint8_t(0));
         return;
     }
-    if (setup.convex_sight) {
+    const ConvexMeshSight* convex = convex_sight_of(setup);
+    if (convex) {
         sights.resize(n);
-        setup.convex_sight->sights_n(n, ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), sights.data());
+        convex->sights_n(n, ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), sights.data());
     }
     cast.clear();
     rays.clear();
+    const ConvexMeshSight::Sight* sight_of = sights.data();
     for (size_t i = 0; i < n; ++i) {
         out[i] = 0;
         if (!(s[i].pdf > 0)) continue;
-        const auto sight = setup.convex_sight ? std::optional(sights[i]) : std::nullopt;
-        if (const auto known = hidden_by_geometry(setup, q[i], sight)) {
+        if (const auto known = hidden_by_geometry(convex, q[i], convex ? std::optional(sight_of[i]) : std::nullopt)) {
             out[i] = *known;
         } else {
             cast.push_back(i);
@@ -250,6 +254,7 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         thread_local std::vector<EmitterQuery> q;
         thread_local std::vector<EmitterSample> s;
         thread_local std::vector<uint8_t> hidden;
+        thread_local std::vector<float> x, y, z;
         u.resize(n);
         s.resize(n);
         hidden.resize(n);
@@ -258,10 +263,19 @@ stats::SampleBatchFunction batched_sample(const std::shared_ptr<const EmitterSet
         if (setup->batches) setup->batches->sample_n(n, q.data(), u.data(), s.data());
         else setup->emitter->sample_n(n, q.data(), u.data(), s.data());
         hidden_n(*setup, o, n, q.data(), s.data(), hidden.data());
+        // Columns through local pointers: a store through a uint8_t pointer
+        // may alias anything, so reading the vectors themselves in the loop
+        // would reload their data pointers on every sample.
+        for (auto* column : {&x, &y, &z}) column->resize(n);
+        const EmitterQuery* queries = q.data();
+        const EmitterSample* samples = s.data();
+        float *px = x.data(), *py = y.data(), *pz = z.data();
+        uint8_t* kept = hidden.data();
         for (size_t i = 0; i < n; ++i) {
-            if (s[i].pdf > 0 && !hidden[i]) out.set_point(i, q[i].wi.x(), q[i].wi.y(), q[i].wi.z());
-            else out.set_absorbed(i);
+            px[i] = queries[i].wi.x(), py[i] = queries[i].wi.y(), pz[i] = queries[i].wi.z();
+            kept[i] = samples[i].pdf > 0 && !kept[i];
         }
+        out.set_points(n, px, py, pz, kept);
     };
 }
 

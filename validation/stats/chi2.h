@@ -63,15 +63,23 @@ struct SampleColumns {
     template <class Component>
     void set_points(size_t n, const float* px, const float* py, const float* pz, const uint8_t* sampled,
                     const Component* by_component) {
+        set_points_and_absorbed(n, px, py, pz, sampled);
+        int* c = component.data();
+        for (size_t i = 0; i < n; ++i) c[i] = int(by_component[i]) * int(sampled[i] != 0);
+    }
+    // The same, every point drawn by component 0.
+    void set_points(size_t n, const float* px, const float* py, const float* pz, const uint8_t* sampled) {
+        set_points_and_absorbed(n, px, py, pz, sampled);
+        std::fill_n(component.data(), n, 0);
+    }
+
+private:
+    void set_points_and_absorbed(size_t n, const float* px, const float* py, const float* pz, const uint8_t* sampled) {
         convert(n, px, x.data()), convert(n, py, y.data()), convert(n, pz, z.data());
         std::fill_n(weight.data(), n, 1.0);
         uint8_t* a = absorbed.data();
         for (size_t i = 0; i < n; ++i) a[i] = sampled[i] == 0;
-        int* c = component.data();
-        for (size_t i = 0; i < n; ++i) c[i] = int(by_component[i]) * int(sampled[i] != 0);
     }
-
-private:
     static void convert(size_t n, const float* from, double* to) {
         for (size_t i = 0; i < n; ++i) to[i] = from[i];
     }

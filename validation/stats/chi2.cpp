@@ -78,16 +78,19 @@ bool count_batch(const SampleColumns& batch, size_t n, const int* cells, ChunkHi
     bool all_countable = true;
     uint64_t absorbed_count = 0;
     for (size_t j = 0; j < n; ++j) {
-        // |v| <= Largest is false for inf and NaN.
-        const bool countable = cells[j] >= 0 && weight[j] >= 0 && weight[j] <= Largest && std::abs(x[j]) <= Largest &&
-                               std::abs(y[j]) <= Largest && std::abs(z[j]) <= Largest;
-        all_countable &= absorbed[j] != 0 || countable;
+        // |v| <= Largest is false for inf and NaN. Bitwise & and |: every
+        // operand is safe to evaluate, and && and || made GCC branch on each
+        // (six unpredictable branches per sample in a batch of NaNs' edge).
+        const bool countable = (cells[j] >= 0) & (weight[j] >= 0) & (weight[j] <= Largest) & (std::abs(x[j]) <= Largest) &
+                               (std::abs(y[j]) <= Largest) & (std::abs(z[j]) <= Largest);
+        all_countable &= (absorbed[j] != 0) | countable;
         absorbed_count += absorbed[j] != 0;
     }
     if (!all_countable) return false;
     h.absorbed += absorbed_count;
+    double* counts = h.counts.data();
     for (size_t j = 0; j < n; ++j)
-        if (!absorbed[j]) h.counts[cells[j]] += weight[j];
+        if (!absorbed[j]) counts[cells[j]] += weight[j];
     return true;
 }
 

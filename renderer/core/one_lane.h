@@ -5,6 +5,7 @@
 // (renderer/core/simd_target.h).
 #pragma once
 
+#include "renderer/core/color.h"
 #include "renderer/core/math.h"
 #include "renderer/core/simd.h"
 
@@ -12,6 +13,7 @@ namespace wb::simd {
 
 inline Vec3<float> one_lane(const Vector3f& v) { return {v.x(), v.y(), v.z()}; }
 inline Vec2<float> one_lane(const Point2f& u) { return {u.x(), u.y()}; }
+inline Vec3<float> one_lane(const Color3f& c) { return {c.x(), c.y(), c.z()}; }
 inline Vector3f eigen_vector(const Vec3<float>& v) { return {v.x, v.y, v.z}; }
 inline Point2f eigen_point(const Vec2<float>& v) { return {v.x, v.y}; }
 

@@ -17,7 +17,8 @@ public:
     Color3f eval(const EmitterQuery& q) const override;
     EmitterSample sample(EmitterQuery& q, const Point2f& u) const override;
     // The shape's directions in batches (ShapeDirectionSampler::sample_n: a
-    // sphere's cone in SIMD), then each sample as sample() finishes it. A
+    // sphere's cone in SIMD), then the samples as sample() finishes each
+    // (SIMD: area_emission_kernels.h). A
     // subclass that overrides sample() must override this too (the zoo's
     // override pdf(), eval() or the mesh's sample_position, which the
     // per-query path of a mesh calls).
@@ -30,11 +31,11 @@ public:
     const Shape& shape() const { return directions_.shape(); }
 
 protected:
-    // The radiance leaving q.p toward q.ref: what eval() returns and what
-    // sample() divides by its density (both call it, so that a subclass
-    // overriding eval() alone changes eval() alone).
+    // The radiance leaving q.p toward q.ref: what eval() returns (a subclass
+    // overriding eval() changes eval() alone).
     Color3f emitted(const EmitterQuery& q) const;
-    // The sample of the direction the shape's sampler chose with density pdf.
+    // The sample of the direction the shape's sampler chose with density pdf
+    // (area_emission_formulas.h: the radiance emitted() gives, over pdf).
     EmitterSample sampled(const EmitterQuery& q, float pdf) const;
 
 private:

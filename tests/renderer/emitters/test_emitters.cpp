@@ -1,11 +1,18 @@
+#include "renderer/core/pcg32.h"
 #include "renderer/core/sampler.h"
+#include "renderer/core/simd_isa.h"
 #include "renderer/emitters/area.h"
+#include "renderer/emitters/area_emission_formulas.h"
+#include "renderer/emitters/area_emission_kernels.h"
 #include "renderer/emitters/constant.h"
 #include "renderer/emitters/light_chooser.h"
 #include "renderer/emitters/point.h"
 #include "renderer/shapes/sphere.h"
 
 #include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
 
 namespace wb {
 namespace {
@@ -76,6 +83,40 @@ TEST(AreaEmitter, InsideASphereSamplingIsByArea) {
     // Seen from inside, the sphere covers all 4 pi steradians.
     EXPECT_NEAR(estimated_solid_angle(emitter, Point3f(0.2f, 0.1f, 0), 20000, mismatch), 4.0 * M_PI, 0.1);
     EXPECT_LT(mismatch, 1e-3);
+}
+
+// An area light's samples in SIMD lanes (area_emission_kernels.cpp, every
+// width the CPU has) are the one-lane formula's bit for bit, for densities
+// that make no sample (0, negative, infinite, NaN) as for the others, and
+// for points facing ref, facing away and edge-on (n . wi = +-0).
+TEST(AreaEmitter, BatchedSampleWeightsAreTheOneLaneFormula) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    const std::vector<float> special = {0.0f, -0.0f, -1.0f, inf, -inf, nan, std::numeric_limits<float>::denorm_min(), 3e38f};
+    PCG32 rng(5, 9);
+    std::vector<EmitterQuery> q(1003);
+    std::vector<float> pdf(q.size());
+    for (size_t i = 0; i < q.size(); ++i) {
+        q[i].wi = Vector3f(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f).normalized();
+        q[i].n = Vector3f(rng.next_float() - 0.5f, rng.next_float() - 0.5f, rng.next_float() - 0.5f).normalized();
+        if (i % 7 == 0) q[i].n = Vector3f(-q[i].wi.y(), q[i].wi.x(), 0.0f);  // edge-on
+        pdf[i] = i % 5 == 0 ? special[(i / 5) % special.size()] : 10.0f * rng.next_float();
+    }
+    const Color3f radiance(1.0f, 2.5f, 1e-3f);
+    const auto same = [](float a, float b) { return a == b && std::signbit(a) == std::signbit(b); };
+    for (const simd::Isa isa : simd::available_isas()) {
+        const simd::ScopedIsa forced(isa);
+        std::vector<EmitterSample> out(q.size());
+        WB_SIMD_CALL(area_emission_samples_n, q.size(), q.data(), pdf.data(), radiance, out.data());
+        for (size_t i = 0; i < q.size(); ++i) {
+            const auto one = area_emission::sampled(simd::Vec3<float>{q[i].n.x(), q[i].n.y(), q[i].n.z()},
+                                                    simd::Vec3<float>{q[i].wi.x(), q[i].wi.y(), q[i].wi.z()}, pdf[i],
+                                                    simd::Vec3<float>{radiance.x(), radiance.y(), radiance.z()});
+            ASSERT_TRUE(same(out[i].weight.x(), one.weight.x) && same(out[i].weight.y(), one.weight.y) &&
+                        same(out[i].weight.z(), one.weight.z) && same(out[i].pdf, one.pdf))
+                << simd::to_string(isa) << " query " << i << " pdf " << pdf[i];
+            if (!(pdf[i] > 0.0f) || !(pdf[i] < inf)) ASSERT_EQ(one.pdf, 0.0f) << "pdf " << pdf[i] << " makes no sample";
+        }
+    }
 }
 
 TEST(PointEmitter, IrradianceFallsOffWithTheSquareOfTheDistance) {

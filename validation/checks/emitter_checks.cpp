@@ -17,6 +17,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <map>
 
 namespace wb::checks {
@@ -166,19 +167,32 @@ void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const Emi
         sights.resize(n);
         convex->sights_n(n, ref, &q[0].p, &q[0].n, sizeof(EmitterQuery), sights.data());
     }
-    cast.clear();
-    rays.clear();
+    // Each sight's verdict looked up rather than branched on (a cube's
+    // samples are seen or behind another face at random): 0 seen, 1
+    // hidden, CastRay where only a ray decides.
+    constexpr uint8_t CastRay = 2;
+    std::array<uint8_t, 3> verdict_of_sight{CastRay, CastRay, CastRay};
+    if (convex)
+        for (const auto sight : {ConvexMeshSight::Sight::FirstSurface, ConvexMeshSight::Sight::BehindOtherFace,
+                                 ConvexMeshSight::Sight::Unknown}) {
+            const auto known = convex_sight_verdict(*convex, sight);
+            verdict_of_sight[size_t(sight)] = known ? uint8_t(*known) : CastRay;
+        }
     const ConvexMeshSight::Sight* sight_of = sights.data();
     for (size_t i = 0; i < n; ++i) {
-        out[i] = 0;
-        if (!(s[i].pdf > 0)) continue;
-        if (const auto known = hidden_by_geometry(convex, q[i], convex ? std::optional(sight_of[i]) : std::nullopt)) {
-            out[i] = *known;
-        } else {
+        // A sample without a density, or without a point (as in
+        // hidden_by_geometry), is not hidden.
+        const bool has_point = (s[i].pdf > 0) & std::isfinite(q[i].distance);
+        const uint8_t verdict = convex ? verdict_of_sight[size_t(sight_of[i])] : CastRay;
+        out[i] = has_point ? verdict : 0;
+    }
+    cast.clear();
+    rays.clear();
+    for (size_t i = 0; i < n; ++i)
+        if (out[i] == CastRay) {
             cast.push_back(i);
             rays.push_back(shadow_ray(q[i]));
         }
-    }
     if (cast.empty()) return;
     found.resize(cast.size());
     setup.accel->intersect_n(cast.size(), rays.data(), found.data());

@@ -15,7 +15,7 @@ void mesh_area_samples_n(size_t n, const mesh_area::MeshArrays& mesh, const Poin
     const Vec3<Floats> ref{Floats(o.x()), Floats(o.y()), Floats(o.z())};
     const auto ux = strided(&u[0].x(), sizeof(Point2f)), uy = strided(&u[0].y(), sizeof(Point2f));
     using Ints = xsimd::batch<int32_t, Arch>;
-    const StridedLanes<int32_t> prims = strided(reinterpret_cast<const int32_t*>(prim));
+    const StridedLanes<int32_t> prims = strided(reinterpret_cast<const int32_t*>(prim));  // read only when prim is given
     const float* cdf = mesh.cdf;
     const auto* corners = reinterpret_cast<const int32_t*>(mesh.triangles);
     const float* positions = mesh.positions[0].data();
@@ -27,7 +27,8 @@ void mesh_area_samples_n(size_t n, const mesh_area::MeshArrays& mesh, const Poin
     };
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         // Per lane: its triangle's interval of the cdf (TriangleMesh::cdf_below), corners and normal.
-        const Ints t = prims(first, count);
+        const Ints t = prim ? prims(first, count)
+                            : xsimd::batch_cast<int32_t>(mesh_area::short_cdf_triangle(ux(first, count), cdf, mesh.triangle_count));
         const Floats lo = xsimd::select(xsimd::batch_cast<float>(t) == Floats(0.0f), Floats(0.0f),
                                         gather_at(cdf, xsimd::max(t - Ints(1), Ints(0))));
         const Floats hi = gather_at(cdf, t);

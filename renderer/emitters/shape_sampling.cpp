@@ -6,6 +6,7 @@
 #include "renderer/emitters/sphere_cone_formulas.h"
 #include "renderer/emitters/sphere_cone_kernels.h"
 #include "renderer/shapes/mesh.h"
+#include "renderer/shapes/mesh_area_formulas.h"
 #include "renderer/shapes/sphere.h"
 
 #include <algorithm>
@@ -43,15 +44,18 @@ const TriangleMesh* batchable_mesh(const Shape& shape) {
     return mesh;
 }
 
-// The mesh's n samples from one ref: each query's triangle by the cdf
-// search, then the kernels (mesh_area_kernels.h).
+// The mesh's n samples from one ref (mesh_area_kernels.h): each query's
+// triangle found in the kernel for a short cdf, else by its binary search
+// first.
 void sample_mesh_n(const TriangleMesh& mesh, size_t n, EmitterQuery* q, const Point2f* u, float* pdf) {
     thread_local std::vector<uint32_t> prim;
-    prim.resize(n);
-    for (size_t i = 0; i < n; ++i) prim[i] = mesh.triangle_of(u[i].x());
+    const bool short_cdf = mesh.area_cdf().size() <= mesh_area::ShortCdf;
+    prim.resize(short_cdf ? 0 : n);
+    if (!short_cdf)
+        for (size_t i = 0; i < n; ++i) prim[i] = mesh.triangle_of(u[i].x());
     const mesh_area::MeshArrays arrays{mesh.area_cdf().data(), mesh.data().triangles.data(), mesh.data().positions.data(),
-                                       mesh.face_normals().data(), mesh.area_density()};
-    WB_SIMD_CALL(mesh_area_samples_n, n, arrays, u, prim.data(), q, pdf);
+                                       mesh.face_normals().data(), mesh.area_cdf().size(), mesh.area_density()};
+    WB_SIMD_CALL(mesh_area_samples_n, n, arrays, u, short_cdf ? nullptr : prim.data(), q, pdf);
 }
 
 // Where ref is for the sphere's rule: its squared distance to the centre

@@ -102,14 +102,9 @@ Normal3f TriangleMesh::shading_normal(uint32_t prim, float b1, float b2) const {
 // binary search's unpredictable branches were a sixth of a cube light's
 // chi2 test.
 uint32_t TriangleMesh::triangle_of(float u) const {
-    constexpr size_t Short = 32;
-    size_t above;
-    if (area_cdf_.size() <= Short) {
-        above = 0;
-        for (const float c : area_cdf_) above += !(u < c);
-    } else {
-        above = size_t(std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u) - area_cdf_.begin());
-    }
+    if (area_cdf_.size() <= mesh_area::ShortCdf)
+        return static_cast<uint32_t>(mesh_area::short_cdf_triangle(u, area_cdf_.data(), area_cdf_.size()));
+    const size_t above = size_t(std::upper_bound(area_cdf_.begin(), area_cdf_.end(), u) - area_cdf_.begin());
     return static_cast<uint32_t>(std::min(above, area_cdf_.size() - 1));
 }
 

@@ -2,8 +2,8 @@
 // type F (renderer/core/simd.h): mesh.cpp calls it with F = float (the
 // renderer's one sample, and every hit's interpolation), mesh_area_kernels.cpp
 // with the batch of each instruction set (the checks' batches of queries).
-// The triangle's index (a search of the area cdf) is found per query by
-// TriangleMesh::triangle_of before the formulas run.
+// The triangle's index: short_cdf_triangle below for up to ShortCdf
+// triangles, else a binary search per query (TriangleMesh::triangle_of).
 #pragma once
 
 #include "renderer/core/math.h"
@@ -12,6 +12,20 @@
 namespace wb::mesh_area {
 
 using simd::Vec3;
+
+// The area cdfs searched entry by entry (up to this many triangles).
+constexpr size_t ShortCdf = 32;
+
+// The triangle of the variate u for a short area cdf (cdf[k]: the share of
+// triangles 0..k, the last 1): the number of entries at or below u, which
+// upper_bound counts, found without branches and kept at the last triangle
+// (u = 1 and past). An integral lane value.
+template <class F>
+F short_cdf_triangle(const F& u, const float* cdf, size_t size) {
+    F above(0.0f);
+    for (size_t k = 0; k < size; ++k) above = above + simd::select(!(u < F(cdf[k])), F(1.0f), F(0.0f));
+    return simd::min(above, F(float(size - 1)));
+}
 
 // The variate u, which chose the triangle whose interval of the area cdf is
 // [lo, hi), rescaled to [0, 1) within it and reused inside the triangle

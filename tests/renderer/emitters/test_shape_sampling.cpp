@@ -4,10 +4,13 @@
 #include "renderer/emitters/shape_sampling.h"
 #include "renderer/emitters/zoo/zoo.h"
 #include "renderer/shapes/accel.h"
+#include "renderer/shapes/mesh_area_formulas.h"
 #include "renderer/shapes/primitives.h"
 #include "renderer/shapes/sphere.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace wb {
 namespace {
@@ -106,6 +109,22 @@ MeshOptions tilted() {
     return options;
 }
 
+// A bumpy 6 x 6 height field (72 triangles of many areas): a cdf longer
+// than the kernel's entry-by-entry search (mesh_area::ShortCdf), searched
+// per query before the kernel.
+MeshData terrain_data() {
+    MeshData m;
+    for (int y = 0; y <= 6; ++y)
+        for (int x = 0; x <= 6; ++x) m.positions.push_back({x / 6.0f, y / 6.0f, 0.3f * std::sin(1.7f * x + 2.3f * y)});
+    for (uint32_t y = 0; y < 6; ++y)
+        for (uint32_t x = 0; x < 6; ++x) {
+            const uint32_t a = y * 7 + x;
+            m.triangles.push_back({a, a + 1, a + 8});
+            m.triangles.push_back({a, a + 8, a + 7});
+        }
+    return m;
+}
+
 std::vector<Point2f> variates(size_t n) {
     std::vector<Point2f> u(n);
     Sampler sampler(1, 11);
@@ -123,7 +142,9 @@ TEST(ShapeSampling, BatchedMeshSamplesAreTheOneAtATimeSamples) {
     const std::vector<Point2f> u = variates(1003);  // a short last group at every width
     const TriangleMesh pyramid(pyramid_data(), MeshOptions{}, "pyramid", SourceLocation{});
     const TriangleMesh cube(make_cube(), tilted(), "cube", SourceLocation{});
-    for (const TriangleMesh* mesh : {&pyramid, &cube}) {
+    const TriangleMesh terrain(terrain_data(), MeshOptions{}, "terrain", SourceLocation{});
+    ASSERT_GT(terrain.area_cdf().size(), mesh_area::ShortCdf);
+    for (const TriangleMesh* mesh : {&pyramid, &cube, &terrain}) {
         const AreaEmitter emitter(*mesh, Color3f(1, 2, 4));
         for (const Point3f& ref : {Point3f(6, 7, 8), Point3f(0.1f, 0.2f, -0.15f), Point3f(0.4f, -0.9f, 0.3f)})
             for (const simd::Isa isa : simd::available_isas()) {

@@ -48,7 +48,8 @@ void build_guide(const float* cdf, int count, int* guide) {
 
 int find_guided(const float* cdf, int count, const int* guide, float u) {
     return int(formula::find_guided(u, count, [&](float i) { return read_entry(cdf, 0, 0, i); },
-                                    [&](float b) { return read_entry(guide, 0, 0, b); }));
+                                    [&](float b) { return read_entry(guide, 0, 0, b); })
+                   .index);
 }
 
 PiecewiseConstant2D::PiecewiseConstant2D(std::vector<float> weights, int width, int height)

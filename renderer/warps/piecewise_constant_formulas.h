@@ -71,22 +71,39 @@ F find_interval(const F& u, int count, Entry&& entry) {
     return simd::clamp(i, F(0.0f), F(float(count - 1)));
 }
 
-// find_interval's answer from the guide table (build_guide, guide(b) its
+// A CDF interval: its index i and its ends entry(i), entry(i + 1).
+template <class F>
+struct Interval {
+    F index, lo, hi;
+};
+
+// find_interval's interval from the guide table (build_guide, guide(b) its
 // b-th entry): start at u's bucket's entry, then walk down while u is below
-// the interval's start and up while it is at or past its end. For u outside
-// [0, 1) (no bucket), the binary search.
+// the interval's start and up while it is at or past its end. The ends the
+// walk last compared are the interval's (for a batch, gathers not made
+// twice). For u outside [0, 1) (no bucket), the binary search.
 template <class F, class Entry, class Guide>
-F find_guided(const F& u, int count, Entry&& entry, Guide&& guide) {
+Interval<F> find_guided(const F& u, int count, Entry&& entry, Guide&& guide) {
     const auto inside = u >= F(0.0f) && u < F(1.0f);
     const F bucket = simd::min(simd::floor(simd::select(inside, u, F(0.0f)) * F(float(count))), F(float(count - 1)));
-    F i = guide(bucket);
-    const F last = F(float(count - 1));
-    for (auto down = i > F(0.0f) && u < entry(i); simd::any(down); down = i > F(0.0f) && u < entry(i))
-        i = simd::select(down, i - F(1.0f), i);
-    for (auto up = i < last && !(u < entry(i + F(1.0f))); simd::any(up); up = i < last && !(u < entry(i + F(1.0f))))
-        i = simd::select(up, i + F(1.0f), i);
-    if (simd::all(inside)) return i;
-    return simd::select(inside, i, find_interval(u, count, entry));
+    const F zero(0.0f), one(1.0f), last(float(count - 1));
+    Interval<F> at{guide(bucket), zero, zero};
+    for (;;) {
+        at.lo = entry(at.index);
+        const auto down = at.index > zero && u < at.lo;
+        if (!simd::any(down)) break;
+        at.index = simd::select(down, at.index - one, at.index);
+    }
+    for (;;) {
+        at.hi = entry(at.index + one);
+        const auto up = at.index < last && !(u < at.hi);
+        if (!simd::any(up)) break;
+        at.index = simd::select(up, at.index + one, at.index);
+        at.lo = simd::select(up, at.hi, at.lo);
+    }
+    if (simd::all(inside)) return at;
+    const F index = simd::select(inside, at.index, find_interval(u, count, entry));
+    return {index, entry(index), entry(index + one)};
 }
 
 // x inside cell `index` of `count`: the point the CDF gives, nudged one
@@ -117,15 +134,15 @@ struct PiecewiseSample {
 // have more entries than a float counts exactly).
 template <class F, class Tables, class Read>
 PiecewiseSample<F> piecewise_constant_sample(const Vec2<F>& u, const Tables& t, Read&& read) {
-    const F zero(0.0f), one(1.0f);
-    auto marginal = [&](const F& i) { return read(t.marginal, zero, 0, i); };
-    const F row = find_guided(u.y, t.height, marginal, [&](const F& b) { return read(t.marginal_guide, zero, 0, b); });
-    auto conditional = [&](const F& i) { return read(t.conditional, row, t.width + 1, i); };
-    const F column = find_guided(u.x, t.width, conditional, [&](const F& b) { return read(t.conditional_guide, row, t.width, b); });
-    const F x = piecewise_constant_point(u.x, conditional(column), conditional(column + one), column, 1.0f / float(t.width));
-    const F y = piecewise_constant_point(u.y, marginal(row), marginal(row + one), row, 1.0f / float(t.height));
-    return {{keep_in_cell(x, column, t.width), keep_in_cell(y, row, t.height)},
-            piecewise_constant_density(read(t.weights, row, t.width, column), t.density_scale)};
+    const F zero(0.0f);
+    const auto row = find_guided(u.y, t.height, [&](const F& i) { return read(t.marginal, zero, 0, i); },
+                                 [&](const F& b) { return read(t.marginal_guide, zero, 0, b); });
+    const auto column = find_guided(u.x, t.width, [&](const F& i) { return read(t.conditional, row.index, t.width + 1, i); },
+                                    [&](const F& b) { return read(t.conditional_guide, row.index, t.width, b); });
+    const F x = piecewise_constant_point(u.x, column.lo, column.hi, column.index, 1.0f / float(t.width));
+    const F y = piecewise_constant_point(u.y, row.lo, row.hi, row.index, 1.0f / float(t.height));
+    return {{keep_in_cell(x, column.index, t.width), keep_in_cell(y, row.index, t.height)},
+            piecewise_constant_density(read(t.weights, row.index, t.width, column.index), t.density_scale)};
 }
 
 }  // namespace wb::warp::formula

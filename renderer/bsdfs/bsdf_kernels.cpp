@@ -102,13 +102,6 @@ HalfVectorFloats half_vectors(const Vec3<Floats>& wi, const Vec3<Floats>& wo, co
     return {{hx, hy, hz}, wi_h, wo_h, projected_sum};
 }
 
-// Lanes [0, count) to out[first ..], one store for a full group; nothing for a null array.
-void store_lanes(float* out, const Floats& lanes, size_t first, size_t count) {
-    if (!out) return;
-    if (count == Floats::size) return lanes.store_unaligned(out + first);
-    scatter(lanes, first, count, [&](size_t i, float v) { out[i] = v; });
-}
-
 // Writes lane k of group `first` to the arrays (those that are not null).
 void store(const SampleArrays& out, size_t first, size_t count, const Vec3<Floats>& wo, const Floats& weight, const Floats& pdf,
            const Mask& has_direction, const Mask& sampled) {

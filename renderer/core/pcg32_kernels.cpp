@@ -69,10 +69,7 @@ void pcg32_float_columns(size_t n, size_t columns, size_t lanes, const uint64_t*
         for (size_t c = 0; c < columns; ++c) {
             const Floats u = detail::narrow(unit_doubles(pcg32_formula::output(low[c].w)),
                                             unit_doubles(pcg32_formula::output(high[c].w)));
-            if (count == Floats::size)
-                u.store_unaligned(out[c] + first);
-            else
-                scatter(u, first, count, [&](size_t s, float v) { out[c][s] = v; });
+            store_lanes(out[c], u, first, count);
             low[c] = pcg32_formula::step(low[c], jump_multiplier, jump_plus);
             high[c] = pcg32_formula::step(high[c], jump_multiplier, jump_plus);
         }

@@ -178,6 +178,13 @@ void scatter(const xsimd::batch<T, Arch>& lanes, size_t first, size_t count, Put
     for (size_t k = 0; k < count && k < N; ++k) put(first + k, values[k]);
 }
 
+// Lanes [0, count) to out[first ..], one store for a full group; nothing for a null array.
+inline void store_lanes(float* out, const xsimd::batch<float, Arch>& lanes, size_t first, size_t count) {
+    if (!out) return;
+    if (count == xsimd::batch<float, Arch>::size) return lanes.store_unaligned(out + first);
+    scatter(lanes, first, count, [&](size_t i, float v) { out[i] = v; });
+}
+
 // body(first, count) for groups of `lanes` items covering [0, n).
 template <class Body>
 void for_each_group(size_t n, size_t lanes, Body&& body) {

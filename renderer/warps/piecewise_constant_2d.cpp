@@ -103,7 +103,7 @@ Point2f PiecewiseConstant2D::sample(const Point2f& u, float* pdf) const {
 }
 
 float PiecewiseConstant2D::pdf(const Point2f& p) const {
-    const auto weight_at = [&](float column, float row) { return weight(int(column), int(row)); };
+    const auto weight_at = [&](float column, float row) { return read_entry(weights_.data(), row, width_, column); };
     return formula::piecewise_constant_pdf(simd::one_lane(p), width_, height_, density_scale_, weight_at);
 }
 

@@ -45,41 +45,39 @@ void microfacet_visible_sample_n(size_t n, const Point2f* u, const Vector3f& wi,
     });
 }
 
-void piecewise_constant_2d_n(size_t n, const warp::PiecewiseTables& tables, const Point2f* u, Point2f* out, float* pdf) {
+// The piecewise-constant formulas' table read, base[row * row_length + i]
+// as floats, the index in integers: one hardware gather.
+template <class T>
+Floats table_entry(const T* base, const Floats& row, int row_length, const Floats& i) {
     using Ints = xsimd::batch<int32_t, Arch>;
+    const Ints at = xsimd::batch_cast<int32_t>(row) * Ints(row_length) + xsimd::batch_cast<int32_t>(i);
+    if constexpr (std::is_same_v<T, int>) return xsimd::batch_cast<float>(gather_at(base, at));
+    else return gather_at(base, at);
+}
+
+void piecewise_constant_2d_n(size_t n, const warp::PiecewiseTables& tables, const Point2f* u, Point2f* out, float* pdf) {
     if (n == 0) return;
     const auto read = [](const auto* base, const Floats& row, int row_length, const Floats& i) {
-        const Ints at = xsimd::batch_cast<int32_t>(row) * Ints(row_length) + xsimd::batch_cast<int32_t>(i);
-        if constexpr (std::is_same_v<std::decay_t<decltype(*base)>, int>) return xsimd::batch_cast<float>(gather_at(base, at));
-        else return gather_at(base, at);
+        return table_entry(base, row, row_length, i);
     };
     const StridedLanes<float> u_x = strided(&u->x(), sizeof(Point2f)), u_y = strided(&u->y(), sizeof(Point2f));
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         const auto s = warp::formula::piecewise_constant_sample(Vec2<Floats>{u_x(first, count), u_y(first, count)}, tables, read);
         scatter(s.p.x, first, count, [&](size_t i, float x) { out[i].x() = x; });
         scatter(s.p.y, first, count, [&](size_t i, float y) { out[i].y() = y; });
-        if (count == Floats::size)
-            s.pdf.store_unaligned(pdf + first);
-        else
-            scatter(s.pdf, first, count, [&](size_t i, float d) { pdf[i] = d; });
+        store_lanes(pdf, s.pdf, first, count);
     });
 }
 
 void piecewise_constant_pdf_n(size_t n, const Point2f* p, const float* weights, int width, int height, float density_scale,
                               float* out) {
-    using Ints = xsimd::batch<int32_t, Arch>;
     if (n == 0) return;
     const StridedLanes<float> p_x = strided(&p->x(), sizeof(Point2f)), p_y = strided(&p->y(), sizeof(Point2f));
-    const auto weight = [&](const Floats& column, const Floats& row) {
-        return gather_at(weights, Ints(xsimd::batch_cast<int32_t>(row) * Ints(width) + xsimd::batch_cast<int32_t>(column)));
-    };
+    const auto weight = [&](const Floats& column, const Floats& row) { return table_entry(weights, row, width, column); };
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         const Floats density = warp::formula::piecewise_constant_pdf(Vec2<Floats>{p_x(first, count), p_y(first, count)}, width,
                                                                      height, density_scale, weight);
-        if (count == Floats::size)
-            density.store_unaligned(out + first);
-        else
-            scatter(density, first, count, [&](size_t i, float d) { out[i] = d; });
+        store_lanes(out, density, first, count);
     });
 }
 

@@ -93,7 +93,7 @@ std::optional<ConvexMeshSight> ConvexMeshSight::of(const TriangleMesh& mesh) {
 ConvexMeshSight::Sight ConvexMeshSight::sight(const Point3f& ref, const Point3f& p, const Normal3f& n) const {
     const auto from = simd::one_lane(ref);
     const auto v = convex_sight::sight(hull_, from, convex_sight::outside(hull_, from), simd::one_lane(p), simd::one_lane(n));
-    return v.first_surface ? Sight::FirstSurface : v.behind_other_face ? Sight::BehindOtherFace : Sight::Unknown;
+    return Sight(int(convex_sight::sight_code(v)));
 }
 
 void ConvexMeshSight::sights_n(size_t n, const Point3f& ref, const Point3f* p, const Normal3f* normal, size_t stride,

@@ -103,4 +103,11 @@ Verdict<F> sight(const Hull& h, const Vec3<F>& ref, bool ref_outside, const Vec3
     return {!unknown && (toward || !beside), !unknown && !toward && beside && Mask(h.closed) && facing < F(0.0f)};
 }
 
+// The verdict as the Sight's number, a lane value.
+template <class F>
+F sight_code(const Verdict<F>& v) {
+    return simd::select(v.first_surface, F(float(Sight::FirstSurface)),
+                        simd::select(v.behind_other_face, F(float(Sight::BehindOtherFace)), F(float(Sight::Unknown))));
+}
+
 }  // namespace wb::convex_sight

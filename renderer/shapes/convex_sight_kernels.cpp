@@ -15,9 +15,7 @@ void convex_sights_n(size_t n, const convex_sight::Hull& hull, const Point3f& re
     for_each_group(n, Floats::size, [&](size_t first, size_t count) {
         const auto v = convex_sight::sight(hull, from, ref_outside, Vec3<Floats>{px(first, count), py(first, count), pz(first, count)},
                                            Vec3<Floats>{nx(first, count), ny(first, count), nz(first, count)});
-        const Floats code = select(v.first_surface, Floats(float(Sight::FirstSurface)),
-                                   select(v.behind_other_face, Floats(float(Sight::BehindOtherFace)), Floats(float(Sight::Unknown))));
-        scatter(code, first, count, [&](size_t i, float c) { out[i] = Sight(int(c)); });
+        scatter(convex_sight::sight_code(v), first, count, [&](size_t i, float c) { out[i] = Sight(int(c)); });
     });
 }
 

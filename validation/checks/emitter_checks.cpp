@@ -119,16 +119,6 @@ bool never_hidden_from(const EmitterSetup& setup, const Point3f& ref) {
     return setup.flat || !setup.accel || (setup.correct_sampling && setup.correct_sampling->samples_first_surface(ref));
 }
 
-// hidden() without a ray where geometry proves it (null: cast the ray), once
-// never_hidden_from(q.ref) is false; `convex` is the setup's convex sight
-// (or null) and `sight` that of q's point when it is known.
-std::optional<bool> hidden_by_geometry(const ConvexMeshSight* convex, const EmitterQuery& q,
-                                       std::optional<ConvexMeshSight::Sight> sight = std::nullopt) {
-    if (!std::isfinite(q.distance)) return false;
-    if (convex) return convex_sight_verdict(*convex, sight ? *sight : convex->sight(q.ref, q.p, q.n));
-    return std::nullopt;
-}
-
 const ConvexMeshSight* convex_sight_of(const EmitterSetup& setup) {
     return setup.convex_sight ? &*setup.convex_sight : nullptr;
 }
@@ -142,9 +132,12 @@ bool hidden_by(const EmitterQuery& q, const Intersection* its) {
     return EmitterQuery(q.ref, q.wi, *its).n.dot(q.n) < SameFacing;
 }
 
+// Without a point (a query that found nothing) a sample is not hidden;
+// then where the convex sight decides, no ray is cast.
 bool hidden(const EmitterSetup& setup, const EmitterQuery& q) {
-    if (never_hidden_from(setup, q.ref)) return false;
-    if (const auto known = hidden_by_geometry(convex_sight_of(setup), q)) return *known;
+    if (never_hidden_from(setup, q.ref) || !std::isfinite(q.distance)) return false;
+    if (setup.convex_sight)
+        if (const auto known = convex_sight_verdict(*setup.convex_sight, setup.convex_sight->sight(q.ref, q.p, q.n))) return *known;
     Intersection its;
     return hidden_by(q, setup.accel->intersect(shadow_ray(q), its) ? &its : nullptr);
 }
@@ -180,8 +173,8 @@ void hidden_n(const EmitterSetup& setup, const Point3f& ref, size_t n, const Emi
         }
     const ConvexMeshSight::Sight* sight_of = sights.data();
     for (size_t i = 0; i < n; ++i) {
-        // A sample without a density, or without a point (as in
-        // hidden_by_geometry), is not hidden.
+        // A sample without a density, or without a point (as in hidden()),
+        // is not hidden.
         const bool has_point = (s[i].pdf > 0) & std::isfinite(q[i].distance);
         const uint8_t verdict = convex ? verdict_of_sight[size_t(sight_of[i])] : CastRay;
         out[i] = has_point ? verdict : 0;

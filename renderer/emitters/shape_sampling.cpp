@@ -49,13 +49,15 @@ const TriangleMesh* batchable_mesh(const Shape& shape) {
 // first.
 void sample_mesh_n(const TriangleMesh& mesh, size_t n, EmitterQuery* q, const Point2f* u, float* pdf) {
     thread_local std::vector<uint32_t> prim;
-    const bool short_cdf = mesh.area_cdf().size() <= mesh_area::ShortCdf;
-    prim.resize(short_cdf ? 0 : n);
-    if (!short_cdf)
+    const uint32_t* triangles = nullptr;
+    if (mesh.area_cdf().size() > mesh_area::ShortCdf) {
+        prim.resize(n);
         for (size_t i = 0; i < n; ++i) prim[i] = mesh.triangle_of(u[i].x());
+        triangles = prim.data();
+    }
     const mesh_area::MeshArrays arrays{mesh.area_cdf().data(), mesh.data().triangles.data(), mesh.data().positions.data(),
                                        mesh.face_normals().data(), mesh.area_cdf().size(), mesh.area_density()};
-    WB_SIMD_CALL(mesh_area_samples_n, n, arrays, u, short_cdf ? nullptr : prim.data(), q, pdf);
+    WB_SIMD_CALL(mesh_area_samples_n, n, arrays, u, triangles, q, pdf);
 }
 
 // Where ref is for the sphere's rule: its squared distance to the centre
